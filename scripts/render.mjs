@@ -1,0 +1,61 @@
+#!/usr/bin/env node
+// npm run render -- --scene FILE.json --out FILE.png [--mode flat|gouraud|phong] [--width W] [--height H]
+// Renders a scene file with the same renderer the browser uses, through headless-gl.
+// Without a display it re-runs itself under `xvfb-run -a`.
+import { register } from 'node:module';
+import { spawnSync } from 'node:child_process';
+import { writeFile } from 'node:fs/promises';
+import path from 'node:path';
+import { parseArgs } from 'node:util';
+
+const USAGE = 'usage: npm run render -- --scene FILE.json --out FILE.png [--mode flat|gouraud|phong] [--width W] [--height H]';
+
+function fail(message, code = 2) {
+  process.stderr.write(`render: ${message}\n`);
+  process.exit(code);
+}
+
+let args;
+try {
+  args = parseArgs({
+    options: {
+      scene: { type: 'string' }, out: { type: 'string' }, mode: { type: 'string' },
+      width: { type: 'string', default: '512' }, height: { type: 'string', default: '512' },
+      help: { type: 'boolean', short: 'h' },
+    },
+  }).values;
+} catch (err) {
+  fail(`${err.message}\n${USAGE}`);
+}
+if (args.help) { process.stdout.write(`${USAGE}\n`); process.exit(0); }
+if (!args.scene) fail(`--scene is required\n${USAGE}`);
+if (!args.out) fail(`--out is required\n${USAGE}`);
+const size = (name) => {
+  const v = Number(args[name]);
+  if (!Number.isInteger(v) || v < 1 || v > 8192) fail(`--${name} must be an integer from 1 to 8192, got "${args[name]}"`);
+  return v;
+};
+const width = size('width');
+const height = size('height');
+if (args.mode !== undefined && !['flat', 'gouraud', 'phong'].includes(args.mode)) fail(`--mode must be flat, gouraud or phong, got "${args.mode}"`);
+
+if (!process.env.DISPLAY && !process.env.SHADING_LAB_UNDER_XVFB) {
+  const r = spawnSync('xvfb-run', ['-a', process.execPath, ...process.execArgv, ...process.argv.slice(1)], {
+    stdio: 'inherit', env: { ...process.env, SHADING_LAB_UNDER_XVFB: '1' },
+  });
+  if (r.error) fail(`no display, and xvfb-run could not be started (${r.error.code}): apt-get install -y xvfb`, 1);
+  process.exit(r.status ?? 1);
+}
+
+register('./raw-hooks.mjs', import.meta.url);
+const { readSceneFile, renderScene } = await import('../src/node/render.js');
+const { encodePNG } = await import('../src/node/headless.js');
+
+try {
+  const scene = await readSceneFile(args.scene);
+  const image = await renderScene(scene, { width, height, mode: args.mode ?? scene.shading, baseDir: path.dirname(path.resolve(args.scene)) });
+  await writeFile(args.out, encodePNG(image));
+  process.stdout.write(`${args.out}: ${width}x${height}, ${args.mode ?? scene.shading}\n`);
+} catch (err) {
+  fail(err.message, 1);
+}

@@ -1,0 +1,17 @@
+// Phong shading, fragment stage: the lighting equation runs once per pixel with the
+// interpolated normal, so a highlight between vertices is found where it really is.
+#include "precision.glsl"
+#include "phong-reflection.glsl"
+varying vec3 v_position;  // eye space, interpolated
+varying vec3 v_normal;    // eye space, interpolated
+
+void main() {
+  // Renormalize n: the interpolation of unit vectors is shorter than unit between vertices
+  // (the chord of the arc), and the equation assumes |n| = 1.
+  vec3 n = normalize(v_normal);
+  // The lecture interpolates the unit vectors i and v and renormalizes them here. Interpolating
+  // the position instead and forming i = normalize(p0 - p), v = normalize(-p) per fragment is
+  // exact: the position is affine across the triangle, so its interpolation is the true point.
+  vec3 v = normalize(-v_position);
+  gl_FragColor = vec4(clamp(lighting(v_position, n, v), 0.0, 1.0), 1.0);
+}

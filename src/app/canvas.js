@@ -1,0 +1,21 @@
+// The canvas's drawing buffer follows its CSS size times devicePixelRatio, unless a fixed size
+// was asked for (tests and screenshots), in which case it is exactly that many pixels.
+export function fitCanvas(canvas, fixed) {
+  if (fixed) {
+    if (canvas.width !== fixed.width || canvas.height !== fixed.height) {
+      canvas.width = fixed.width;
+      canvas.height = fixed.height;
+    }
+    canvas.style.width = `${fixed.width}px`;
+    canvas.style.height = `${fixed.height}px`;
+  } else {
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
+    const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
+    if (canvas.width !== w || canvas.height !== h) {
+      canvas.width = w;
+      canvas.height = h;
+    }
+  }
+  return { width: canvas.width, height: canvas.height };
+}

@@ -1,0 +1,27 @@
+// From a scene's mesh entry to a mesh { positions, cells }.
+// `readText(path)` fetches an OBJ file's text: the CLI reads the disk, the app its bundle.
+import { sphere } from './sphere.js';
+import { cube } from './cube.js';
+import { teapot, bunny } from './models.js';
+import { parseOBJ } from './obj.js';
+import { weld } from './weld.js';
+import { fitUnitSphere } from './fit.js';
+
+export async function loadMesh(spec, { readText } = {}) {
+  let mesh;
+  if (spec.obj !== undefined) {
+    if (!readText) throw new Error(`cannot read ${spec.obj}: no file reader was given`);
+    mesh = weld(parseOBJ(await readText(spec.obj), { source: spec.obj }));
+  } else if (spec.shape === 'sphere') {
+    mesh = sphere({ segments: spec.segments, rings: spec.rings, radius: spec.radius });
+  } else if (spec.shape === 'cube') {
+    mesh = cube();
+  } else if (spec.shape === 'teapot') {
+    mesh = await teapot();
+  } else if (spec.shape === 'bunny') {
+    mesh = await bunny();
+  } else {
+    throw new Error(`unknown mesh: ${JSON.stringify(spec)}`);
+  }
+  return spec.fit ? fitUnitSphere(mesh) : mesh;
+}

@@ -1,0 +1,42 @@
+// Render a scene file to an image in Node: read and check the scene, load its mesh (OBJ paths
+// are relative to the scene file), draw it with the shared renderer into headless-gl.
+import { readFile } from 'node:fs/promises';
+import path from 'node:path';
+import { readScene } from '../scene.js';
+import { loadMesh } from '../mesh/load.js';
+import { createRenderer } from '../renderer.js';
+import { createHeadlessContext, readImage, destroyHeadless } from './headless.js';
+
+export async function readSceneFile(file) {
+  let text;
+  try {
+    text = await readFile(file, 'utf8');
+  } catch (err) {
+    throw new Error(`cannot read scene file ${file}: ${err.code === 'ENOENT' ? 'no such file' : err.message}`);
+  }
+  return readScene(text, { source: file });
+}
+
+/** Load a scene's mesh from disk; `baseDir` is where relative OBJ paths start. */
+export function loadSceneMesh(scene, baseDir = process.cwd()) {
+  return loadMesh(scene.mesh, { readText: (p) => readFile(path.resolve(baseDir, p), 'utf8') });
+}
+
+/**
+ * Render `scene` (already read) at width x height. Returns the image. Pass `gl` to reuse one
+ * context (tests do); otherwise one is made and destroyed.
+ */
+export async function renderScene(scene, { width = 512, height = 512, mode = scene.shading, baseDir, gl: given, mesh } = {}) {
+  const gl = given ?? createHeadlessContext(width, height);
+  try {
+    const renderer = createRenderer(gl);
+    const gpu = renderer.upload(mesh ?? (await loadSceneMesh(scene, baseDir)));
+    renderer.draw(gpu, scene, { width, height, mode });
+    const image = readImage(gl, width, height);
+    renderer.release(gpu);
+    renderer.dispose();
+    return image;
+  } finally {
+    if (!given) destroyHeadless(gl);
+  }
+}

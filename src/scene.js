@@ -1,0 +1,255 @@
+// The scene file: one JSON format for the app, the CLI and the tests.
+//
+// readScene(input, { source }) checks every field, fills in the documented defaults and
+// returns a new, complete scene object (plain data). A bad field throws a SceneError that
+// names it (`lights[0].attenuation`) and says what was expected. The defaults are written
+// out in DEFAULT_SCENE below and in docs/scene-format.md.
+
+export class SceneError extends Error {
+  constructor(message, { field = null, source = null, line = null } = {}) {
+    const where = [source, line != null ? `line ${line}` : null, field].filter(Boolean).join(': ');
+    super(where ? `${where}: ${message}` : message);
+    this.name = 'SceneError';
+    this.field = field;
+    this.source = source;
+    this.line = line;
+    this.reason = message;
+  }
+}
+
+export const SHADING_MODES = Object.freeze(['flat', 'gouraud', 'phong']);
+export const SHAPES = Object.freeze(['sphere', 'cube', 'teapot', 'bunny']);
+const MODEL_SHAPES = new Set(['teapot', 'bunny']);
+
+// The lecture's lab: a teapot lit by one point light at p0 = (0, 0, .6) with 1/d^2 falloff,
+// ka = kd = .5, ks = 1, Ia = .1, Id = Is = .8, alpha = 10. The teapot is fitted into the unit
+// sphere and pushed back to z = -1 so the light sits between it and the camera, about one
+// unit in front of its body, where 1/d^2 is close to 1 (right where the lecture's picture is).
+export const DEFAULT_SCENE = Object.freeze({
+  mesh: { shape: 'teapot', fit: true },
+  transform: { scale: [1, 1, 1], rotate: [0, 0, 0], translate: [0, 0, -1] },
+  camera: {
+    eye: [0, 0.35, 1.5],
+    at: [0, 0, -1],
+    up: [0, 1, 0],
+    projection: { type: 'perspective', fovy: 45, near: 0.1, far: 100 },
+  },
+  material: { ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10 },
+  lights: [
+    { type: 'point', position: [0, 0, 0.6], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [0, 0, 1] },
+  ],
+  shading: 'phong',
+  background: [0, 0, 0],
+});
+
+// Defaults for absent keys (docs/scene-format.md). They describe a scene of their own, a unit
+// sphere at the origin seen from z = 3 under one white light, so `{}` is a valid scene.
+const DEFAULT_MESH = { shape: 'sphere' };
+const DEFAULT_LIGHTS = [
+  { type: 'point', position: [2, 2, 3], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [1, 0, 0] },
+];
+const IDENTITY_TRANSFORM = { scale: [1, 1, 1], rotate: [0, 0, 0], translate: [0, 0, 0] };
+const DEFAULT_CAMERA = { eye: [0, 0, 3], at: [0, 0, 0], up: [0, 1, 0] };
+const DEFAULT_PERSPECTIVE = { type: 'perspective', fovy: 45, near: 0.1, far: 100 };
+const DEFAULT_ORTHO = { type: 'orthographic', left: -1, right: 1, bottom: -1, top: 1, near: 0.1, far: 100 };
+const DEFAULT_MATERIAL = DEFAULT_SCENE.material;
+const DEFAULT_POINT = { Ia: [0, 0, 0], Id: [1, 1, 1], Is: [1, 1, 1], attenuation: [1, 0, 0] };
+
+function describe(v) {
+  if (v === undefined) return 'nothing';
+  if (typeof v === 'string') return JSON.stringify(v.length > 40 ? `${v.slice(0, 40)}...` : v);
+  if (Array.isArray(v)) return `an array of ${v.length}`;
+  if (v === null) return 'null';
+  return typeof v === 'number' ? String(v) : typeof v;
+}
+
+function closest(key, allowed) {
+  const k = key.toLowerCase();
+  return allowed.find((a) => a.toLowerCase() === k) ?? null;
+}
+
+// A small checker bound to one source name, so every error says where it came from.
+function checker(source) {
+  const fail = (field, message) => { throw new SceneError(message, { field, source }); };
+  const object = (v, field) => {
+    if (v === null || typeof v !== 'object' || Array.isArray(v)) fail(field, `expected an object, got ${describe(v)}`);
+    return v;
+  };
+  const keys = (v, field, allowed) => {
+    for (const key of Object.keys(v)) {
+      if (!allowed.includes(key)) {
+        const hint = closest(key, allowed);
+        fail(field ? `${field}.${key}` : key, `unknown key${hint ? ` (did you mean "${hint}"?)` : ''}; allowed: ${allowed.join(', ')}`);
+      }
+    }
+  };
+  const number = (v, field, { min = -Infinity, max = Infinity, exclusiveMin = false, integer = false } = {}) => {
+    if (typeof v !== 'number' || !Number.isFinite(v)) fail(field, `expected a finite number, got ${describe(v)}`);
+    if (integer && !Number.isInteger(v)) fail(field, `expected an integer, got ${v}`);
+    if (exclusiveMin ? !(v > min) : v < min) fail(field, `must be ${exclusiveMin ? '>' : '>='} ${min}, got ${v}`);
+    if (v > max) fail(field, `must be <= ${max}, got ${v}`);
+    return v;
+  };
+  const vec3 = (v, field, opts) => {
+    if (!Array.isArray(v) || v.length !== 3) fail(field, `expected an array of 3 numbers, got ${describe(v)}`);
+    return v.map((x, k) => number(x, `${field}[${k}]`, opts));
+  };
+  const oneOf = (v, field, allowed) => {
+    if (!allowed.includes(v)) fail(field, `expected one of ${allowed.map((a) => `"${a}"`).join(', ')}, got ${describe(v)}`);
+    return v;
+  };
+  return { fail, object, keys, number, vec3, oneOf };
+}
+
+function readMesh(c, mesh) {
+  let m = mesh;
+  if (m === undefined) m = DEFAULT_MESH;
+  c.object(m, 'mesh');
+  if ('obj' in m) {
+    c.keys(m, 'mesh', ['obj', 'fit']);
+    if (typeof m.obj !== 'string' || m.obj.trim() === '') c.fail('mesh.obj', `expected a path to an OBJ file, got ${describe(m.obj)}`);
+    return { obj: m.obj, fit: readFit(c, m.fit, true) };
+  }
+  if (!('shape' in m)) c.fail('mesh', 'expected "shape" (one of sphere, cube, teapot, bunny) or "obj" (a path)');
+  const shape = c.oneOf(m.shape, 'mesh.shape', SHAPES);
+  if (shape === 'sphere') {
+    c.keys(m, 'mesh', ['shape', 'segments', 'rings', 'radius', 'fit']);
+    return {
+      shape,
+      segments: m.segments === undefined ? 32 : c.number(m.segments, 'mesh.segments', { min: 3, max: 4096, integer: true }),
+      rings: m.rings === undefined ? 16 : c.number(m.rings, 'mesh.rings', { min: 2, max: 4096, integer: true }),
+      radius: m.radius === undefined ? 1 : c.number(m.radius, 'mesh.radius', { min: 0, exclusiveMin: true }),
+      fit: readFit(c, m.fit, false),
+    };
+  }
+  c.keys(m, 'mesh', ['shape', 'fit']);
+  return { shape, fit: readFit(c, m.fit, MODEL_SHAPES.has(shape)) };
+}
+
+function readFit(c, v, dflt) {
+  if (v === undefined) return dflt;
+  if (typeof v !== 'boolean') c.fail('mesh.fit', `expected true or false, got ${describe(v)}`);
+  return v;
+}
+
+function readTransform(c, t) {
+  if (t === undefined) return structuredClone(IDENTITY_TRANSFORM);
+  c.object(t, 'transform');
+  c.keys(t, 'transform', ['scale', 'rotate', 'translate']);
+  const scale = t.scale === undefined ? [1, 1, 1] : c.vec3(t.scale, 'transform.scale');
+  scale.forEach((s, k) => { if (s === 0) c.fail(`transform.scale[${k}]`, 'a zero scale flattens the mesh and leaves no normal matrix (M^-T does not exist)'); });
+  return {
+    scale,
+    rotate: t.rotate === undefined ? [0, 0, 0] : c.vec3(t.rotate, 'transform.rotate'),
+    translate: t.translate === undefined ? [0, 0, 0] : c.vec3(t.translate, 'transform.translate'),
+  };
+}
+
+function readProjection(c, p) {
+  if (p === undefined) return { ...DEFAULT_PERSPECTIVE };
+  const f = 'camera.projection';
+  c.object(p, f);
+  const type = p.type === undefined ? 'perspective' : c.oneOf(p.type, `${f}.type`, ['perspective', 'orthographic']);
+  let out;
+  if (type === 'perspective') {
+    c.keys(p, f, ['type', 'fovy', 'near', 'far']);
+    out = { type, fovy: p.fovy === undefined ? DEFAULT_PERSPECTIVE.fovy : c.number(p.fovy, `${f}.fovy`, { min: 0, exclusiveMin: true, max: 179 }) };
+  } else {
+    c.keys(p, f, ['type', 'left', 'right', 'bottom', 'top', 'near', 'far']);
+    out = { type };
+    for (const k of ['left', 'right', 'bottom', 'top']) out[k] = p[k] === undefined ? DEFAULT_ORTHO[k] : c.number(p[k], `${f}.${k}`);
+    if (!(out.right > out.left)) c.fail(`${f}.right`, `must be greater than left (${out.left}), got ${out.right}`);
+    if (!(out.top > out.bottom)) c.fail(`${f}.top`, `must be greater than bottom (${out.bottom}), got ${out.top}`);
+  }
+  const dflt = type === 'perspective' ? DEFAULT_PERSPECTIVE : DEFAULT_ORTHO;
+  out.near = p.near === undefined ? dflt.near : c.number(p.near, `${f}.near`, type === 'perspective' ? { min: 0, exclusiveMin: true } : {});
+  out.far = p.far === undefined ? dflt.far : c.number(p.far, `${f}.far`);
+  if (!(out.far > out.near)) c.fail(`${f}.far`, `must be greater than near (${out.near}), got ${out.far}`);
+  return out;
+}
+
+function readCamera(c, cam) {
+  if (cam === undefined) return { ...structuredClone(DEFAULT_CAMERA), projection: { ...DEFAULT_PERSPECTIVE } };
+  c.object(cam, 'camera');
+  c.keys(cam, 'camera', ['eye', 'at', 'up', 'projection']);
+  const eye = cam.eye === undefined ? [...DEFAULT_CAMERA.eye] : c.vec3(cam.eye, 'camera.eye');
+  const at = cam.at === undefined ? [...DEFAULT_CAMERA.at] : c.vec3(cam.at, 'camera.at');
+  const up = cam.up === undefined ? [...DEFAULT_CAMERA.up] : c.vec3(cam.up, 'camera.up');
+  const d = [eye[0] - at[0], eye[1] - at[1], eye[2] - at[2]];
+  const dl = Math.hypot(...d);
+  if (!(dl > 1e-9 * Math.max(1, Math.hypot(...eye), Math.hypot(...at)))) c.fail('camera.eye', 'eye and at are the same point: there is no view direction');
+  const ul = Math.hypot(...up);
+  if (ul === 0) c.fail('camera.up', 'up is the zero vector');
+  const cx = up[1] * d[2] - up[2] * d[1], cy = up[2] * d[0] - up[0] * d[2], cz = up[0] * d[1] - up[1] * d[0];
+  if (!(Math.hypot(cx, cy, cz) > 1e-6 * ul * dl)) c.fail('camera.up', 'up is parallel to the view direction (eye - at): the camera\'s roll is undefined');
+  return { eye, at, up, projection: readProjection(c, cam.projection) };
+}
+
+function readMaterial(c, m) {
+  if (m === undefined) return structuredClone(DEFAULT_MATERIAL);
+  c.object(m, 'material');
+  c.keys(m, 'material', ['ka', 'kd', 'ks', 'alpha']);
+  const out = {};
+  for (const k of ['ka', 'kd', 'ks']) out[k] = m[k] === undefined ? [...DEFAULT_MATERIAL[k]] : c.vec3(m[k], `material.${k}`, { min: 0 });
+  out.alpha = m.alpha === undefined ? DEFAULT_MATERIAL.alpha : c.number(m.alpha, 'material.alpha', { min: 0 });
+  return out;
+}
+
+function readLight(c, l, k) {
+  const f = `lights[${k}]`;
+  c.object(l, f);
+  const type = c.oneOf(l.type, `${f}.type`, ['point']);
+  c.keys(l, f, ['type', 'position', 'Ia', 'Id', 'Is', 'attenuation']);
+  if (l.position === undefined) c.fail(`${f}.position`, 'a point light needs a position (world space)');
+  const out = { type, position: c.vec3(l.position, `${f}.position`) };
+  for (const key of ['Ia', 'Id', 'Is']) out[key] = l[key] === undefined ? [...DEFAULT_POINT[key]] : c.vec3(l[key], `${f}.${key}`, { min: 0 });
+  out.attenuation = l.attenuation === undefined ? [...DEFAULT_POINT.attenuation] : c.vec3(l.attenuation, `${f}.attenuation`, { min: 0 });
+  if (out.attenuation.every((x) => x === 0)) c.fail(`${f}.attenuation`, '[0, 0, 0] divides by zero: 1 / (a + b d + c d^2) needs one of a, b, c > 0 ([1, 0, 0] is no falloff)');
+  return out;
+}
+
+function readLights(c, lights) {
+  if (lights === undefined) return structuredClone(DEFAULT_LIGHTS);
+  if (!Array.isArray(lights)) c.fail('lights', `expected an array of lights, got ${describe(lights)}`);
+  if (lights.length > 8) c.fail('lights', `at most 8 lights are supported, got ${lights.length}`);
+  return lights.map((l, k) => readLight(c, l, k));
+}
+
+function parseJSON(text, source) {
+  try {
+    return JSON.parse(text);
+  } catch (err) {
+    // V8 says "... in JSON at position N" (and sometimes "(line L column C)").
+    const m = /position (\d+)/.exec(err.message);
+    let line = null;
+    if (m) line = text.slice(0, Number(m[1])).split('\n').length;
+    const lm = /line (\d+)/.exec(err.message);
+    if (lm) line = Number(lm[1]);
+    throw new SceneError(`not valid JSON (${err.message.replace(/^.*?: /, '')})`, { source, line });
+  }
+}
+
+/**
+ * Read and validate a scene: `input` is JSON text or an already-parsed object.
+ * Returns a complete scene with every default filled in; never mutates `input`.
+ */
+export function readScene(input, { source = null } = {}) {
+  const raw = typeof input === 'string' ? parseJSON(input, source) : input;
+  const c = checker(source);
+  c.object(raw, 'scene');
+  c.keys(raw, '', ['mesh', 'transform', 'camera', 'material', 'lights', 'shading', 'background']);
+  return {
+    mesh: readMesh(c, raw.mesh),
+    transform: readTransform(c, raw.transform),
+    camera: readCamera(c, raw.camera),
+    material: readMaterial(c, raw.material),
+    lights: readLights(c, raw.lights),
+    shading: raw.shading === undefined ? 'phong' : c.oneOf(raw.shading, 'shading', SHADING_MODES),
+    background: raw.background === undefined ? [0, 0, 0] : c.vec3(raw.background, 'background', { min: 0, max: 1 }),
+  };
+}
+
+/** The default scene, as readScene returns it (a fresh copy each call). */
+export function defaultScene() {
+  return readScene(DEFAULT_SCENE);
+}

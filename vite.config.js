@@ -1,0 +1,13 @@
+import { defineConfig } from 'vite';
+
+export default defineConfig({
+  server: { host: '127.0.0.1', port: 5173 },
+  build: { target: 'es2022' },
+  test: {
+    include: ['tests/**/*.test.js'],
+    // headless-gl is a native addon: one process per test file, not worker threads.
+    pool: 'forks',
+    testTimeout: 60_000,
+    hookTimeout: 120_000,
+  },
+});
