@@ -5,6 +5,8 @@
 // names it (`lights[0].attenuation`) and says what was expected. The defaults are written
 // out in DEFAULT_SCENE below and in docs/scene-format.md.
 
+import { jsonErrorPosition } from './json-error.js';
+
 export class SceneError extends Error {
   constructor(message, { field = null, source = null, line = null } = {}) {
     const where = [source, line != null ? `line ${line}` : null, field].filter(Boolean).join(': ');
@@ -219,13 +221,10 @@ function parseJSON(text, source) {
   try {
     return JSON.parse(text);
   } catch (err) {
-    // V8 says "... in JSON at position N" (and sometimes "(line L column C)").
-    const m = /position (\d+)/.exec(err.message);
-    let line = null;
-    if (m) line = text.slice(0, Number(m[1])).split('\n').length;
-    const lm = /line (\d+)/.exec(err.message);
-    if (lm) line = Number(lm[1]);
-    throw new SceneError(`not valid JSON (${err.message.replace(/^.*?: /, '')})`, { source, line });
+    const at = jsonErrorPosition(text);
+    // Keep what V8 says went wrong, without its excerpt or offset: the line number says where.
+    const reason = err.message.replace(/ (in JSON )?at position \d+[\s\S]*$/, '').replace(/, (\.\.\.)?"[\s\S]*" is not valid JSON$/, '');
+    throw new SceneError(`not valid JSON: ${reason}`, { source, line: at ? at.line : null });
   }
 }
 

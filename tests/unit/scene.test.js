@@ -1,0 +1,94 @@
+import { describe, it, expect } from 'vitest';
+import { readScene, SceneError, DEFAULT_SCENE, defaultScene } from '../../src/index.js';
+
+const errorOf = (input, opts) => {
+  try { readScene(input, opts); } catch (e) { return e; }
+  throw new Error('expected a SceneError');
+};
+
+describe('readScene', () => {
+  it('fills every absent key with its documented default', () => {
+    const s = readScene({});
+    expect(s.mesh).toEqual({ shape: 'sphere', segments: 32, rings: 16, radius: 1, fit: false });
+    expect(s.transform).toEqual({ scale: [1, 1, 1], rotate: [0, 0, 0], translate: [0, 0, 0] });
+    expect(s.camera).toEqual({ eye: [0, 0, 3], at: [0, 0, 0], up: [0, 1, 0], projection: { type: 'perspective', fovy: 45, near: 0.1, far: 100 } });
+    expect(s.material).toEqual({ ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10 });
+    expect(s.lights).toHaveLength(1);
+    expect(s.shading).toBe('phong');
+    expect(s.background).toEqual([0, 0, 0]);
+  });
+
+  it('fits models by default and keeps built-in shapes in world units', () => {
+    expect(readScene({ mesh: { shape: 'teapot' } }).mesh.fit).toBe(true);
+    expect(readScene({ mesh: { obj: 'models/x.obj' } }).mesh.fit).toBe(true);
+    expect(readScene({ mesh: { obj: 'models/x.obj', fit: false } }).mesh.fit).toBe(false);
+    expect(readScene({ mesh: { shape: 'cube' } }).mesh.fit).toBe(false);
+  });
+
+  it('keeps the lecture\'s values in the default scene', () => {
+    const s = defaultScene();
+    expect(s.mesh.shape).toBe('teapot');
+    expect(s.material).toEqual({ ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10 });
+    expect(s.lights).toEqual([{ type: 'point', position: [0, 0, 0.6], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [0, 0, 1] }]);
+  });
+
+  it('reads an orthographic projection with its box', () => {
+    const s = readScene({ camera: { projection: { type: 'orthographic', left: -2, right: 2, bottom: -1, top: 1, near: 0, far: 10 } } });
+    expect(s.camera.projection).toEqual({ type: 'orthographic', left: -2, right: 2, bottom: -1, top: 1, near: 0, far: 10 });
+  });
+
+  it('never mutates its input and returns fresh arrays', () => {
+    const input = structuredClone(DEFAULT_SCENE);
+    const copy = structuredClone(input);
+    const s = readScene(input);
+    s.material.ka[0] = 99;
+    expect(input).toEqual(copy);
+    expect(readScene(input).material.ka[0]).toBe(0.5);
+  });
+
+  it.each([
+    [{ mesh: { shape: 'torus' } }, 'mesh.shape', /one of "sphere", "cube", "teapot", "bunny"/],
+    [{ mesh: { shape: 'sphere', segments: 2 } }, 'mesh.segments', />= 3/],
+    [{ mesh: { shape: 'sphere', rings: 3.5 } }, 'mesh.rings', /integer/],
+    [{ mesh: { obj: '' } }, 'mesh.obj', /path/],
+    [{ mesh: {} }, 'mesh', /"shape".*or "obj"/],
+    [{ transform: { scale: [1, 0, 1] } }, 'transform.scale[1]', /zero scale/],
+    [{ transform: { rotate: [0, 0] } }, 'transform.rotate', /array of 3 numbers/],
+    [{ camera: { eye: [1, 1, 1], at: [1, 1, 1] } }, 'camera.eye', /same point/],
+    [{ camera: { up: [0, 0, 0] } }, 'camera.up', /zero vector/],
+    [{ camera: { eye: [0, 5, 0], up: [0, 1, 0] } }, 'camera.up', /parallel/],
+    [{ camera: { projection: { type: 'fisheye' } } }, 'camera.projection.type', /perspective/],
+    [{ camera: { projection: { fovy: 180 } } }, 'camera.projection.fovy', /<= 179/],
+    [{ camera: { projection: { near: 0 } } }, 'camera.projection.near', /> 0/],
+    [{ camera: { projection: { near: 5, far: 1 } } }, 'camera.projection.far', /greater than near/],
+    [{ material: { ka: 'red' } }, 'material.ka', /array of 3 numbers, got "red"/],
+    [{ material: { kd: [0.5, -1, 0.5] } }, 'material.kd[1]', />= 0/],
+    [{ material: { alpha: null } }, 'material.alpha', /finite number, got null/],
+    [{ material: { Ka: [1, 1, 1] } }, 'material.Ka', /did you mean "ka"/],
+    [{ lights: {} }, 'lights', /array of lights/],
+    [{ lights: [{ type: 'laser', position: [0, 0, 0] }] }, 'lights[0].type', /"point"/],
+    [{ lights: [{ type: 'point' }] }, 'lights[0].position', /needs a position/],
+    [{ lights: [{ type: 'point', position: [0, 0, 1], attenuation: [0, 0, 0] }] }, 'lights[0].attenuation', /divides by zero/],
+    [{ lights: [{ type: 'point', position: [0, 0, 1], Id: [1, 'x', 1] }] }, 'lights[0].Id[1]', /finite number/],
+    [{ shading: 'toon' }, 'shading', /"flat", "gouraud", "phong"/],
+    [{ background: [2, 0, 0] }, 'background[0]', /<= 1/],
+    [{ meshes: {} }, 'meshes', /unknown key/],
+  ])('names the bad field in %j', (input, field, reason) => {
+    const err = errorOf(input, { source: 'scene.json' });
+    expect(err).toBeInstanceOf(SceneError);
+    expect(err.field).toBe(field);
+    expect(err.reason).toMatch(reason);
+    expect(err.message).toBe(`scene.json: ${field}: ${err.reason}`);
+  });
+
+  it('says on which line the JSON breaks', () => {
+    const err = errorOf('{\n  "mesh": { "shape": "cube" },\n  "shading": phong\n}', { source: 'broken.json' });
+    expect(err).toBeInstanceOf(SceneError);
+    expect(err.line).toBe(3);
+    expect(err.message).toMatch(/^broken\.json: line 3: not valid JSON/);
+  });
+
+  it('rejects a scene that is not an object', () => {
+    expect(errorOf('[1, 2]').reason).toMatch(/expected an object/);
+  });
+});

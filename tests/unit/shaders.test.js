@@ -1,0 +1,63 @@
+import { describe, it, expect } from 'vitest';
+import { SHADER_FILES, MODE_SHADERS, preprocess, programSource } from '../../src/shaders.js';
+import { numberedSource, ShaderError } from '../../src/program.js';
+
+describe('the shader files', () => {
+  it('choose highp in fragment shaders when the device has it, mediump otherwise', () => {
+    for (const mode of Object.keys(MODE_SHADERS)) {
+      const { fragment } = programSource(mode, { NUM_POINT_LIGHTS: 1 });
+      expect(fragment).toMatch(/#ifdef GL_FRAGMENT_PRECISION_HIGH\s+precision highp float;\s+#else\s+precision mediump float;\s+#endif/);
+      expect(fragment).not.toMatch(/^\s*precision medium float/m);
+    }
+  });
+
+  it('hold the reflection equation once: every mode includes the same chunk', () => {
+    const chunk = SHADER_FILES['phong-reflection.glsl'];
+    expect(chunk).toMatch(/vec3 phongReflection\(/);
+    for (const [mode, files] of Object.entries(MODE_SHADERS)) {
+      const src = programSource(mode, { NUM_POINT_LIGHTS: 1 });
+      const both = src.vertex + src.fragment;
+      expect(both.split('vec3 phongReflection(').length - 1).toBe(1);
+      for (const f of [files.vertex, files.fragment]) expect(SHADER_FILES[f]).not.toMatch(/pow\(/);
+    }
+  });
+
+  it('use a_ / u_ / v_ names for attributes, uniforms and varyings', () => {
+    for (const [name, text] of Object.entries(SHADER_FILES)) {
+      for (const [, kind, ident] of text.matchAll(/^\s*(attribute|uniform|varying)\s+\w+\s+(\w+)/gm)) {
+        const prefix = { attribute: 'a_', uniform: 'u_', varying: 'v_' }[kind];
+        expect(ident.startsWith(prefix), `${name}: ${kind} ${ident}`).toBe(true);
+      }
+    }
+  });
+});
+
+describe('preprocess', () => {
+  const files = { 'a.glsl': 'A\n#include "b.glsl"\n#include "c.glsl"\n', 'b.glsl': 'B\n#include "c.glsl"\n', 'c.glsl': 'C\n' };
+
+  it('pastes each include once, depth first, and writes the defines first', () => {
+    const out = preprocess('a.glsl', files, { N: 2 });
+    expect(out.split('\n')[0]).toBe('#define N 2');
+    const body = out.split('\n').filter((l) => !l.startsWith('//') && !l.startsWith('#define') && l !== '');
+    expect(body).toEqual(['A', 'B', 'C']);
+  });
+
+  it('names a missing include and the file that asked for it', () => {
+    expect(() => preprocess('x', { x: '#include "nope.glsl"\n' })).toThrow('shader x: #include "nope.glsl": no such shader file');
+  });
+
+  it('gives a cache key that depends on mode and defines only', () => {
+    expect(programSource('phong', { NUM_POINT_LIGHTS: 1 }).key).toBe('phong|NUM_POINT_LIGHTS=1');
+    expect(programSource('phong', { NUM_POINT_LIGHTS: 2 }).key).not.toBe(programSource('phong', { NUM_POINT_LIGHTS: 1 }).key);
+  });
+});
+
+describe('ShaderError', () => {
+  it('carries the info log and the numbered source', () => {
+    const err = new ShaderError({ stage: 'fragment', file: 'phong.frag', log: "ERROR: 0:2: 'x' : undeclared identifier", source: 'void main() {\n  x;\n}' });
+    expect(err.message).toContain('fragment shader phong.frag failed to compile');
+    expect(err.message).toContain("ERROR: 0:2: 'x' : undeclared identifier");
+    expect(err.message).toContain('2 |   x;');
+    expect(numberedSource('a\nb\nc\nd\ne\nf\ng\nh\ni\nj').split('\n')[9]).toBe('10 | j');
+  });
+});
