@@ -19,7 +19,15 @@ export async function readSceneFile(file) {
 
 /** Load a scene's mesh from disk; `baseDir` is where relative OBJ paths start. */
 export function loadSceneMesh(scene, baseDir = process.cwd()) {
-  return loadMesh(scene.mesh, { readText: (p) => readFile(path.resolve(baseDir, p), 'utf8') });
+  const readText = async (p) => {
+    const file = path.resolve(baseDir, p);
+    try {
+      return await readFile(file, 'utf8');
+    } catch (err) {
+      throw new Error(`mesh.obj: cannot read ${p} (${file}): ${err.code === 'ENOENT' ? 'no such file' : err.message}`);
+    }
+  };
+  return loadMesh(scene.mesh, { readText });
 }
 
 /**

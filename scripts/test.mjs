@@ -1,0 +1,98 @@
+#!/usr/bin/env node
+// npm test: everything the tests need, then every test.
+//  1. The Debian packages: headless-gl's build needs libxi-dev libxext-dev libx11-dev pkg-config
+//     (and a C++ toolchain with python3), its run needs an X server (xvfb), the browser tests
+//     need chromium. Installed with apt-get when run as root; otherwise the exact command is
+//     printed and we stop.
+//  2. node_modules (npm ci) and a working headless-gl build (gl is an optional dependency, so
+//     an install without the X headers skipped it: build it now that they are there).
+//  3. vitest, under xvfb-run -a when there is no display. Extra arguments go to vitest.
+import { spawnSync } from 'node:child_process';
+import { existsSync, readFileSync, mkdtempSync, statSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const APT_PACKAGES = ['libxi-dev', 'libxext-dev', 'libx11-dev', 'pkg-config', 'build-essential', 'python3', 'xvfb', 'xauth', 'chromium'];
+
+const say = (msg) => process.stdout.write(`[test] ${msg}\n`);
+const run = (cmd, args, opts = {}) => spawnSync(cmd, args, { stdio: 'inherit', cwd: root, ...opts });
+const ok = (cmd, args) => spawnSync(cmd, args, { stdio: 'ignore', cwd: root }).status === 0;
+
+function missingPackages() {
+  if (!ok('dpkg-query', ['--version'])) return []; // not Debian: trust the machine
+  return APT_PACKAGES.filter((p) => {
+    const r = spawnSync('dpkg-query', ['-W', '-f=${Status}', p], { encoding: 'utf8' });
+    return r.status !== 0 || !r.stdout.includes('install ok installed');
+  });
+}
+
+function ensurePackages() {
+  const missing = missingPackages();
+  if (missing.length === 0) return;
+  const line = `apt-get install -y --no-install-recommends ${missing.join(' ')}`;
+  if (typeof process.getuid === 'function' && process.getuid() !== 0) {
+    process.stderr.write(`[test] missing system packages: ${missing.join(' ')}\n[test] install them with:\n  sudo apt-get update && sudo ${line}\n`);
+    process.exit(1);
+  }
+  say(`installing system packages: ${missing.join(' ')}`);
+  const env = { ...process.env, DEBIAN_FRONTEND: 'noninteractive' };
+  if (run('apt-get', ['update'], { env }).status !== 0) process.exit(1);
+  if (run('apt-get', ['install', '-y', '--no-install-recommends', ...missing], { env }).status !== 0) process.exit(1);
+}
+
+function glWorks() {
+  return spawnSync(process.execPath, ['-e', "require('gl')"], { cwd: root, stdio: 'ignore' }).status === 0;
+}
+
+function ensureNodeModules() {
+  const lock = path.join(root, 'package-lock.json');
+  const installed = path.join(root, 'node_modules', '.package-lock.json');
+  // npm writes node_modules/.package-lock.json on every install: missing, or older than the
+  // lockfile, means node_modules is not what package-lock.json says.
+  const stale = !existsSync(installed) || (existsSync(lock) && statSync(lock).mtimeMs > statSync(installed).mtimeMs);
+  if (stale) {
+    say('installing node modules (npm ci)');
+    if (run('npm', ['ci', '--no-audit', '--no-fund']).status !== 0) process.exit(1);
+  }
+  if (!glWorks()) {
+    say('building headless-gl (npm "gl", about 3 minutes)');
+    const version = JSON.parse(readFileSync(path.join(root, 'package.json'), 'utf8')).optionalDependencies.gl;
+    const r = existsSync(path.join(root, 'node_modules', 'gl', 'package.json'))
+      ? run('npm', ['rebuild', 'gl'])
+      : run('npm', ['install', '--no-save', '--no-audit', '--no-fund', `gl@${version}`]);
+    if (r.status !== 0 || !glWorks()) {
+      process.stderr.write('[test] headless-gl did not build; see the output above\n');
+      process.exit(1);
+    }
+  }
+}
+
+function runVitest() {
+  const report = path.join(mkdtempSync(path.join(tmpdir(), 'shading-lab-test-')), 'vitest.json');
+  const vitest = [path.join(root, 'node_modules', 'vitest', 'vitest.mjs'), 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${report}`, ...process.argv.slice(2)];
+  const args = process.env.DISPLAY
+    ? [process.execPath, ...vitest]
+    : ['xvfb-run', '-a', '-s', '-screen 0 1280x1024x24', process.execPath, ...vitest];
+  if (!process.env.DISPLAY) say('no DISPLAY: running under xvfb-run -a');
+  const r = run(args[0], args.slice(1));
+  if (existsSync(report)) {
+    const j = JSON.parse(readFileSync(report, 'utf8'));
+    const skipped = (j.numPendingTests ?? 0) + (j.numTodoTests ?? 0);
+    process.stdout.write(`\ntests: ${j.numPassedTests} passed, ${j.numFailedTests} failed${skipped ? `, ${skipped} skipped` : ''}\n`);
+    if (skipped > 0 && r.status === 0) {
+      process.stderr.write('[test] skipped tests do not count as passing\n');
+      process.exit(1);
+    }
+    if (j.numTotalTests === 0) {
+      process.stderr.write('[test] no test ran\n');
+      process.exit(1);
+    }
+  }
+  process.exit(r.status ?? 1);
+}
+
+ensurePackages();
+ensureNodeModules();
+runVitest();

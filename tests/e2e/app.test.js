@@ -1,0 +1,159 @@
+// End to end: the real page on the Vite dev server, in Debian's Chromium (SwiftShader WebGL),
+// driven by puppeteer-core. Its Phong image is held against headless-gl's for the same scene.
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { createServer } from 'vite';
+import { launchBrowser } from '../helpers/browser.js';
+import { createHeadlessContext, destroyHeadless } from '../../src/node/headless.js';
+import { renderScene } from '../../src/node/render.js';
+import { readScene } from '../../src/scene.js';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+let server, browser, close, page;
+const problems = [];
+
+beforeAll(async () => {
+  server = await createServer({ root, configFile: path.join(root, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1' } });
+  await server.listen();
+  ({ browser, close } = await launchBrowser());
+  page = await browser.newPage();
+  await page.setViewport({ width: 900, height: 650, deviceScaleFactor: 1 });
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
+  await page.goto(server.resolvedUrls.local[0], { waitUntil: 'load' });
+  await page.waitForFunction(() => Boolean(window.lab && window.lab.ready)); // a Promise would be awaited
+  await page.evaluate(() => window.lab.ready);
+});
+
+afterAll(async () => {
+  await close?.();
+  await server?.close();
+});
+
+const snapshot = () => page.evaluate(() => {
+  const { width, height, data } = window.lab.snapshot();
+  return { width, height, data: Array.from(data) };
+});
+const nextFrame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+const differing = (a, b) => {
+  let n = 0;
+  for (let i = 0; i < a.data.length; i += 4) if (Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]) > 6) n++;
+  return n;
+};
+
+// The lil-gui controller whose label is `name`, as an element handle on its <select>/<input>.
+async function control(name, selector = 'select') {
+  const h = await page.evaluateHandle((label, sel) => {
+    const c = [...document.querySelectorAll('.lil-controller')].find((el) => el.querySelector('.lil-name')?.textContent === label);
+    return c?.querySelector(sel) ?? null;
+  }, name, selector);
+  const el = h.asElement();
+  if (!el) throw new Error(`no "${name}" control in the panel`);
+  return el;
+}
+
+describe('the app in Chromium', () => {
+  it('starts on the lit teapot: the canvas is not blank', async () => {
+    const img = await snapshot();
+    expect(await page.evaluate(() => window.lab.scene.mesh.shape)).toBe('teapot');
+    let lit = 0;
+    for (let i = 0; i < img.data.length; i += 4) if (img.data[i] + img.data[i + 1] + img.data[i + 2] > 30) lit++;
+    expect(lit / (img.width * img.height)).toBeGreaterThan(0.1);
+    expect(await page.$eval('#mode-name', (el) => el.textContent)).toBe('Phong:');
+  });
+
+  it('changes the pixels when the shading control is switched, and back', async () => {
+    const phong = await snapshot();
+    const select = await control('shading');
+    await select.select('gouraud');
+    await nextFrame();
+    const gouraud = await snapshot();
+    expect(differing(phong, gouraud)).toBeGreaterThan(500);
+    expect(await page.$eval('#mode-name', (el) => el.textContent)).toBe('Gouraud:');
+    await select.select('flat');
+    await nextFrame();
+    expect(differing(gouraud, await snapshot())).toBeGreaterThan(500);
+    await select.select('phong');
+    await nextFrame();
+    expect(differing(phong, await snapshot())).toBe(0);
+  });
+
+  it('orbits with a mouse drag and zooms with the wheel', async () => {
+    const before = await snapshot();
+    const eye0 = await page.evaluate(() => [...window.lab.scene.camera.eye]);
+    await page.mouse.move(300, 300);
+    await page.mouse.down();
+    await page.mouse.move(380, 320, { steps: 5 });
+    await page.mouse.up();
+    await nextFrame();
+    const eye1 = await page.evaluate(() => [...window.lab.scene.camera.eye]);
+    expect(eye1).not.toEqual(eye0);
+    const at = await page.evaluate(() => window.lab.scene.camera.at);
+    const dist = (e) => Math.hypot(e[0] - at[0], e[1] - at[1], e[2] - at[2]);
+    expect(dist(eye1)).toBeCloseTo(dist(eye0), 4); // an orbit keeps the distance
+    expect(differing(before, await snapshot())).toBeGreaterThan(500);
+    await page.mouse.move(300, 300);
+    await page.mouse.wheel({ deltaY: 300 });
+    await nextFrame();
+    const eye2 = await page.evaluate(() => [...window.lab.scene.camera.eye]);
+    expect(dist(eye2)).toBeGreaterThan(dist(eye1) * 1.2);
+  });
+
+  it('reloads the mesh from the panel: the sphere and its segments control', async () => {
+    const before = await snapshot();
+    await (await control('mesh')).select('sphere');
+    await page.waitForFunction(() => window.lab.scene.mesh.shape === 'sphere');
+    await nextFrame();
+    // A UV sphere has 2 * segments * (rings - 1) triangles and 2 + (rings - 1) * segments vertices.
+    expect(await page.$eval('#stats', (el) => el.textContent)).toBe(`${2 * 32 * 15} triangles, ${2 + 15 * 32} vertices`);
+    expect(differing(before, await snapshot())).toBeGreaterThan(500);
+    const segments = await control('segments', 'input');
+    await segments.click({ count: 3 });
+    await segments.type('8');
+    await segments.press('Enter');
+    await page.waitForFunction(() => window.lab.scene.mesh.segments === 8);
+    await nextFrame();
+    expect(await page.$eval('#stats', (el) => el.textContent)).toBe(`${2 * 8 * 15} triangles, ${2 + 15 * 8} vertices`);
+  });
+
+  it('draws the same Phong image as headless-gl for a reference scene (within 2/255 inside the silhouette)', async () => {
+    const sceneJSON = JSON.parse(readFileSync(path.join(root, 'tests', 'scenes', 'sphere-coarse.json'), 'utf8'));
+    sceneJSON.shading = 'phong';
+    await page.evaluate(async (json) => { await window.lab.loadScene(json); window.lab.setSize(256, 256); }, sceneJSON);
+    const browserImg = await snapshot();
+    const gl = createHeadlessContext(256, 256);
+    let nodeImg;
+    try {
+      nodeImg = await renderScene(readScene(sceneJSON), { width: 256, height: 256, gl });
+    } finally {
+      destroyHeadless(gl);
+    }
+    // Compare pixels whose 5x5 neighbourhood is all surface in the headless image: the
+    // browser's canvas is antialiased at the silhouette, headless-gl's is not.
+    const bg = nodeImg.data.slice(0, 3);
+    const isBg = (x, y) => { const o = (y * 256 + x) * 4; return nodeImg.data[o] === bg[0] && nodeImg.data[o + 1] === bg[1] && nodeImg.data[o + 2] === bg[2]; };
+    let compared = 0, over = 0, worst = 0;
+    for (let y = 2; y < 254; y++) {
+      for (let x = 2; x < 254; x++) {
+        let inside = true;
+        for (let dy = -2; dy <= 2 && inside; dy++) for (let dx = -2; dx <= 2 && inside; dx++) inside = !isBg(x + dx, y + dy);
+        if (!inside) continue;
+        compared++;
+        const o = (y * 256 + x) * 4;
+        const d = Math.max(...[0, 1, 2].map((k) => Math.abs(browserImg.data[o + k] - nodeImg.data[o + k])));
+        worst = Math.max(worst, d);
+        if (d > 2) over++;
+      }
+    }
+    console.log(`browser vs headless-gl Phong: ${compared} interior pixels, worst ${worst}/255, ${over} over 2/255`);
+    expect(compared).toBeGreaterThan(20000);
+    expect(over / compared).toBeLessThanOrEqual(0.001);
+  });
+
+  it('logged no console error in the whole run', () => {
+    expect(problems).toEqual([]);
+  });
+});

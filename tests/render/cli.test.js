@@ -1,0 +1,62 @@
+// The CLI as a user runs it: npm run render -- --scene ... --out ...
+import { describe, it, expect } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync, existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { decodePNG } from '../../src/node/headless.js';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+const tmp = mkdtempSync(path.join(tmpdir(), 'shading-lab-cli-'));
+const run = (...args) => spawnSync(process.execPath, [path.join(root, 'scripts', 'render.mjs'), ...args], { cwd: root, encoding: 'utf8' });
+
+describe('npm run render', () => {
+  it('writes a PNG of the asked size for each mode', () => {
+    for (const mode of ['flat', 'gouraud', 'phong']) {
+      const out = path.join(tmp, `cube-${mode}.png`);
+      const r = run('--scene', 'tests/scenes/cube.json', '--out', out, '--mode', mode, '--width', '96', '--height', '64');
+      expect(r.status, r.stderr).toBe(0);
+      const img = decodePNG(readFileSync(out));
+      expect([img.width, img.height]).toEqual([96, 64]);
+      // The cube.json background is 0.05 grey; the cube covers the centre.
+      const at = (x, y) => img.data[(y * 96 + x) * 4 + 2];
+      expect(Math.abs(at(0, 0) - 0.05 * 255)).toBeLessThanOrEqual(1);
+      expect(at(48, 32)).toBeGreaterThan(40);
+    }
+  });
+
+  it('exits non-zero and names the bad field for a bad scene, writing nothing', () => {
+    const scene = path.join(tmp, 'bad.json');
+    writeFileSync(scene, JSON.stringify({ mesh: { shape: 'cube' }, lights: [{ type: 'point', position: [0, 0, 1], attenuation: [0, 0, 0] }] }));
+    const out = path.join(tmp, 'bad.png');
+    const r = run('--scene', scene, '--out', out);
+    expect(r.status).toBe(1);
+    expect(r.stderr).toContain('lights[0].attenuation');
+    expect(r.stderr).toContain('divides by zero');
+    expect(r.stderr).not.toMatch(/\n\s+at /); // a message, not a stack trace
+    expect(existsSync(out)).toBe(false);
+  });
+
+  it('says which line of a broken JSON file is wrong', () => {
+    const scene = path.join(tmp, 'broken.json');
+    writeFileSync(scene, '{\n  "shading": "phong",\n  "mesh": { "shape": "cube" }\n  "lights": []\n}\n');
+    const r = run('--scene', scene, '--out', path.join(tmp, 'x.png'));
+    expect(r.status).toBe(1);
+    expect(r.stderr).toMatch(/broken\.json: line 4: not valid JSON/);
+  });
+
+  it('names a missing OBJ file, a bad option and a missing argument', () => {
+    const scene = path.join(tmp, 'missing-obj.json');
+    writeFileSync(scene, JSON.stringify({ mesh: { obj: 'nowhere.obj' } }));
+    const r1 = run('--scene', scene, '--out', path.join(tmp, 'y.png'));
+    expect(r1.status).toBe(1);
+    expect(r1.stderr).toMatch(/nowhere\.obj/);
+    const r2 = run('--scene', 'tests/scenes/cube.json', '--out', path.join(tmp, 'z.png'), '--mode', 'toon');
+    expect(r2.status).toBe(2);
+    expect(r2.stderr).toMatch(/--mode must be flat, gouraud or phong/);
+    const r3 = run('--out', path.join(tmp, 'z.png'));
+    expect(r3.status).toBe(2);
+    expect(r3.stderr).toMatch(/--scene is required/);
+  });
+});
