@@ -1,6 +1,6 @@
 // The canvas's drawing buffer follows its CSS size times devicePixelRatio, unless a fixed size
 // was asked for (tests and screenshots), in which case it is exactly that many pixels.
-export function fitCanvas(canvas, fixed) {
+export function fitCanvas(out, canvas, fixed) {
   if (fixed) {
     if (canvas.width !== fixed.width || canvas.height !== fixed.height) {
       canvas.width = fixed.width;
@@ -17,5 +17,7 @@ export function fitCanvas(canvas, fixed) {
       canvas.height = h;
     }
   }
-  return { width: canvas.width, height: canvas.height };
+  out.width = canvas.width;
+  out.height = canvas.height;
+  return out;
 }

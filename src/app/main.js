@@ -38,11 +38,11 @@ function start() {
   }
   const renderer = createRenderer(gl);
   const scene = readScene(structuredClone(DEFAULT_SCENE), { source: 'default scene' });
-  const state = { gpu: null, meshSpec: scene.mesh, fixedSize: null, pending: false, lastFrameMs: 0, loading: null };
+  const state = { size: { width: 1, height: 1 }, gpu: null, meshSpec: scene.mesh, fixedSize: null, pending: false, lastFrameMs: 0, loading: null };
 
   function frame() {
     state.pending = false;
-    const size = fitCanvas(canvas, state.fixedSize);
+    const size = fitCanvas(state.size, canvas, state.fixedSize);
     const t0 = performance.now();
     try {
       renderer.draw(state.gpu, scene, size);
