@@ -7,7 +7,7 @@ attribute vec3 a_position;  // object space
 attribute vec3 a_normal;    // the face's unit normal, object space
 attribute vec3 a_centroid;  // the face's centroid, object space
 #include "transform.glsl"
-#include "phong-reflection.glsl"
+#include "lights.glsl"
 varying vec3 v_color;
 
 void main() {

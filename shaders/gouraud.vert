@@ -5,7 +5,7 @@
 attribute vec3 a_position;  // object space
 attribute vec3 a_normal;    // object space, unit (the averaged vertex normal)
 #include "transform.glsl"
-#include "phong-reflection.glsl"
+#include "lights.glsl"
 varying vec3 v_color;
 
 void main() {

@@ -1,9 +1,12 @@
 // Phong shading, fragment stage: the lighting equation runs once per pixel with the
 // interpolated normal, so a highlight between vertices is found where it really is.
 #include "precision.glsl"
-#include "phong-reflection.glsl"
 varying vec3 v_position;  // eye space, interpolated
 varying vec3 v_normal;    // eye space, interpolated
+#if HALFWAY_VARYINGS
+varying vec3 v_halfway[HALFWAY_VARYINGS];  // Blinn-Phong's h per light, interpolated
+#endif
+#include "lights.glsl"
 
 void main() {
   // Renormalize n: the interpolation of unit vectors is shorter than unit between vertices

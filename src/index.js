@@ -11,5 +11,5 @@ export { faceNormals, vertexNormals, flatAttributes } from './normals.js';
 export { lookAt, lookAtInverse, lookAtInverseTranspose, normalMatrix } from './camera.js';
 export { modelMatrix } from './transform.js';
 export { projectionMatrix } from './projection.js';
-export { readScene, defaultScene, SceneError, DEFAULT_SCENE, SHADING_MODES, SHAPES } from './scene.js';
-export { attenuation, phongReflection, pointLightReflection, lighting, clamp01 } from './lighting.js';
+export { readScene, defaultScene, SceneError, DEFAULT_SCENE, SHADING_MODES, SHAPES, LIGHT_TYPES, SPECULAR_MODELS } from './scene.js';
+export { attenuation, halfway, phongReflection, incidence, pointLightReflection, lighting, clamp01 } from './lighting.js';

@@ -1,23 +1,24 @@
 // The renderer: one WebGLRenderingContext (a browser canvas or headless-gl), buffers uploaded
-// once per mesh, programs compiled once per (mode, defines) and cached, and a draw call that
+// once per mesh, programs generated per (mode, scene features) and cached, and a draw call that
 // takes everything it draws as arguments, so the app, the CLI and the tests make the same call:
 //
 //   const renderer = createRenderer(gl);
 //   const gpuMesh = renderer.upload(mesh);          // { positions, cells } (+ normals)
 //   renderer.draw(gpuMesh, scene, { width, height });
 //
-// draw() allocates nothing: matrices go into scratch arrays made here, and uniform locations
-// are looked up when a program is linked, not per frame.
-import { mat4, vec4 } from 'gl-matrix';
+// draw() allocates nothing: matrices go into scratch arrays made here, the program is found by
+// an integer signature of the scene's features, and uniform locations are looked up when a
+// program is linked, not per frame.
+import { mat4, mat3, vec3, vec4 } from 'gl-matrix';
 import { lookAt, normalMatrix } from './camera.js';
 import { modelMatrix } from './transform.js';
 import { projectionMatrix } from './projection.js';
 import { faceNormals, vertexNormals, flatAttributes } from './normals.js';
-import { SHADER_FILES, programSource, sceneDefines } from './shaders.js';
+import { SHADER_FILES, programSource, sceneFeatures, programSignature, programDefines } from './shaders.js';
 import { compileProgram, ATTRIBUTES } from './program.js';
 
 const MAX_LIGHTS = 8;
-const LIGHT_FIELDS = ['position', 'Ia', 'Id', 'Is', 'attenuation'];
+const GENERIC_TYPE = { ambient: 0, point: 1, spot: 2, directional: 3 };
 
 function makeBuffer(gl, target, data) {
   const buffer = gl.createBuffer();
@@ -26,48 +27,59 @@ function makeBuffer(gl, target, data) {
   return buffer;
 }
 
+// Uniform locations of one program, by light type and index (null where a uniform is absent).
+function lightLocations(gl, program) {
+  const loc = (name) => gl.getUniformLocation(program, name);
+  const fields = (prefix, names) => Array.from({ length: MAX_LIGHTS }, (_, k) => names.map((f) => loc(`${prefix}[${k}].${f}`)));
+  return {
+    point: fields('u_pointLights', ['position', 'Ia', 'Id', 'Is', 'attenuation']),
+    spot: fields('u_spotLights', ['position', 'direction', 'exponent', 'cosCutoff', 'Ia', 'Id', 'Is', 'attenuation']),
+    directional: fields('u_directionalLights', ['direction', 'Id', 'Is']),
+    generic: fields('u_lights', ['type', 'position', 'direction', 'exponent', 'cosCutoff', 'Ia', 'Id', 'Is', 'attenuation']),
+    halfway: Array.from({ length: MAX_LIGHTS }, (_, k) => loc(`u_halfwayLights[${k}]`)),
+    ambient: loc('u_ambient'),
+    lightCount: loc('u_lightCount'),
+    blinnPhong: loc('u_blinnPhong'),
+  };
+}
+
+const set3 = (gl, location, a) => gl.uniform3f(location, a[0], a[1], a[2]);
+const set3s = (gl, location, s, a) => gl.uniform3f(location, s * a[0], s * a[1], s * a[2]);
+
 export function createRenderer(gl, { files = SHADER_FILES } = {}) {
   if (!gl) throw new Error('createRenderer: no WebGL context');
   const uint32 = gl.getExtension('OES_element_index_uint');
-  const programs = new Map();
+  const programs = new Map(); // signature -> program
   const s = {
     model: mat4.create(), view: mat4.create(), modelView: mat4.create(), projection: mat4.create(),
-    normal: new Float32Array(9), light: new Float32Array(4), lightIn: new Float32Array(4),
+    normal: new Float32Array(9), viewRotation: mat3.create(),
+    p: vec4.create(), pEye: vec4.create(), d: vec3.create(), ambient: vec3.create(),
+    features: {},
   };
 
-  // The last program drawn, and what selected it: a frame whose mode and define inputs are
-  // unchanged skips building the key (no string or object is made per frame).
-  const last = { mode: null, lightCount: -1, program: null };
-
-  /** The cached program for a mode and scene, compiled and linked on first use. */
-  function programFor(mode, scene) {
-    if (last.program && last.mode === mode && last.lightCount === scene.lights.length) return last.program;
-    const p = lookupProgram(mode, scene);
-    last.mode = mode; last.lightCount = scene.lights.length; last.program = p;
-    return p;
-  }
-
-  function lookupProgram(mode, scene) {
-    const defines = sceneDefines(scene);
-    const src = programSource(mode, defines, files);
-    let p = programs.get(src.key);
+  /** The cached program for a mode and scene, generated, compiled and linked on first use. */
+  function programFor(mode, scene, { generic = false } = {}) {
+    const f = sceneFeatures(s.features, scene);
+    const signature = programSignature(f, mode, generic);
+    let p = programs.get(signature);
     if (!p) {
+      const src = programSource(mode, programDefines(f, mode, generic), files);
       p = compileProgram(gl, src);
       p.mode = mode;
-      p.lightUniforms = [];
-      for (let k = 0; k < MAX_LIGHTS; k++) {
-        p.lightUniforms.push(LIGHT_FIELDS.map((f) => p.uniforms.get(`u_pointLights[${k}].${f}`) ?? null));
-      }
+      p.signature = signature;
+      p.generic = generic;
+      p.defines = src.defines;
+      p.lights = lightLocations(gl, p.program);
       p.u = {
-        modelView: p.uniforms.get('u_modelView') ?? null,
-        projection: p.uniforms.get('u_projection') ?? null,
-        normalMatrix: p.uniforms.get('u_normalMatrix') ?? null,
-        ka: p.uniforms.get('u_material.ka') ?? null,
-        kd: p.uniforms.get('u_material.kd') ?? null,
-        ks: p.uniforms.get('u_material.ks') ?? null,
-        alpha: p.uniforms.get('u_material.alpha') ?? null,
+        modelView: gl.getUniformLocation(p.program, 'u_modelView'),
+        projection: gl.getUniformLocation(p.program, 'u_projection'),
+        normalMatrix: gl.getUniformLocation(p.program, 'u_normalMatrix'),
+        ka: gl.getUniformLocation(p.program, 'u_material.ka'),
+        kd: gl.getUniformLocation(p.program, 'u_material.kd'),
+        ks: gl.getUniformLocation(p.program, 'u_material.ks'),
+        alpha: gl.getUniformLocation(p.program, 'u_material.alpha'),
       };
-      programs.set(src.key, p);
+      programs.set(signature, p);
     }
     return p;
   }
@@ -90,13 +102,7 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     const fn = faceNormals(mesh.positions, mesh.cells);
     const normals = mesh.normals ?? vertexNormals(mesh.positions, mesh.cells, { faceNormals: fn });
     const index = indexFor(mesh);
-    const gpu = {
-      vertexCount: mesh.positions.length / 3,
-      triangleCount: mesh.cells.length / 3,
-      smooth: null,
-      flat: null,
-      mesh,
-    };
+    const gpu = { vertexCount: mesh.positions.length / 3, triangleCount: mesh.cells.length / 3, smooth: null, flat: null, mesh };
     if (index) {
       gpu.smooth = {
         position: makeBuffer(gl, gl.ARRAY_BUFFER, mesh.positions),
@@ -141,9 +147,80 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     gl.vertexAttribPointer(slot, 3, gl.FLOAT, false, 0, 0);
   }
 
-  /** Draw `gpu` (from upload) as `scene` describes, into a viewport of width x height. */
-  function draw(gpu, scene, { width, height, mode = scene.shading } = {}) {
-    const p = programFor(mode, scene);
+  // World-space position -> eye space (s.pEye), and world direction -> unit eye direction (s.d).
+  function toEye(position) {
+    vec4.set(s.p, position[0], position[1], position[2], 1);
+    return vec4.transformMat4(s.pEye, s.p, s.view);
+  }
+  function dirToEye(direction) {
+    vec3.transformMat3(s.d, direction, s.viewRotation);
+    return vec3.normalize(s.d, s.d);
+  }
+
+  function setLights(p, scene) {
+    const U = p.lights;
+    if (p.generic) {
+      gl.uniform1i(U.lightCount, Math.min(scene.lights.length, MAX_LIGHTS));
+      gl.uniform1i(U.blinnPhong, scene.material.specular === 'blinn-phong' ? 1 : 0);
+      for (let k = 0; k < scene.lights.length && k < MAX_LIGHTS; k++) {
+        const L = scene.lights[k];
+        const u = U.generic[k];
+        gl.uniform1i(u[0], GENERIC_TYPE[L.type]);
+        if (L.position) { const e = toEye(L.position); gl.uniform3f(u[1], e[0], e[1], e[2]); }
+        if (L.direction) set3(gl, u[2], dirToEye(L.direction));
+        gl.uniform1f(u[3], L.exponent ?? 0);
+        gl.uniform1f(u[4], L.cutoff === undefined ? -1 : Math.cos((L.cutoff * Math.PI) / 180));
+        set3(gl, u[5], L.Ia ?? s.ambient.fill(0));
+        if (L.Id) set3(gl, u[6], L.Id);
+        if (L.Is) set3(gl, u[7], L.Is);
+        set3(gl, u[8], L.attenuation ?? [1, 0, 0]);
+      }
+      return;
+    }
+    let point = 0, spot = 0, directional = 0;
+    vec3.set(s.ambient, 0, 0, 0);
+    const f = s.features;
+    const halfwayOn = p.defines.HALFWAY_VARYINGS > 0;
+    for (let k = 0; k < scene.lights.length; k++) {
+      const L = scene.lights[k];
+      if (L.type === 'ambient') {
+        vec3.add(s.ambient, s.ambient, L.Ia);
+      } else if (L.type === 'point') {
+        const u = U.point[point];
+        const e = toEye(L.position);
+        gl.uniform3f(u[0], e[0], e[1], e[2]);
+        set3(gl, u[1], L.Ia); set3(gl, u[2], L.Id); set3(gl, u[3], L.Is); set3(gl, u[4], L.attenuation);
+        if (halfwayOn) gl.uniform4f(U.halfway[point], e[0], e[1], e[2], 1);
+        point++;
+      } else if (L.type === 'spot') {
+        const u = U.spot[spot];
+        const e = toEye(L.position);
+        gl.uniform3f(u[0], e[0], e[1], e[2]);
+        if (halfwayOn) gl.uniform4f(U.halfway[f.point + spot], e[0], e[1], e[2], 1);
+        set3(gl, u[1], dirToEye(L.direction));
+        gl.uniform1f(u[2], L.exponent);
+        gl.uniform1f(u[3], Math.cos((L.cutoff * Math.PI) / 180));
+        set3(gl, u[4], L.Ia); set3(gl, u[5], L.Id); set3(gl, u[6], L.Is); set3(gl, u[7], L.attenuation);
+        spot++;
+      } else {
+        const u = U.directional[directional];
+        const d = dirToEye(L.direction);
+        set3(gl, u[0], d);
+        // The halfway pass wants the direction towards the light: -direction, w = 0.
+        if (halfwayOn) gl.uniform4f(U.halfway[f.point + f.spot + directional], -d[0], -d[1], -d[2], 0);
+        set3(gl, u[1], L.Id); set3(gl, u[2], L.Is);
+        directional++;
+      }
+    }
+    if (U.ambient) set3s(gl, U.ambient, 1, s.ambient);
+  }
+
+  /**
+   * Draw `gpu` (from upload) as `scene` describes, into a viewport of width x height.
+   * options.mode overrides scene.shading; options.generic uses the generic light program.
+   */
+  function draw(gpu, scene, { width, height, mode = scene.shading, generic = false } = {}) {
+    const p = programFor(mode, scene, { generic });
     gl.viewport(0, 0, width, height);
     const bg = scene.background;
     gl.clearColor(bg[0], bg[1], bg[2], 1);
@@ -158,6 +235,7 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     const cam = scene.camera;
     modelMatrix(s.model, scene.transform);
     lookAt(cam.eye, cam.at, cam.up, s.view);
+    mat3.fromMat4(s.viewRotation, s.view);
     mat4.multiply(s.modelView, s.view, s.model);
     normalMatrix(s.modelView, s.normal);
     projectionMatrix(s.projection, cam.projection, width / height);
@@ -167,22 +245,11 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     gl.uniformMatrix4fv(p.u.projection, false, s.projection);
     gl.uniformMatrix3fv(p.u.normalMatrix, false, s.normal);
     const m = scene.material;
-    gl.uniform3f(p.u.ka, m.ka[0], m.ka[1], m.ka[2]);
-    gl.uniform3f(p.u.kd, m.kd[0], m.kd[1], m.kd[2]);
-    gl.uniform3f(p.u.ks, m.ks[0], m.ks[1], m.ks[2]);
+    set3(gl, p.u.ka, m.ka);
+    set3(gl, p.u.kd, m.kd);
+    set3(gl, p.u.ks, m.ks);
     gl.uniform1f(p.u.alpha, m.alpha);
-    for (let k = 0; k < scene.lights.length && k < MAX_LIGHTS; k++) {
-      const L = scene.lights[k];
-      const u = p.lightUniforms[k];
-      // Light positions are given in world space; the shaders work in eye space: p0_eye = V p0.
-      s.lightIn[0] = L.position[0]; s.lightIn[1] = L.position[1]; s.lightIn[2] = L.position[2]; s.lightIn[3] = 1;
-      vec4.transformMat4(s.light, s.lightIn, s.view);
-      gl.uniform3f(u[0], s.light[0], s.light[1], s.light[2]);
-      gl.uniform3f(u[1], L.Ia[0], L.Ia[1], L.Ia[2]);
-      gl.uniform3f(u[2], L.Id[0], L.Id[1], L.Id[2]);
-      gl.uniform3f(u[3], L.Is[0], L.Is[1], L.Is[2]);
-      gl.uniform3f(u[4], L.attenuation[0], L.attenuation[1], L.attenuation[2]);
-    }
+    setLights(p, scene);
 
     let part = gpu.smooth;
     if (mode === 'flat') {
@@ -204,7 +271,6 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
   function dispose() {
     for (const p of programs.values()) gl.deleteProgram(p.program);
     programs.clear();
-    last.program = null;
   }
 
   return {
@@ -213,8 +279,8 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     release,
     draw,
     programFor,
-    /** The programs compiled so far: key, mode, compile and link times, source. */
-    programs: () => [...programs.values()].map(({ key, mode, compileMs, linkMs, source }) => ({ key, mode, compileMs, linkMs, source })),
+    /** The programs compiled so far: key, mode, defines, compile and link times, source. */
+    programs: () => [...programs.values()].map(({ key, mode, defines, compileMs, linkMs, source }) => ({ key, mode, defines, compileMs, linkMs, source })),
     dispose,
   };
 }

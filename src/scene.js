@@ -36,7 +36,7 @@ export const DEFAULT_SCENE = Object.freeze({
     up: [0, 1, 0],
     projection: { type: 'perspective', fovy: 45, near: 0.1, far: 100 },
   },
-  material: { ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10 },
+  material: { ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10, specular: 'phong' },
   lights: [
     { type: 'point', position: [0, 0, 0.6], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [0, 0, 1] },
   ],
@@ -55,7 +55,6 @@ const DEFAULT_CAMERA = { eye: [0, 0, 3], at: [0, 0, 0], up: [0, 1, 0] };
 const DEFAULT_PERSPECTIVE = { type: 'perspective', fovy: 45, near: 0.1, far: 100 };
 const DEFAULT_ORTHO = { type: 'orthographic', left: -1, right: 1, bottom: -1, top: 1, near: 0.1, far: 100 };
 const DEFAULT_MATERIAL = DEFAULT_SCENE.material;
-const DEFAULT_POINT = { Ia: [0, 0, 0], Id: [1, 1, 1], Is: [1, 1, 1], attenuation: [1, 0, 0] };
 
 function describe(v) {
   if (v === undefined) return 'nothing';
@@ -190,23 +189,57 @@ function readCamera(c, cam) {
 function readMaterial(c, m) {
   if (m === undefined) return structuredClone(DEFAULT_MATERIAL);
   c.object(m, 'material');
-  c.keys(m, 'material', ['ka', 'kd', 'ks', 'alpha']);
+  c.keys(m, 'material', ['ka', 'kd', 'ks', 'alpha', 'specular']);
   const out = {};
   for (const k of ['ka', 'kd', 'ks']) out[k] = m[k] === undefined ? [...DEFAULT_MATERIAL[k]] : c.vec3(m[k], `material.${k}`, { min: 0 });
   out.alpha = m.alpha === undefined ? DEFAULT_MATERIAL.alpha : c.number(m.alpha, 'material.alpha', { min: 0 });
+  out.specular = m.specular === undefined ? 'phong' : c.oneOf(m.specular, 'material.specular', SPECULAR_MODELS);
   return out;
 }
+
+export const LIGHT_TYPES = Object.freeze(['ambient', 'point', 'spot', 'directional']);
+export const SPECULAR_MODELS = Object.freeze(['phong', 'blinn-phong']);
+
+// What each light type accepts, and its defaults. Positions and directions are world space.
+const LIGHT_KEYS = {
+  ambient: ['type', 'Ia'],
+  point: ['type', 'position', 'Ia', 'Id', 'Is', 'attenuation'],
+  spot: ['type', 'position', 'direction', 'exponent', 'cutoff', 'Ia', 'Id', 'Is', 'attenuation'],
+  directional: ['type', 'direction', 'Id', 'Is'],
+};
+const LIGHT_DEFAULTS = { Ia: [0, 0, 0], Id: [1, 1, 1], Is: [1, 1, 1], attenuation: [1, 0, 0] };
 
 function readLight(c, l, k) {
   const f = `lights[${k}]`;
   c.object(l, f);
-  const type = c.oneOf(l.type, `${f}.type`, ['point']);
-  c.keys(l, f, ['type', 'position', 'Ia', 'Id', 'Is', 'attenuation']);
-  if (l.position === undefined) c.fail(`${f}.position`, 'a point light needs a position (world space)');
-  const out = { type, position: c.vec3(l.position, `${f}.position`) };
-  for (const key of ['Ia', 'Id', 'Is']) out[key] = l[key] === undefined ? [...DEFAULT_POINT[key]] : c.vec3(l[key], `${f}.${key}`, { min: 0 });
-  out.attenuation = l.attenuation === undefined ? [...DEFAULT_POINT.attenuation] : c.vec3(l.attenuation, `${f}.attenuation`, { min: 0 });
-  if (out.attenuation.every((x) => x === 0)) c.fail(`${f}.attenuation`, '[0, 0, 0] divides by zero: 1 / (a + b d + c d^2) needs one of a, b, c > 0 ([1, 0, 0] is no falloff)');
+  const type = c.oneOf(l.type, `${f}.type`, LIGHT_TYPES);
+  if (type === 'directional' && 'Ia' in l) c.fail(`${f}.Ia`, 'a directional light has no ambient part; add an {"type": "ambient"} light instead');
+  c.keys(l, f, LIGHT_KEYS[type]);
+  const out = { type };
+  if (type === 'ambient') {
+    out.Ia = l.Ia === undefined ? [0.1, 0.1, 0.1] : c.vec3(l.Ia, `${f}.Ia`, { min: 0 });
+    return out;
+  }
+  if (type === 'point' || type === 'spot') {
+    if (l.position === undefined) c.fail(`${f}.position`, `a ${type} light needs a position (world space)`);
+    out.position = c.vec3(l.position, `${f}.position`);
+  }
+  if (type === 'spot' || type === 'directional') {
+    if (l.direction === undefined) c.fail(`${f}.direction`, `a ${type} light needs a direction (world space${type === 'directional' ? ', the way the light travels' : ', the spot\'s axis'})`);
+    out.direction = c.vec3(l.direction, `${f}.direction`);
+    if (Math.hypot(...out.direction) === 0) c.fail(`${f}.direction`, 'the zero vector has no direction');
+  }
+  if (type === 'spot') {
+    out.exponent = l.exponent === undefined ? 1 : c.number(l.exponent, `${f}.exponent`, { min: 0 });
+    out.cutoff = l.cutoff === undefined ? 180 : c.number(l.cutoff, `${f}.cutoff`, { min: 0, max: 180 });
+  }
+  for (const key of type === 'directional' ? ['Id', 'Is'] : ['Ia', 'Id', 'Is']) {
+    out[key] = l[key] === undefined ? [...LIGHT_DEFAULTS[key]] : c.vec3(l[key], `${f}.${key}`, { min: 0 });
+  }
+  if (type !== 'directional') {
+    out.attenuation = l.attenuation === undefined ? [...LIGHT_DEFAULTS.attenuation] : c.vec3(l.attenuation, `${f}.attenuation`, { min: 0 });
+    if (out.attenuation.every((x) => x === 0)) c.fail(`${f}.attenuation`, '[0, 0, 0] divides by zero: 1 / (a + b d + c d^2) needs one of a, b, c > 0 ([1, 0, 0] is no falloff)');
+  }
   return out;
 }
 

@@ -1,21 +1,29 @@
-// The shader files, and the small preprocessor that turns them into a program's source.
-// Files live in shaders/ and are imported as text (Vite's ?raw; the CLI registers the same
-// for Node, scripts/raw-hooks.mjs). `#include "name"` pastes a file in once; `defines` are
-// written as #define lines at the top. The result is exactly what the GPU compiles, so the
-// line numbers in a compile error match the numbered source we print with it.
+// The shader files, and the program generator: which files make a mode's program and which
+// switches (defines) a scene needs. The preprocessor (glsl-preprocess.js) pastes includes and
+// decides the lab's own #if switches, so a program's source holds only the code its scene needs,
+// and the line numbers in a compile error match the numbered source printed with it.
+// Files live in shaders/ and are imported as text (Vite's ?raw; the CLI and benches register the
+// same for Node, scripts/raw-hooks.mjs).
 import precisionGlsl from '../shaders/precision.glsl?raw';
 import transformGlsl from '../shaders/transform.glsl?raw';
 import phongReflectionGlsl from '../shaders/phong-reflection.glsl?raw';
+import lightsGlsl from '../shaders/lights.glsl?raw';
+import lightsGenericGlsl from '../shaders/lights-generic.glsl?raw';
 import flatVert from '../shaders/flat.vert?raw';
 import gouraudVert from '../shaders/gouraud.vert?raw';
 import phongVert from '../shaders/phong.vert?raw';
 import phongFrag from '../shaders/phong.frag?raw';
 import interpolatedColorFrag from '../shaders/interpolated-color.frag?raw';
+import { preprocess } from './glsl-preprocess.js';
+
+export { preprocess };
 
 export const SHADER_FILES = Object.freeze({
   'precision.glsl': precisionGlsl,
   'transform.glsl': transformGlsl,
   'phong-reflection.glsl': phongReflectionGlsl,
+  'lights.glsl': lightsGlsl,
+  'lights-generic.glsl': lightsGenericGlsl,
   'flat.vert': flatVert,
   'gouraud.vert': gouraudVert,
   'phong.vert': phongVert,
@@ -29,26 +37,64 @@ export const MODE_SHADERS = Object.freeze({
   gouraud: { vertex: 'gouraud.vert', fragment: 'interpolated-color.frag' },
   phong: { vertex: 'phong.vert', fragment: 'phong.frag' },
 });
+const MODE_INDEX = { flat: 0, gouraud: 1, phong: 2 };
 
-const INCLUDE = /^[ \t]*#include[ \t]+"([^"]+)"[ \t]*$/gm;
+// Blinn-Phong's interpolated halfway vectors take one varying each; with v_position and
+// v_normal that stays within the 8 varying vectors every GLSL ES 1.00 device has. Scenes with
+// more lights form h per fragment instead.
+export const MAX_HALFWAY_VARYINGS = 6;
 
-/** Expand the includes of file `name` (each file at most once) and prepend the defines. */
-export function preprocess(name, files = SHADER_FILES, defines = {}) {
-  const seen = new Set();
-  const expand = (file, from) => {
-    const text = files[file];
-    if (text === undefined) throw new Error(`shader ${from ? `${from}: ` : ''}#include "${file}": no such shader file`);
-    if (seen.has(file)) return '';
-    seen.add(file);
-    return text.replace(INCLUDE, (_, inner) => `// ---- begin ${inner}\n${expand(inner, file).replace(/\n$/, '')}\n// ---- end ${inner}`);
-  };
-  const header = Object.entries(defines).map(([k, v]) => `#define ${k} ${v}\n`).join('');
-  return `${header}// ---- ${name}\n${expand(name, null)}`;
+const isNoFalloff = (a) => a[0] === 1 && a[1] === 0 && a[2] === 0;
+
+/** Counts and flags the scene's program depends on (no allocation: fills `out`). */
+export function sceneFeatures(out, scene) {
+  out.point = 0; out.spot = 0; out.directional = 0; out.ambient = 0; out.attenuation = 0;
+  for (let k = 0; k < scene.lights.length; k++) {
+    const L = scene.lights[k];
+    if (L.type === 'ambient') out.ambient = 1;
+    else if (L.type === 'directional') out.directional++;
+    else {
+      if (L.type === 'point') out.point++; else out.spot++;
+      if (!isNoFalloff(L.attenuation)) out.attenuation = 1;
+    }
+  }
+  const ks = scene.material.ks;
+  out.specular = ks[0] > 0 || ks[1] > 0 || ks[2] > 0 ? 1 : 0;
+  out.blinnPhong = out.specular && scene.material.specular === 'blinn-phong' ? 1 : 0;
+  return out;
 }
 
-/** The defines a scene's program needs. Later issues add more (light types, specular model). */
-export function sceneDefines(scene) {
-  return { NUM_POINT_LIGHTS: scene.lights.length };
+/**
+ * One integer that names the program a (mode, scene) needs: equal integers, same program.
+ * Computed every frame without allocating, so the renderer finds its cached program cheaply.
+ */
+export function programSignature(f, mode, generic = false) {
+  if (generic) return (1 << 20) | MODE_INDEX[mode];
+  return MODE_INDEX[mode] | (f.point << 2) | (f.spot << 6) | (f.directional << 10) |
+    (f.ambient << 14) | (f.specular << 15) | (f.blinnPhong << 16) | (f.attenuation << 17);
+}
+
+/** The #defines for a mode and a scene's features (see shaders/lights.glsl). */
+export function programDefines(f, mode, generic = false) {
+  if (generic) return { GENERIC_LIGHTS: 1, SPECULAR: 1, BLINN_PHONG: 0, HALFWAY_VARYINGS: 0, ATTENUATION: 1 };
+  const lit = f.point + f.spot + f.directional;
+  const halfway = mode === 'phong' && f.blinnPhong && lit > 0 && lit <= MAX_HALFWAY_VARYINGS ? lit : 0;
+  return {
+    GENERIC_LIGHTS: 0,
+    NUM_POINT_LIGHTS: f.point,
+    NUM_SPOT_LIGHTS: f.spot,
+    NUM_DIRECTIONAL_LIGHTS: f.directional,
+    HAS_AMBIENT_LIGHT: f.ambient,
+    ATTENUATION: f.attenuation,
+    SPECULAR: f.specular,
+    BLINN_PHONG: f.blinnPhong,
+    HALFWAY_VARYINGS: halfway,
+  };
+}
+
+/** The defines of `scene`'s program in `mode` (a convenience over sceneFeatures + programDefines). */
+export function sceneDefines(scene, mode = scene.shading, generic = false) {
+  return programDefines(sceneFeatures({}, scene), mode, generic);
 }
 
 /** Vertex and fragment source for a mode and define set, and the cache key that names them. */
@@ -59,6 +105,7 @@ export function programSource(mode, defines, files = SHADER_FILES) {
   return {
     key,
     name: mode,
+    defines,
     vertex: preprocess(shaders.vertex, files, defines),
     fragment: preprocess(shaders.fragment, files, defines),
     vertexFile: shaders.vertex,

@@ -1,8 +1,9 @@
 // The JS twin of the GLSL equation against values worked out by hand from the lecture.
 import { describe, it, expect } from 'vitest';
-import { attenuation, phongReflection, pointLightReflection, lighting } from '../../src/index.js';
+import { attenuation, halfway, phongReflection, pointLightReflection, lighting, incidence } from '../../src/index.js';
 
-const m = { ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10 };
+const m = { ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10, specular: 'phong' };
+const NO_H = [0, 0, 1]; // h is read by Blinn-Phong only
 const I = (x) => [x, x, x];
 
 describe('attenuation 1 / (a + b d + c d^2)', () => {
@@ -15,7 +16,7 @@ describe('attenuation 1 / (a + b d + c d^2)', () => {
 
 describe('phongReflection', () => {
   it('gives ka Ia + kd Id + ks Is when light, eye and normal coincide', () => {
-    const out = phongReflection([], [0, 0, 1], [0, 0, 1], [0, 0, 1], I(0.1), I(0.8), I(0.8), m);
+    const out = phongReflection([], [0, 0, 1], [0, 0, 1], [0, 0, 1], NO_H, I(0.1), I(0.8), I(0.8), m);
     expect(out[0]).toBeCloseTo(0.05 + 0.4 + 0.8, 12);
   });
 
@@ -23,7 +24,7 @@ describe('phongReflection', () => {
     const c = Math.cos(Math.PI / 3); // 60 degrees
     const i = [Math.sin(Math.PI / 3), 0, c];
     // Eye on the light's side: r = 2 (i.n) n - i = (-sin, 0, cos) is 120 degrees from v = i, so r.v < 0.
-    const out = phongReflection([], [0, 0, 1], i, i, I(0), I(1), I(1), m);
+    const out = phongReflection([], [0, 0, 1], i, i, NO_H, I(0), I(1), I(1), m);
     expect(out[0]).toBeCloseTo(0.5 * c, 12);
   });
 
@@ -32,7 +33,7 @@ describe('phongReflection', () => {
     const i = [Math.sin(t), 0, Math.cos(t)];
     const phi = 0.1; // the eye 0.1 rad off the mirror direction r = (-sin t, 0, cos t)
     const v = [-Math.sin(t + phi), 0, Math.cos(t + phi)];
-    const out = phongReflection([], [0, 0, 1], i, v, I(0), I(0), I(1), m);
+    const out = phongReflection([], [0, 0, 1], i, v, NO_H, I(0), I(0), I(1), m);
     expect(out[0]).toBeCloseTo(Math.cos(phi) ** 10, 12);
   });
 
@@ -42,8 +43,85 @@ describe('phongReflection', () => {
     const t = 2.5; // 143 degrees from n
     const i = [Math.sin(t), 0, Math.cos(t)];
     const r = [-Math.sin(t), 0, Math.cos(t)];
-    const out = phongReflection([], [0, 0, 1], i, r, I(0.2), I(1), I(1), m);
+    const out = phongReflection([], [0, 0, 1], i, r, NO_H, I(0.2), I(1), I(1), m);
     expect(out[0]).toBeCloseTo(0.5 * 0.2, 12);
+  });
+});
+
+describe('Blinn-Phong', () => {
+  const bm = { ...m, specular: 'blinn-phong' };
+
+  it('uses n . h with h = (i + v) / |i + v|', () => {
+    const t = 0.4;
+    const i = [Math.sin(t), 0, Math.cos(t)];
+    const v = [0, 0, 1];
+    const h = halfway([], i, v);
+    expect(h[0]).toBeCloseTo(Math.sin(t / 2), 12); // h bisects i and v
+    const out = phongReflection([], [0, 0, 1], i, v, h, I(0), I(0), I(1), bm);
+    expect(out[0]).toBeCloseTo(Math.cos(t / 2) ** 10, 12);
+  });
+
+  it('peaks where Phong peaks: at the mirror direction both cosines are 1', () => {
+    const t = 0.3;
+    const i = [Math.sin(t), 0, Math.cos(t)];
+    const r = [-Math.sin(t), 0, Math.cos(t)];
+    const phong = phongReflection([], [0, 0, 1], i, r, NO_H, I(0), I(0), I(1), m)[0];
+    const blinn = phongReflection([], [0, 0, 1], i, r, halfway([], i, r), I(0), I(0), I(1), bm)[0];
+    expect(phong).toBeCloseTo(1, 12);
+    expect(blinn).toBeCloseTo(1, 12);
+  });
+
+  it('needs about 4 alpha to match Phong\'s falloff near the peak (the angle n-h is about half of r-v)', () => {
+    // In the plane of incidence, with v off the mirror direction by phi, the angle between n
+    // and h is exactly phi / 2. cos(phi/2)^(4 alpha) ~ exp(-alpha phi^2 / 2) ~ cos(phi)^alpha.
+    const t = 0.5, phi = 0.15, alpha = 50;
+    const i = [Math.sin(t), 0, Math.cos(t)];
+    const v = [-Math.sin(t + phi), 0, Math.cos(t + phi)];
+    const phong = phongReflection([], [0, 0, 1], i, v, NO_H, I(0), I(0), I(1), { ...m, alpha })[0];
+    const blinn4 = phongReflection([], [0, 0, 1], i, v, halfway([], i, v), I(0), I(0), I(1), { ...bm, alpha: 4 * alpha })[0];
+    const blinn1 = phongReflection([], [0, 0, 1], i, v, halfway([], i, v), I(0), I(0), I(1), { ...bm, alpha })[0];
+    expect(Math.abs(blinn4 - phong)).toBeLessThan(0.01);
+    expect(blinn1 - phong).toBeGreaterThan(0.15); // same alpha: a much wider highlight
+  });
+});
+
+describe('light types', () => {
+  const p = [0, 0, 0], n = [0, 0, 1], v = [0, 0, 1];
+  const noSpec = { ...m, ks: [0, 0, 0] };
+
+  it('ambient: ka Ia, not attenuated, wherever the point is', () => {
+    const out = lighting([], [{ type: 'ambient', Ia: I(0.4) }], m, [100, 5, -3], n, v);
+    expect(out[0]).toBeCloseTo(0.2, 12);
+  });
+
+  it('directional: i = -direction everywhere, no attenuation, no ambient part', () => {
+    const L = { type: 'directional', direction: [0, 0, -2], Id: I(0.8), Is: I(0) };
+    expect(incidence(L, [7, 7, 7])).toEqual({ i: [-0, -0, 1], f: 1 });
+    expect(lighting([], [L], noSpec, [50, 0, 0], n, v)[0]).toBeCloseTo(0.5 * 0.8, 12);
+  });
+
+  it('spot: cos^e of the angle off its axis, times the attenuation, zero outside the cutoff', () => {
+    // Spot at height 2 pointing straight down; the point is 2 to the side: 45 degrees off axis.
+    const base = { type: 'spot', position: [2, 0, 2], direction: [0, 0, -1], Ia: I(0), Id: I(1), Is: I(0), attenuation: [0, 0, 1] };
+    const d2 = 8; // |p - p0|^2
+    const cosS = Math.SQRT1_2;
+    const costheta = Math.SQRT1_2; // i . n for i towards (2, 0, 2)
+    const L = { ...base, exponent: 3, cutoff: 60 };
+    expect(lighting([], [L], noSpec, p, n, v)[0]).toBeCloseTo((0.5 * costheta * cosS ** 3) / d2, 12);
+    expect(lighting([], [{ ...L, cutoff: 44 }], noSpec, p, n, v)[0]).toBe(0);
+    expect(lighting([], [{ ...L, exponent: 0 }], noSpec, p, n, v)[0]).toBeCloseTo((0.5 * costheta) / d2, 12);
+  });
+
+  it('point: the lecture\'s 1/d^2 on all three terms, and the lights sum', () => {
+    const L = { type: 'point', position: [0, 0, 2], Ia: I(0.1), Id: I(0.8), Is: I(0.8), attenuation: [0, 0, 1] };
+    const one = lighting([], [L], m, p, n, v)[0];
+    expect(one).toBeCloseTo((0.05 + 0.4 + 0.8) / 4, 12);
+    expect(lighting([], [L, L, { type: 'ambient', Ia: I(0.2) }], m, p, n, v)[0]).toBeCloseTo(2 * one + 0.1, 12);
+  });
+
+  it('drops the specular term entirely when ks = 0', () => {
+    const L = { type: 'point', position: [0, 0, 1], Ia: I(0), Id: I(0), Is: I(1), attenuation: [1, 0, 0] };
+    expect(lighting([], [L], { ...m, ks: [0, 0, 0] }, p, n, v)[0]).toBe(0);
   });
 });
 

@@ -12,7 +12,7 @@ describe('readScene', () => {
     expect(s.mesh).toEqual({ shape: 'sphere', segments: 32, rings: 16, radius: 1, fit: false });
     expect(s.transform).toEqual({ scale: [1, 1, 1], rotate: [0, 0, 0], translate: [0, 0, 0] });
     expect(s.camera).toEqual({ eye: [0, 0, 3], at: [0, 0, 0], up: [0, 1, 0], projection: { type: 'perspective', fovy: 45, near: 0.1, far: 100 } });
-    expect(s.material).toEqual({ ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10 });
+    expect(s.material).toEqual({ ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10, specular: 'phong' });
     expect(s.lights).toHaveLength(1);
     expect(s.shading).toBe('phong');
     expect(s.background).toEqual([0, 0, 0]);
@@ -28,8 +28,23 @@ describe('readScene', () => {
   it('keeps the lecture\'s values in the default scene', () => {
     const s = defaultScene();
     expect(s.mesh.shape).toBe('teapot');
-    expect(s.material).toEqual({ ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10 });
+    expect(s.material).toEqual({ ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10, specular: 'phong' });
     expect(s.lights).toEqual([{ type: 'point', position: [0, 0, 0.6], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [0, 0, 1] }]);
+  });
+
+  it('reads every light type with its defaults', () => {
+    const s = readScene({ lights: [
+      { type: 'ambient' },
+      { type: 'point', position: [1, 2, 3] },
+      { type: 'spot', position: [0, 2, 0], direction: [0, -1, 0] },
+      { type: 'directional', direction: [0, -1, 0] },
+    ] });
+    expect(s.lights).toEqual([
+      { type: 'ambient', Ia: [0.1, 0.1, 0.1] },
+      { type: 'point', position: [1, 2, 3], Ia: [0, 0, 0], Id: [1, 1, 1], Is: [1, 1, 1], attenuation: [1, 0, 0] },
+      { type: 'spot', position: [0, 2, 0], direction: [0, -1, 0], exponent: 1, cutoff: 180, Ia: [0, 0, 0], Id: [1, 1, 1], Is: [1, 1, 1], attenuation: [1, 0, 0] },
+      { type: 'directional', direction: [0, -1, 0], Id: [1, 1, 1], Is: [1, 1, 1] },
+    ]);
   });
 
   it('reads an orthographic projection with its box', () => {
@@ -66,7 +81,15 @@ describe('readScene', () => {
     [{ material: { alpha: null } }, 'material.alpha', /finite number, got null/],
     [{ material: { Ka: [1, 1, 1] } }, 'material.Ka', /did you mean "ka"/],
     [{ lights: {} }, 'lights', /array of lights/],
-    [{ lights: [{ type: 'laser', position: [0, 0, 0] }] }, 'lights[0].type', /"point"/],
+    [{ lights: [{ type: 'laser', position: [0, 0, 0] }] }, 'lights[0].type', /"ambient", "point", "spot", "directional"/],
+    [{ lights: [{ type: 'spot', position: [0, 0, 1] }] }, 'lights[0].direction', /needs a direction/],
+    [{ lights: [{ type: 'spot', position: [0, 0, 1], direction: [0, 0, -1], cutoff: 190 }] }, 'lights[0].cutoff', /<= 180/],
+    [{ lights: [{ type: 'spot', position: [0, 0, 1], direction: [0, 0, -1], exponent: -1 }] }, 'lights[0].exponent', />= 0/],
+    [{ lights: [{ type: 'directional', direction: [0, 0, 0] }] }, 'lights[0].direction', /zero vector/],
+    [{ lights: [{ type: 'directional', direction: [0, 0, -1], Ia: [1, 1, 1] }] }, 'lights[0].Ia', /no ambient part/],
+    [{ lights: [{ type: 'directional', direction: [0, 0, -1], attenuation: [1, 0, 0] }] }, 'lights[0].attenuation', /unknown key/],
+    [{ lights: [{ type: 'ambient', position: [0, 0, 0] }] }, 'lights[0].position', /unknown key/],
+    [{ material: { specular: 'cook-torrance' } }, 'material.specular', /"phong", "blinn-phong"/],
     [{ lights: [{ type: 'point' }] }, 'lights[0].position', /needs a position/],
     [{ lights: [{ type: 'point', position: [0, 0, 1], attenuation: [0, 0, 0] }] }, 'lights[0].attenuation', /divides by zero/],
     [{ lights: [{ type: 'point', position: [0, 0, 1], Id: [1, 'x', 1] }] }, 'lights[0].Id[1]', /finite number/],
