@@ -8,7 +8,8 @@ import { writeFile } from 'node:fs/promises';
 import path from 'node:path';
 import { parseArgs } from 'node:util';
 
-const USAGE = 'usage: npm run render -- --scene FILE.json --out FILE.png [--mode flat|gouraud|phong] [--width W] [--height H]';
+const USAGE = 'usage: npm run render -- --scene FILE.json --out FILE.png [--mode flat|gouraud|phong] [--width W] [--height H]\n' +
+  '       npm run render -- --scene FILE.json --print-glsl [--mode flat|gouraud|phong]';
 
 function fail(message, code = 2) {
   process.stderr.write(`render: ${message}\n`);
@@ -21,6 +22,7 @@ try {
     options: {
       scene: { type: 'string' }, out: { type: 'string' }, mode: { type: 'string' },
       width: { type: 'string', default: '512' }, height: { type: 'string', default: '512' },
+      'print-glsl': { type: 'boolean' },
       help: { type: 'boolean', short: 'h' },
     },
   }).values;
@@ -29,7 +31,7 @@ try {
 }
 if (args.help) { process.stdout.write(`${USAGE}\n`); process.exit(0); }
 if (!args.scene) fail(`--scene is required\n${USAGE}`);
-if (!args.out) fail(`--out is required\n${USAGE}`);
+if (!args.out && !args['print-glsl']) fail(`--out is required\n${USAGE}`);
 const size = (name) => {
   const v = Number(args[name]);
   if (!Number.isInteger(v) || v < 1 || v > 8192) fail(`--${name} must be an integer from 1 to 8192, got "${args[name]}"`);
@@ -38,6 +40,22 @@ const size = (name) => {
 const width = size('width');
 const height = size('height');
 if (args.mode !== undefined && !['flat', 'gouraud', 'phong'].includes(args.mode)) fail(`--mode must be flat, gouraud or phong, got "${args.mode}"`);
+
+if (args['print-glsl']) {
+  // The generated program needs no GPU: print both stages and stop.
+  register('./raw-hooks.mjs', import.meta.url);
+  const { readSceneFile } = await import('../src/node/render.js');
+  const { programSource, sceneDefines } = await import('../src/shaders.js');
+  try {
+    const scene = await readSceneFile(args.scene);
+    const mode = args.mode ?? scene.shading;
+    const src = programSource(mode, sceneDefines(scene, mode));
+    process.stdout.write(`// ======== ${mode}: vertex shader (${src.vertexFile})\n${src.vertex}\n// ======== ${mode}: fragment shader (${src.fragmentFile})\n${src.fragment}`);
+    process.exit(0);
+  } catch (err) {
+    fail(err.message, 1);
+  }
+}
 
 if (!process.env.DISPLAY && !process.env.SHADING_LAB_UNDER_XVFB) {
   const r = spawnSync('xvfb-run', ['-a', process.execPath, ...process.execArgv, ...process.argv.slice(1)], {

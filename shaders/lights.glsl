@@ -71,6 +71,7 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
   R += u_material.ka * u_ambient;
 #endif
 #if NUM_POINT_LIGHTS > 0
+  // @unroll
   for (int k = 0; k < NUM_POINT_LIGHTS; k++) {
     vec3 toLight = u_pointLights[k].position - p;
     float d = length(toLight);
@@ -85,6 +86,7 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
   }
 #endif
 #if NUM_SPOT_LIGHTS > 0
+  // @unroll
   for (int k = 0; k < NUM_SPOT_LIGHTS; k++) {
     vec3 toLight = u_spotLights[k].position - p;
     float d = length(toLight);
@@ -100,6 +102,7 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
   }
 #endif
 #if NUM_DIRECTIONAL_LIGHTS > 0
+  // @unroll
   for (int k = 0; k < NUM_DIRECTIONAL_LIGHTS; k++) {
     // A light at infinity: the same i everywhere, and no distance to attenuate by.
     vec3 i = -u_directionalLights[k].direction;

@@ -20,6 +20,7 @@ void main() {
   v_normal = u_normalMatrix * a_normal;
 #if HALFWAY_VARYINGS
   vec3 v = normalize(-p.xyz);
+  // @unroll
   for (int k = 0; k < HALFWAY_VARYINGS; k++) {
     vec3 i = normalize(u_halfwayLights[k].xyz - u_halfwayLights[k].w * p.xyz);
     v_halfway[k] = normalize(i + v);

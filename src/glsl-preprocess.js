@@ -81,6 +81,44 @@ export function evaluateCondition(expr, defines) {
   return unknown ? null : Boolean(value);
 }
 
+// `// @unroll` on the line before `for (int k = 0; k < COUNT; k++) {` (COUNT a define): the
+// loop is written out COUNT times with k replaced by 0, 1, ..., each copy in its own block.
+// Some GPUs and software rasterizers index uniform arrays with a loop variable slowly (three.js
+// unrolls its light loops for the same reason); the shader file keeps the readable loop.
+const UNROLL_MARK = /^[ \t]*\/\/ @unroll\b/;
+const UNROLL_FOR = /^([ \t]*)for \(int (\w+) = 0; \2 < (\w+); \2\+\+\) \{[ \t]*$/;
+
+function unrollLoops(lines, defines, where) {
+  const out = [];
+  for (let i = 0; i < lines.length; i++) {
+    if (!UNROLL_MARK.test(lines[i])) { out.push(lines[i]); continue; }
+    const m = UNROLL_FOR.exec(lines[i + 1] ?? '');
+    if (!m) throw new Error(`shader ${where}: // @unroll must stand before "for (int k = 0; k < COUNT; k++) {"`);
+    const [, indent, index, countName] = m;
+    const count = Number(defines[countName]);
+    if (!Number.isInteger(count)) throw new Error(`shader ${where}: // @unroll needs ${countName} defined as an integer`);
+    // The body: up to the brace that closes the loop.
+    let depth = 1;
+    let j = i + 2;
+    const body = [];
+    for (; j < lines.length; j++) {
+      for (const ch of lines[j]) { if (ch === '{') depth++; else if (ch === '}') depth--; }
+      if (depth === 0) break;
+      body.push(lines[j]);
+    }
+    if (depth !== 0) throw new Error(`shader ${where}: unterminated loop after // @unroll`);
+    const word = new RegExp(`\\b${index}\\b`, 'g');
+    out.push(`${indent}// ${lines[i + 1].trim()} (unrolled: ${countName} = ${count})`);
+    for (let k = 0; k < count; k++) {
+      out.push(`${indent}{ // ${index} = ${k}`);
+      for (const l of body) out.push(l.replace(word, String(k)));
+      out.push(`${indent}}`);
+    }
+    i = j; // the closing brace
+  }
+  return out;
+}
+
 /**
  * Expand `name` from `files`: includes pasted (each file once), known conditionals decided.
  * `defines` are also written as #define lines at the top, so the GPU sees the same values.
@@ -145,5 +183,5 @@ export function preprocess(name, files, defines = {}) {
 
   const header = Object.entries(defines).map(([k, v]) => `#define ${k} ${v}`);
   expand(name, null);
-  return `${[...header, `// ---- ${name}`, ...out].join('\n')}\n`;
+  return `${[...header, `// ---- ${name}`, ...unrollLoops(out, defines, name)].join('\n')}\n`;
 }

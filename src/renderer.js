@@ -14,6 +14,7 @@ import { lookAt, normalMatrix } from './camera.js';
 import { modelMatrix } from './transform.js';
 import { projectionMatrix } from './projection.js';
 import { faceNormals, vertexNormals, flatAttributes } from './normals.js';
+import { isClosed } from './mesh/closed.js';
 import { SHADER_FILES, programSource, sceneFeatures, programSignature, programDefines } from './shaders.js';
 import { compileProgram, ATTRIBUTES } from './program.js';
 
@@ -48,7 +49,8 @@ const set3s = (gl, location, s, a) => gl.uniform3f(location, s * a[0], s * a[1],
 
 export function createRenderer(gl, { files = SHADER_FILES } = {}) {
   if (!gl) throw new Error('createRenderer: no WebGL context');
-  const uint32 = gl.getExtension('OES_element_index_uint');
+  // 32-bit indices: core in WebGL 2, an extension (almost always present) in WebGL 1.
+  const uint32 = (typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext) || gl.getExtension('OES_element_index_uint');
   const programs = new Map(); // signature -> program
   const s = {
     model: mat4.create(), view: mat4.create(), modelView: mat4.create(), projection: mat4.create(),
@@ -84,12 +86,13 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     return p;
   }
 
-  // Index data as the context can draw it: 32-bit where OES_element_index_uint exists,
-  // 16-bit when the mesh is small enough, otherwise no index at all (unrolled triangles).
+  // Index data as the context can draw it: 16-bit when the mesh has at most 65536 vertices
+  // (half the index memory and bandwidth of 32-bit), 32-bit where the context has it (core in
+  // WebGL 2, OES_element_index_uint in WebGL 1), otherwise no index at all (unrolled triangles).
   function indexFor(mesh) {
     const vertexCount = mesh.positions.length / 3;
-    if (uint32) return { data: mesh.cells, type: gl.UNSIGNED_INT };
     if (vertexCount <= 65536) return { data: Uint16Array.from(mesh.cells), type: gl.UNSIGNED_SHORT };
+    if (uint32) return { data: mesh.cells, type: gl.UNSIGNED_INT };
     return null;
   }
 
@@ -102,7 +105,13 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     const fn = faceNormals(mesh.positions, mesh.cells);
     const normals = mesh.normals ?? vertexNormals(mesh.positions, mesh.cells, { faceNormals: fn });
     const index = indexFor(mesh);
-    const gpu = { vertexCount: mesh.positions.length / 3, triangleCount: mesh.cells.length / 3, smooth: null, flat: null, mesh };
+    const gpu = {
+      vertexCount: mesh.positions.length / 3,
+      triangleCount: mesh.cells.length / 3,
+      // A closed mesh never shows its back faces: cull them (see draw).
+      closed: mesh.closed ?? isClosed(mesh),
+      smooth: null, flat: null, mesh,
+    };
     if (index) {
       gpu.smooth = {
         position: makeBuffer(gl, gl.ARRAY_BUFFER, mesh.positions),
@@ -227,13 +236,25 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     gl.clearDepth(1);
     gl.enable(gl.DEPTH_TEST);
     gl.depthFunc(gl.LESS);
-    // No face culling: open models (the teapot's spout, the bunny's base) show their inside.
-    gl.disable(gl.CULL_FACE);
+    // WebGL dithers by default: the 8-bit output would carry noise the equation did not make
+    // (and dithering costs time per fragment in software rasterizers).
+    gl.disable(gl.DITHER);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     if (!gpu || !gpu.smooth) return;
 
     const cam = scene.camera;
     modelMatrix(s.model, scene.transform);
+    // Back faces of a closed mesh are hidden behind its front faces: culling them saves their
+    // vertices' rasterization and fragments. Open models (the teapot's spout, the bunny's base)
+    // show their inside, so both sides are drawn. A mirroring transform (negative determinant)
+    // turns counter-clockwise triangles clockwise on screen: the front face flips with it.
+    if (gpu.closed) {
+      gl.enable(gl.CULL_FACE);
+      gl.cullFace(gl.BACK);
+      gl.frontFace(mat4.determinant(s.model) < 0 ? gl.CW : gl.CCW);
+    } else {
+      gl.disable(gl.CULL_FACE);
+    }
     lookAt(cam.eye, cam.at, cam.up, s.view);
     mat3.fromMat4(s.viewRotation, s.view);
     mat4.multiply(s.modelView, s.view, s.model);

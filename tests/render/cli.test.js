@@ -60,3 +60,17 @@ describe('npm run render', () => {
     expect(r3.stderr).toMatch(/--scene is required/);
   });
 });
+
+describe('npm run render -- --print-glsl', () => {
+  it('prints both generated stages for the scene and mode, and nothing else is needed', () => {
+    const scene = path.join(tmp, 'dir.json');
+    writeFileSync(scene, JSON.stringify({ lights: [{ type: 'directional', direction: [0, -1, 0] }] }));
+    const r = spawnSync(process.execPath, [path.join(root, 'scripts', 'render.mjs'), '--scene', scene, '--print-glsl', '--mode', 'phong'], { cwd: root, encoding: 'utf8', env: { ...process.env, DISPLAY: '' } });
+    expect(r.status, r.stderr).toBe(0);
+    expect(r.stdout).toMatch(/\/\/ ======== phong: vertex shader \(phong\.vert\)/);
+    expect(r.stdout).toMatch(/\/\/ ======== phong: fragment shader \(phong\.frag\)/);
+    expect(r.stdout).toMatch(/#define NUM_DIRECTIONAL_LIGHTS 1/);
+    expect(r.stdout).toMatch(/uniform DirectionalLight u_directionalLights\[NUM_DIRECTIONAL_LIGHTS\];/);
+    expect(r.stdout).not.toMatch(/PointLight|SpotLight/);
+  });
+});

@@ -193,7 +193,7 @@ describe('programs generated for the scene', () => {
     expect(phong).not.toMatch(/dot\(n, h\)/);
     const blinn = renderer.programFor('phong', sceneWith(LIGHTS.point, { specular: 'blinn-phong' }));
     expect(blinn.source.fragment).toMatch(/dot\(n, h\)/);
-    expect(blinn.source.vertex).toMatch(/v_halfway\[k\] = normalize\(i \+ v\)/);
+    expect(blinn.source.vertex).toMatch(/v_halfway\[0\] = normalize\(i \+ v\)/);
     renderer.dispose();
   });
 

@@ -1,11 +1,14 @@
 import { describe, it, expect } from 'vitest';
-import { SHADER_FILES, MODE_SHADERS, preprocess, programSource } from '../../src/shaders.js';
+import { SHADER_FILES, MODE_SHADERS, preprocess, programSource, sceneDefines } from '../../src/shaders.js';
+import { readScene } from '../../src/scene.js';
+
+const DEFINES = sceneDefines(readScene({})); // one point light, Phong specular
 import { numberedSource, ShaderError } from '../../src/program.js';
 
 describe('the shader files', () => {
   it('choose highp in fragment shaders when the device has it, mediump otherwise', () => {
     for (const mode of Object.keys(MODE_SHADERS)) {
-      const { fragment } = programSource(mode, { NUM_POINT_LIGHTS: 1 });
+      const { fragment } = programSource(mode, DEFINES);
       expect(fragment).toMatch(/#ifdef GL_FRAGMENT_PRECISION_HIGH\s+precision highp float;\s+#else\s+precision mediump float;\s+#endif/);
       expect(fragment).not.toMatch(/^\s*precision medium float/m);
     }
@@ -15,7 +18,7 @@ describe('the shader files', () => {
     const chunk = SHADER_FILES['phong-reflection.glsl'];
     expect(chunk).toMatch(/vec3 phongReflection\(/);
     for (const [mode, files] of Object.entries(MODE_SHADERS)) {
-      const src = programSource(mode, { NUM_POINT_LIGHTS: 1 });
+      const src = programSource(mode, DEFINES);
       const both = src.vertex + src.fragment;
       expect(both.split('vec3 phongReflection(').length - 1).toBe(1);
       for (const f of [files.vertex, files.fragment]) expect(SHADER_FILES[f]).not.toMatch(/pow\(/);
@@ -47,8 +50,9 @@ describe('preprocess', () => {
   });
 
   it('gives a cache key that depends on mode and defines only', () => {
-    expect(programSource('phong', { NUM_POINT_LIGHTS: 1 }).key).toBe('phong|NUM_POINT_LIGHTS=1');
-    expect(programSource('phong', { NUM_POINT_LIGHTS: 2 }).key).not.toBe(programSource('phong', { NUM_POINT_LIGHTS: 1 }).key);
+    expect(programSource('phong', DEFINES).key).toMatch(/^phong\|.*NUM_POINT_LIGHTS=1/);
+    expect(programSource('phong', { ...DEFINES, NUM_POINT_LIGHTS: 2 }).key).not.toBe(programSource('phong', DEFINES).key);
+    expect(programSource('gouraud', DEFINES).key).not.toBe(programSource('phong', DEFINES).key);
   });
 });
 
@@ -81,6 +85,12 @@ describe('the preprocessor\'s conditionals', () => {
     expect(evaluateCondition('A - B - 1', { A: 3, B: 2 })).toBe(false); // left-associative: (3 - 2) - 1
     expect(evaluateCondition('UNKNOWN_TO_THE_LAB', {})).toBe(null);
     expect(() => evaluateCondition('A ; B', { A: 1, B: 1 })).toThrow(/cannot read/);
+  });
+
+  it('unrolls a marked loop COUNT times, each copy in its own block', () => {
+    const out = preprocess('u', { u: 'x\n// @unroll\nfor (int k = 0; k < N; k++) {\n  a[k] += k;\n}\ny\n' }, { N: 2 });
+    expect(body(out)).toEqual(['x', '{ // k = 0', '  a[0] += 0;', '}', '{ // k = 1', '  a[1] += 1;', '}', 'y']);
+    expect(() => preprocess('u', { u: '// @unroll\nwhile (true) {\n}\n' }, {})).toThrow(/must stand before/);
   });
 
   it('names the file and line of an unbalanced conditional', () => {
