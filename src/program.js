@@ -21,7 +21,8 @@ export function numberedSource(source) {
 }
 
 // Fixed attribute slots for every program, so a mesh's buffers bind the same way for all.
-export const ATTRIBUTES = Object.freeze({ a_position: 0, a_normal: 1, a_centroid: 2 });
+// (a_color, of the light markers, shares slot 1: no program has both.)
+export const ATTRIBUTES = Object.freeze({ a_position: 0, a_normal: 1, a_centroid: 2, a_color: 1 });
 
 function compileShader(gl, type, source, file) {
   const shader = gl.createShader(type);

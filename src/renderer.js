@@ -225,12 +225,16 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
   }
 
   /**
-   * Draw `gpu` (from upload) as `scene` describes, into a viewport of width x height.
-   * options.mode overrides scene.shading; options.generic uses the generic light program.
+   * Draw `gpu` (from upload) as `scene` describes, into the viewport width x height at (x, y)
+   * (pixels from the bottom left; a split screen draws several). options.mode overrides
+   * scene.shading; options.generic uses the generic light program.
    */
-  function draw(gpu, scene, { width, height, mode = scene.shading, generic = false } = {}) {
+  function draw(gpu, scene, { x = 0, y = 0, width, height, mode = scene.shading, generic = false } = {}) {
     const p = programFor(mode, scene, { generic });
-    gl.viewport(0, 0, width, height);
+    gl.viewport(x, y, width, height);
+    // The clear below must stay inside this viewport.
+    gl.enable(gl.SCISSOR_TEST);
+    gl.scissor(x, y, width, height);
     const bg = scene.background;
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clearDepth(1);

@@ -1,9 +1,26 @@
 // The lil-gui panel: every control edits the scene object in place and asks for a redraw;
-// the mesh controls ask for a new mesh. lil-gui writes colour arrays [r, g, b] in place.
+// the mesh controls ask for a new mesh; adding or removing a light rebuilds the light folders.
+// lil-gui writes colour arrays [r, g, b] in place. View options live in `view`.
 import GUI from 'lil-gui';
-import { SHADING_MODES } from '../scene.js';
+import { SHADING_MODES, LIGHT_TYPES, SPECULAR_MODELS } from '../scene.js';
 
-export function buildPanel({ scene, meshChoices, onChange, onMeshChange, onResetCamera }) {
+const MAX_LIGHTS = 8;
+
+// A new light of each type, placed where it shows on the default view.
+export function newLight(type) {
+  switch (type) {
+    case 'ambient': return { type, Ia: [0.1, 0.1, 0.1] };
+    case 'spot': return { type, position: [0.8, 0.8, 1.2], direction: [-0.6, -0.6, -1], exponent: 10, cutoff: 25, Ia: [0, 0, 0], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [1, 0, 0] };
+    case 'directional': return { type, direction: [-1, -1, -1], Id: [0.5, 0.5, 0.5], Is: [0.5, 0.5, 0.5] };
+    default: return { type: 'point', position: [1, 1, 1.5], Ia: [0, 0, 0], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [1, 0, 0] };
+  }
+}
+
+function vectorControls(folder, vec, label, min, max, onChange) {
+  ['x', 'y', 'z'].forEach((axis, i) => folder.add(vec, String(i), min, max, 0.01).name(`${label}.${axis}`).onChange(onChange));
+}
+
+export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, onLightsChange, onResetCamera, onSelectLight }) {
   const gui = new GUI({ title: 'Shading lab' });
   const changed = () => onChange();
 
@@ -38,17 +55,48 @@ export function buildPanel({ scene, meshChoices, onChange, onMeshChange, onReset
   mat.addColor(scene.material, 'ka').name('ka (ambient)').onChange(changed);
   mat.addColor(scene.material, 'kd').name('kd (diffuse)').onChange(changed);
   mat.addColor(scene.material, 'ks').name('ks (specular)').onChange(changed);
-  mat.add(scene.material, 'alpha', 0.5, 256, 0.5).name('α (shininess)').onChange(changed);
+  const alphaCtl = mat.add(scene.material, 'alpha', 0.5, 1024, 0.5).name('α (shininess)').onChange(changed);
+  mat.add(scene.material, 'specular', SPECULAR_MODELS).name('specular model').onChange(changed);
+  // Blinn-Phong's n.h falls off about half as fast as Phong's r.v: 4α gives a similar highlight.
+  mat.add({ x4: () => { scene.material.alpha = Math.min(1024, scene.material.alpha * 4); alphaCtl.updateDisplay(); changed(); } }, 'x4').name('α × 4 (Phong α → Blinn-Phong)');
+  mat.add({ d4: () => { scene.material.alpha = Math.max(0.5, scene.material.alpha / 4); alphaCtl.updateDisplay(); changed(); } }, 'd4').name('α ÷ 4 (Blinn-Phong → Phong α)');
 
-  const lightFolders = scene.lights.map((L, k) => {
-    const f = gui.addFolder(scene.lights.length > 1 ? `Point light ${k + 1}` : 'Point light');
-    ['x', 'y', 'z'].forEach((axis, i) => f.add(L.position, String(i), -5, 5, 0.01).name(`p0.${axis} (world)`).onChange(changed));
-    f.addColor(L, 'Ia').name('Ia').onChange(changed);
-    f.addColor(L, 'Id').name('Id').onChange(changed);
-    f.addColor(L, 'Is').name('Is').onChange(changed);
-    ['a', 'b', 'c'].forEach((name, i) => f.add(L.attenuation, String(i), 0, 4, 0.01).name(`attenuation ${name}`).onChange(changed));
-    return f;
-  });
+  const lightsFolder = gui.addFolder('Lights');
+  const adder = { type: 'point' };
+  lightsFolder.add(adder, 'type', LIGHT_TYPES).name('new light type');
+  const addCtl = lightsFolder.add({ add: () => {
+    if (scene.lights.length >= MAX_LIGHTS) return;
+    scene.lights.push(newLight(adder.type));
+    rebuildLights();
+    onLightsChange();
+  } }, 'add').name('add light');
+  let lightFolders = [];
+  function rebuildLights() {
+    lightFolders.forEach((f) => f.destroy());
+    lightFolders = scene.lights.map((L, k) => {
+      const f = lightsFolder.addFolder(`${k + 1}: ${L.type}`);
+      const lightChanged = () => { onSelectLight(k); onLightsChange(); };
+      if (L.position) vectorControls(f, L.position, 'p0 (world)', -5, 5, lightChanged);
+      if (L.direction) vectorControls(f, L.direction, L.type === 'spot' ? 'u, axis' : 'direction of travel', -1, 1, lightChanged);
+      if (L.type === 'spot') {
+        f.add(L, 'exponent', 0, 200, 0.5).name('e (cos^e)').onChange(lightChanged);
+        f.add(L, 'cutoff', 0, 180, 0.5).name('cutoff (degrees)').onChange(lightChanged);
+      }
+      if (L.Ia) f.addColor(L, 'Ia').name('Ia').onChange(lightChanged);
+      if (L.Id) f.addColor(L, 'Id').name('Id').onChange(lightChanged);
+      if (L.Is) f.addColor(L, 'Is').name('Is').onChange(lightChanged);
+      if (L.attenuation) ['a', 'b', 'c'].forEach((name, i) => f.add(L.attenuation, String(i), 0, 4, 0.01).name(`attenuation ${name}`).onChange(lightChanged));
+      f.add({ remove: () => {
+        scene.lights.splice(k, 1);
+        rebuildLights();
+        onLightsChange();
+      } }, 'remove').name('remove this light');
+      f.domElement.addEventListener('pointerdown', () => onSelectLight(k));
+      return f;
+    });
+    addCtl.enable(scene.lights.length < MAX_LIGHTS);
+  }
+  rebuildLights();
 
   const cam = gui.addFolder('Camera');
   ['x', 'y', 'z'].forEach((axis, i) => cam.add(scene.camera.eye, String(i), -20, 20, 0.01).name(`eye.${axis}`).listen().onChange(changed));
@@ -57,11 +105,16 @@ export function buildPanel({ scene, meshChoices, onChange, onMeshChange, onReset
   cam.add({ reset: onResetCamera }, 'reset').name('reset camera');
   cam.close();
 
-  gui.addColor(scene, 'background').name('background').onChange(changed);
+  const viewFolder = gui.addFolder('View');
+  viewFolder.add(view, 'markers').name('light markers').onChange(changed);
+  viewFolder.add(view, 'compareSpecular').name('Phong | Blinn-Phong (4α)').onChange(changed);
+  viewFolder.add(view, 'glsl').name('show generated GLSL').onChange(changed);
+  viewFolder.add(view, 'plots').name('falloff plots').onChange(changed);
+  viewFolder.addColor(scene, 'background').name('background').onChange(changed);
 
   return {
     gui,
-    lightFolders,
+    get lightFolders() { return lightFolders; },
     /** Put the mesh selector back (after a mesh failed to load). */
     setMesh(spec) {
       meshState.mesh = spec.obj ?? spec.shape;

@@ -119,10 +119,68 @@ describe('the app in Chromium', () => {
     expect(await page.$eval('#stats', (el) => el.textContent)).toBe(`${2 * 8 * 15} triangles, ${2 + 15 * 8} vertices`);
   });
 
+  it('adds a light from the panel, edits it, and removes it again', async () => {
+    await (await control('mesh')).select('teapot');
+    await page.waitForFunction(() => window.lab.scene.mesh.shape === 'teapot');
+    await nextFrame();
+    const before = await snapshot();
+    await (await control('new light type')).select('directional');
+    await (await control('add light', 'button')).click();
+    await nextFrame();
+    expect(await page.evaluate(() => window.lab.scene.lights.map((l) => l.type))).toEqual(['point', 'directional']);
+    const withTwo = await snapshot();
+    expect(differing(before, withTwo)).toBeGreaterThan(500);
+    // Its folder's controls: the direction of travel.
+    const dirX = await control('direction of travel.x', 'input');
+    await dirX.click({ count: 3 });
+    await dirX.type('1');
+    await dirX.press('Enter');
+    await page.waitForFunction(() => window.lab.scene.lights[1].direction[0] === 1);
+    await nextFrame();
+    expect(differing(withTwo, await snapshot())).toBeGreaterThan(100);
+    const removes = await page.$$eval('.lil-controller button', (bs) => bs.filter((b) => b.textContent === 'remove this light').length);
+    expect(removes).toBe(2);
+    await page.evaluate(() => [...document.querySelectorAll('.lil-controller button')].filter((b) => b.textContent === 'remove this light')[1].click());
+    await nextFrame();
+    expect(await page.evaluate(() => window.lab.scene.lights.length)).toBe(1);
+    expect(differing(before, await snapshot())).toBe(0);
+  });
+
+  it('switches the specular model and shows the generated GLSL of the current program', async () => {
+    const phong = await snapshot();
+    await (await control('specular model')).select('blinn-phong');
+    await nextFrame();
+    expect(differing(phong, await snapshot())).toBeGreaterThan(200);
+    await (await control('show generated GLSL', 'input')).click();
+    await nextFrame();
+    expect(await page.$eval('#program', (el) => el.hidden)).toBe(false);
+    const fragment = await page.$eval('#glsl-fragment', (el) => el.textContent);
+    expect(fragment).toMatch(/#define BLINN_PHONG 1/);
+    expect(fragment).toMatch(/PointLight/);
+    expect(fragment).not.toMatch(/SpotLight|DirectionalLight/);
+    expect(await page.$eval('#program-summary', (el) => el.textContent)).toMatch(/\d+ programs? compiled so far/);
+    await (await control('show generated GLSL', 'input')).click();
+    await (await control('specular model')).select('phong');
+    await nextFrame();
+    expect(differing(phong, await snapshot())).toBe(0);
+  });
+
+  it('draws Phong and Blinn-Phong side by side', async () => {
+    const single = await snapshot();
+    await (await control('Phong | Blinn-Phong (4α)', 'input')).click();
+    await nextFrame();
+    const split = await snapshot();
+    expect(differing(single, split)).toBeGreaterThan(1000);
+    expect(await page.$eval('#split-right', (el) => el.textContent)).toBe('Blinn-Phong: max(n·h, 0)^40');
+    await (await control('Phong | Blinn-Phong (4α)', 'input')).click();
+    await nextFrame();
+  });
+
   it('draws the same Phong image as headless-gl for a reference scene (within 2/255 inside the silhouette)', async () => {
     const sceneJSON = JSON.parse(readFileSync(path.join(root, 'tests', 'scenes', 'sphere-coarse.json'), 'utf8'));
     sceneJSON.shading = 'phong';
-    await page.evaluate(async (json) => { await window.lab.loadScene(json); window.lab.setSize(256, 256); }, sceneJSON);
+    // Light markers off: they are the app's, not the renderer's.
+    await page.evaluate(async (json) => { window.lab.view.markers = false; await window.lab.loadScene(json); window.lab.setSize(256, 256); }, sceneJSON);
     const browserImg = await snapshot();
     const gl = createHeadlessContext(256, 256);
     let nodeImg;

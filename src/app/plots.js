@@ -1,0 +1,58 @@
+// Two small plots for the light being edited: its attenuation 1 / (a + b d + c d^2) against
+// distance, and a spot's falloff cos^e(theta) (zero past the cutoff) against the angle off its
+// axis. Canvas 2D; the curves come from the same JS functions the tests use (src/lighting.js).
+import { attenuation } from '../lighting.js';
+
+function axes(ctx, w, h, pad, title, xLabel) {
+  ctx.clearRect(0, 0, w, h);
+  ctx.fillStyle = 'rgba(0, 0, 0, 0.55)';
+  ctx.fillRect(0, 0, w, h);
+  ctx.strokeStyle = '#888';
+  ctx.beginPath();
+  ctx.moveTo(pad, pad / 2); ctx.lineTo(pad, h - pad); ctx.lineTo(w - pad / 2, h - pad);
+  ctx.stroke();
+  ctx.fillStyle = '#ccc';
+  ctx.font = '11px system-ui, sans-serif';
+  ctx.fillText(title, pad + 4, pad / 2 + 10);
+  ctx.fillText(xLabel, w - pad / 2 - ctx.measureText(xLabel).width, h - 4);
+}
+
+function curve(ctx, w, h, pad, n, f, yMax, color) {
+  ctx.strokeStyle = color;
+  ctx.beginPath();
+  for (let k = 0; k <= n; k++) {
+    const t = k / n;
+    const y = Math.min(f(t) / yMax, 1.05);
+    const px = pad + t * (w - 1.5 * pad), py = h - pad - y * (h - 1.5 * pad);
+    if (k === 0) ctx.moveTo(px, py); else ctx.lineTo(px, py);
+  }
+  ctx.stroke();
+}
+
+/** Intensity factor against distance d in [0, dMax]; marks the light's current distance. */
+export function plotAttenuation(canvas, abc, { dMax = 4, distance = null } = {}) {
+  const ctx = canvas.getContext('2d');
+  const { width: w, height: h } = canvas;
+  const pad = 24;
+  const f0 = attenuation(abc, 0);
+  const yMax = Number.isFinite(f0) ? Math.max(1, Math.min(f0, 4)) : 4;
+  axes(ctx, w, h, pad, `1/(${abc[0]} + ${abc[1]}d + ${abc[2]}d²), up to ${yMax.toFixed(1)}`, `d → ${dMax}`);
+  curve(ctx, w, h, pad, 120, (t) => attenuation(abc, t * dMax), yMax, '#ffd060');
+  if (distance != null && distance <= dMax) {
+    const px = pad + (distance / dMax) * (w - 1.5 * pad);
+    ctx.strokeStyle = '#6cf';
+    ctx.beginPath(); ctx.moveTo(px, pad / 2); ctx.lineTo(px, h - pad); ctx.stroke();
+  }
+}
+
+/** cos^e of the angle off the spot's axis, 0..90 degrees, zero beyond the cutoff. */
+export function plotSpot(canvas, exponent, cutoff) {
+  const ctx = canvas.getContext('2d');
+  const { width: w, height: h } = canvas;
+  const pad = 24;
+  axes(ctx, w, h, pad, `cos^${exponent} θ, cutoff ${cutoff}°`, 'θ → 90°');
+  curve(ctx, w, h, pad, 180, (t) => {
+    const deg = t * 90;
+    return deg > cutoff ? 0 : Math.cos((deg * Math.PI) / 180) ** exponent;
+  }, 1, '#ffd060');
+}
