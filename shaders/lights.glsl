@@ -23,6 +23,14 @@
 #define HALFWAY(k, i, v) normalize((i) + (v))
 #endif
 
+// The unit vector towards light k. Normally formed here from the exact interpolated position;
+// under the no-renormalization pitfall it is the lecture's interpolated unit vector, used as is.
+#if LIGHT_DIR_VARYINGS
+#define TO_LIGHT(k, toLight, d) (v_lightDir[k])
+#else
+#define TO_LIGHT(k, toLight, d) ((toLight) / (d))
+#endif
+
 #if HAS_AMBIENT_LIGHT
 uniform vec3 u_ambient;  // the sum of the ambient lights' Ia (ambient light is not attenuated)
 #endif
@@ -75,7 +83,7 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
   for (int k = 0; k < NUM_POINT_LIGHTS; k++) {
     vec3 toLight = u_pointLights[k].position - p;
     float d = length(toLight);
-    vec3 i = toLight / d;
+    vec3 i = TO_LIGHT(k, toLight, d);
 #if ATTENUATION
     // Everything the light carries (Ia too, as in the lecture) falls off with distance.
     float f = attenuation(u_pointLights[k].attenuation, d);
@@ -90,7 +98,7 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
   for (int k = 0; k < NUM_SPOT_LIGHTS; k++) {
     vec3 toLight = u_spotLights[k].position - p;
     float d = length(toLight);
-    vec3 i = toLight / d;
+    vec3 i = TO_LIGHT(NUM_POINT_LIGHTS + k, toLight, d);
     // The lecture's spotlight: cos theta_s = u . (p - p0) / |p - p0| = u . (-i), raised to e,
     // and nothing outside the cutoff cone.
     float cosS = dot(u_spotLights[k].direction, -i);
@@ -105,7 +113,11 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
   // @unroll
   for (int k = 0; k < NUM_DIRECTIONAL_LIGHTS; k++) {
     // A light at infinity: the same i everywhere, and no distance to attenuate by.
+#if LIGHT_DIR_VARYINGS
+    vec3 i = v_lightDir[NUM_POINT_LIGHTS + NUM_SPOT_LIGHTS + k];
+#else
     vec3 i = -u_directionalLights[k].direction;
+#endif
     R += phongReflection(n, i, v, HALFWAY(NUM_POINT_LIGHTS + NUM_SPOT_LIGHTS + k, i, v), vec3(0.0), u_directionalLights[k].Id, u_directionalLights[k].Is, u_material);
   }
 #endif

@@ -10,6 +10,7 @@
 // Switches (decided when the program is generated, so unused code is not even in the source):
 //   SPECULAR     0 when every ks of the scene is 0: no highlight term at all
 //   BLINN_PHONG  1: the highlight uses n . h instead of r . v
+//   PITFALL_*    the lecture's warnings, made visible on purpose (the app's pitfall toggles)
 
 struct Material {
   vec3 ka;       // ambient reflection coefficients (r, g, b)
@@ -42,8 +43,12 @@ float attenuation(vec3 abc, float d) {
 vec3 phongReflection(vec3 n, vec3 i, vec3 v, vec3 h, vec3 Ia, vec3 Id, vec3 Is, Material m) {
   float costheta = dot(i, n);
   vec3 Ra = m.ka * Ia;
+#if PITFALL_NO_MAX
+  vec3 Rd = m.kd * Id * costheta;  // PITFALL: no max(cos theta, 0): the far side subtracts light
+#else
   // max(cos theta, 0): a light behind the surface (cos theta < 0) would otherwise subtract light.
   vec3 Rd = m.kd * Id * max(costheta, 0.0);
+#endif
 #if SPECULAR
 #if GENERIC_LIGHTS
   // The generic program decides at run time, on a uniform.
@@ -60,7 +65,11 @@ vec3 phongReflection(vec3 n, vec3 i, vec3 v, vec3 h, vec3 Ia, vec3 Id, vec3 Is, 
   // No highlight from a light behind the surface, even where r . v > 0 there. The lecture's
   // costhetag0 = floor(0.5 * (sign(costheta) + 1.0)) is 1 where cos theta > 0 and 0 where
   // cos theta <= 0; its caption says the opposite. The comparison says it directly.
+#if PITFALL_NO_GUARD
+  float costhetag0 = 1.0;  // PITFALL: highlights from lights behind the surface
+#else
   float costhetag0 = costheta > 0.0 ? 1.0 : 0.0;
+#endif
   vec3 Rs = m.ks * Is * pow(max(cosphi, 0.0), m.alpha) * costhetag0;
   return Ra + Rd + Rs;
 #else

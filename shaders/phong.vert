@@ -14,6 +14,16 @@ uniform vec4 u_halfwayLights[HALFWAY_VARYINGS];
 varying vec3 v_halfway[HALFWAY_VARYINGS];
 #endif
 
+#if PITFALL_NO_RENORMALIZE
+// The lecture's way, for the pitfall toggle: unit vectors v and i formed here and interpolated;
+// the fragment shader then uses them without renormalizing (they come out shorter than 1).
+varying vec3 v_view;
+#if LIGHT_DIR_VARYINGS
+uniform vec4 u_lightDirSources[LIGHT_DIR_VARYINGS];  // as u_halfwayLights: position (w = 1) or direction to the light (w = 0)
+varying vec3 v_lightDir[LIGHT_DIR_VARYINGS];
+#endif
+#endif
+
 void main() {
   vec4 p = u_modelView * vec4(a_position, 1.0);
   v_position = p.xyz;
@@ -25,6 +35,15 @@ void main() {
     vec3 i = normalize(u_halfwayLights[k].xyz - u_halfwayLights[k].w * p.xyz);
     v_halfway[k] = normalize(i + v);
   }
+#endif
+#if PITFALL_NO_RENORMALIZE
+  v_view = normalize(-p.xyz);
+#if LIGHT_DIR_VARYINGS
+  // @unroll
+  for (int k = 0; k < LIGHT_DIR_VARYINGS; k++) {
+    v_lightDir[k] = normalize(u_lightDirSources[k].xyz - u_lightDirSources[k].w * p.xyz);
+  }
+#endif
 #endif
   gl_Position = u_projection * p;
 }

@@ -15,7 +15,7 @@ import { modelMatrix } from './transform.js';
 import { projectionMatrix } from './projection.js';
 import { faceNormals, vertexNormals, flatAttributes } from './normals.js';
 import { isClosed } from './mesh/closed.js';
-import { SHADER_FILES, programSource, sceneFeatures, programSignature, programDefines } from './shaders.js';
+import { SHADER_FILES, programSource, sceneFeatures, programSignature, programDefines, NO_PITFALLS } from './shaders.js';
 import { compileProgram, ATTRIBUTES } from './program.js';
 
 const MAX_LIGHTS = 8;
@@ -38,6 +38,7 @@ function lightLocations(gl, program) {
     directional: fields('u_directionalLights', ['direction', 'Id', 'Is']),
     generic: fields('u_lights', ['type', 'position', 'direction', 'exponent', 'cosCutoff', 'Ia', 'Id', 'Is', 'attenuation']),
     halfway: Array.from({ length: MAX_LIGHTS }, (_, k) => loc(`u_halfwayLights[${k}]`)),
+    lightDir: Array.from({ length: MAX_LIGHTS }, (_, k) => loc(`u_lightDirSources[${k}]`)),
     ambient: loc('u_ambient'),
     lightCount: loc('u_lightCount'),
     blinnPhong: loc('u_blinnPhong'),
@@ -60,12 +61,12 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
   };
 
   /** The cached program for a mode and scene, generated, compiled and linked on first use. */
-  function programFor(mode, scene, { generic = false } = {}) {
+  function programFor(mode, scene, { generic = false, pitfalls = NO_PITFALLS } = {}) {
     const f = sceneFeatures(s.features, scene);
-    const signature = programSignature(f, mode, generic);
+    const signature = programSignature(f, mode, generic, pitfalls);
     let p = programs.get(signature);
     if (!p) {
-      const src = programSource(mode, programDefines(f, mode, generic), files);
+      const src = programSource(mode, programDefines(f, mode, generic, pitfalls), files);
       p = compileProgram(gl, src);
       p.mode = mode;
       p.signature = signature;
@@ -190,6 +191,7 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     vec3.set(s.ambient, 0, 0, 0);
     const f = s.features;
     const halfwayOn = p.defines.HALFWAY_VARYINGS > 0;
+    const lightDirOn = p.defines.LIGHT_DIR_VARYINGS > 0;
     for (let k = 0; k < scene.lights.length; k++) {
       const L = scene.lights[k];
       if (L.type === 'ambient') {
@@ -200,12 +202,14 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
         gl.uniform3f(u[0], e[0], e[1], e[2]);
         set3(gl, u[1], L.Ia); set3(gl, u[2], L.Id); set3(gl, u[3], L.Is); set3(gl, u[4], L.attenuation);
         if (halfwayOn) gl.uniform4f(U.halfway[point], e[0], e[1], e[2], 1);
+        if (lightDirOn) gl.uniform4f(U.lightDir[point], e[0], e[1], e[2], 1);
         point++;
       } else if (L.type === 'spot') {
         const u = U.spot[spot];
         const e = toEye(L.position);
         gl.uniform3f(u[0], e[0], e[1], e[2]);
         if (halfwayOn) gl.uniform4f(U.halfway[f.point + spot], e[0], e[1], e[2], 1);
+        if (lightDirOn) gl.uniform4f(U.lightDir[f.point + spot], e[0], e[1], e[2], 1);
         set3(gl, u[1], dirToEye(L.direction));
         gl.uniform1f(u[2], L.exponent);
         gl.uniform1f(u[3], Math.cos((L.cutoff * Math.PI) / 180));
@@ -217,6 +221,7 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
         set3(gl, u[0], d);
         // The halfway pass wants the direction towards the light: -direction, w = 0.
         if (halfwayOn) gl.uniform4f(U.halfway[f.point + f.spot + directional], -d[0], -d[1], -d[2], 0);
+        if (lightDirOn) gl.uniform4f(U.lightDir[f.point + f.spot + directional], -d[0], -d[1], -d[2], 0);
         set3(gl, u[1], L.Id); set3(gl, u[2], L.Is);
         directional++;
       }
@@ -227,10 +232,11 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
   /**
    * Draw `gpu` (from upload) as `scene` describes, into the viewport width x height at (x, y)
    * (pixels from the bottom left; a split screen draws several). options.mode overrides
-   * scene.shading; options.generic uses the generic light program.
+   * scene.shading; options.generic uses the generic light program; options.pitfalls turns on
+   * the lecture's mistakes on purpose (see shaders.js: PITFALLS).
    */
-  function draw(gpu, scene, { x = 0, y = 0, width, height, mode = scene.shading, generic = false } = {}) {
-    const p = programFor(mode, scene, { generic });
+  function draw(gpu, scene, { x = 0, y = 0, width, height, mode = scene.shading, generic = false, pitfalls = NO_PITFALLS } = {}) {
+    const p = programFor(mode, scene, { generic, pitfalls });
     gl.viewport(x, y, width, height);
     // The clear below must stay inside this viewport.
     gl.enable(gl.SCISSOR_TEST);
@@ -262,7 +268,9 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     lookAt(cam.eye, cam.at, cam.up, s.view);
     mat3.fromMat4(s.viewRotation, s.view);
     mat4.multiply(s.modelView, s.view, s.model);
-    normalMatrix(s.modelView, s.normal);
+    // The pitfall transforms normals by M itself: right for rotations, wrong under a non-uniform scale.
+    if (pitfalls.modelMatrixNormals) mat3.fromMat4(s.normal, s.modelView);
+    else normalMatrix(s.modelView, s.normal);
     projectionMatrix(s.projection, cam.projection, width / height);
 
     gl.useProgram(p.program);

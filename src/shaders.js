@@ -64,22 +64,39 @@ export function sceneFeatures(out, scene) {
   return out;
 }
 
+// The lecture's warnings, made visible on purpose (draw options; the app's pitfall toggles):
+//   noRenormalize       Phong uses the interpolated n, v (and i) without renormalizing
+//   modelMatrixNormals  normals transformed by M instead of M^-T (set on the CPU: no define)
+//   noMax               diffuse without max(cos theta, 0)
+//   noSpecularGuard     specular without the cos theta > 0 guard
+export const PITFALLS = Object.freeze(['noRenormalize', 'modelMatrixNormals', 'noMax', 'noSpecularGuard']);
+export const NO_PITFALLS = Object.freeze({ noRenormalize: false, modelMatrixNormals: false, noMax: false, noSpecularGuard: false });
+
 /**
- * One integer that names the program a (mode, scene) needs: equal integers, same program.
- * Computed every frame without allocating, so the renderer finds its cached program cheaply.
+ * One integer that names the program a (mode, scene, pitfalls) needs: equal integers, same
+ * program. Computed every frame without allocating, so the renderer finds its cached program.
  */
-export function programSignature(f, mode, generic = false) {
-  if (generic) return (1 << 20) | MODE_INDEX[mode];
+export function programSignature(f, mode, generic = false, pit = NO_PITFALLS) {
+  const pitfalls = (pit.noRenormalize && mode === 'phong' ? 1 << 21 : 0) | (pit.noMax ? 1 << 22 : 0) | (pit.noSpecularGuard ? 1 << 23 : 0);
+  if (generic) return (1 << 20) | MODE_INDEX[mode] | pitfalls;
   return MODE_INDEX[mode] | (f.point << 2) | (f.spot << 6) | (f.directional << 10) |
-    (f.ambient << 14) | (f.specular << 15) | (f.blinnPhong << 16) | (f.attenuation << 17);
+    (f.ambient << 14) | (f.specular << 15) | (f.blinnPhong << 16) | (f.attenuation << 17) | pitfalls;
 }
 
 /** The #defines for a mode and a scene's features (see shaders/lights.glsl). */
-export function programDefines(f, mode, generic = false) {
-  if (generic) return { GENERIC_LIGHTS: 1, SPECULAR: 1, BLINN_PHONG: 0, HALFWAY_VARYINGS: 0, ATTENUATION: 1 };
+export function programDefines(f, mode, generic = false, pit = NO_PITFALLS) {
+  const pitfalls = { PITFALL_NO_MAX: pit.noMax ? 1 : 0, PITFALL_NO_GUARD: pit.noSpecularGuard ? 1 : 0 };
+  const noRenormalize = Boolean(pit.noRenormalize) && mode === 'phong';
+  if (generic) return { GENERIC_LIGHTS: 1, SPECULAR: 1, BLINN_PHONG: 0, HALFWAY_VARYINGS: 0, ATTENUATION: 1, LIGHT_DIR_VARYINGS: 0, PITFALL_NO_RENORMALIZE: 0, ...pitfalls };
   const lit = f.point + f.spot + f.directional;
-  const halfway = mode === 'phong' && f.blinnPhong && lit > 0 && lit <= MAX_HALFWAY_VARYINGS ? lit : 0;
+  const halfway = !noRenormalize && mode === 'phong' && f.blinnPhong && lit > 0 && lit <= MAX_HALFWAY_VARYINGS ? lit : 0;
+  // The pitfall's interpolated unit i per light needs a varying each: v_position, v_normal and
+  // v_view take three of the eight, so up to five lights; beyond that i stays exact.
+  const lightDirs = noRenormalize && lit > 0 && lit <= 5 ? lit : 0;
   return {
+    ...pitfalls,
+    PITFALL_NO_RENORMALIZE: noRenormalize ? 1 : 0,
+    LIGHT_DIR_VARYINGS: lightDirs,
     GENERIC_LIGHTS: 0,
     NUM_POINT_LIGHTS: f.point,
     NUM_SPOT_LIGHTS: f.spot,
@@ -93,8 +110,8 @@ export function programDefines(f, mode, generic = false) {
 }
 
 /** The defines of `scene`'s program in `mode` (a convenience over sceneFeatures + programDefines). */
-export function sceneDefines(scene, mode = scene.shading, generic = false) {
-  return programDefines(sceneFeatures({}, scene), mode, generic);
+export function sceneDefines(scene, mode = scene.shading, generic = false, pitfalls = NO_PITFALLS) {
+  return programDefines(sceneFeatures({}, scene), mode, generic, pitfalls);
 }
 
 /** Vertex and fragment source for a mode and define set, and the cache key that names them. */

@@ -34,12 +34,12 @@ export function loadSceneMesh(scene, baseDir = process.cwd()) {
  * Render `scene` (already read) at width x height. Returns the image. Pass `gl` to reuse one
  * context (tests do); otherwise one is made and destroyed.
  */
-export async function renderScene(scene, { width = 512, height = 512, mode = scene.shading, baseDir, gl: given, mesh } = {}) {
+export async function renderScene(scene, { width = 512, height = 512, mode = scene.shading, baseDir, gl: given, mesh, pitfalls } = {}) {
   const gl = given ?? createHeadlessContext(width, height);
   try {
     const renderer = createRenderer(gl);
     const gpu = renderer.upload(mesh ?? (await loadSceneMesh(scene, baseDir)));
-    renderer.draw(gpu, scene, { width, height, mode });
+    renderer.draw(gpu, scene, { width, height, mode, pitfalls });
     const image = readImage(gl, width, height);
     renderer.release(gpu);
     renderer.dispose();
