@@ -6,7 +6,12 @@ import { lightMarkers } from '../markers.js';
 import { readScene, DEFAULT_SCENE } from '../scene.js';
 import { loadMesh } from '../mesh/load.js';
 import { orbit, zoom } from '../orbit.js';
-import { buildPanel } from './panel.js';
+import { buildPanel, VIEW_LAYOUTS } from './panel.js';
+import { differenceHeatmap } from './heatmap.js';
+import { probe } from '../probe.js';
+import { pixelRay } from '../rays.js';
+import { faceNormals, vertexNormals } from '../normals.js';
+import { NO_PITFALLS } from '../shaders.js';
 import { fitCanvas } from './canvas.js';
 import { MODE_CAPTIONS } from './captions.js';
 import { plotAttenuation, plotSpot } from './plots.js';
@@ -42,7 +47,10 @@ function start() {
   const renderer = createRenderer(gl);
   const overlay = createOverlay(gl);
   const scene = readScene(structuredClone(DEFAULT_SCENE), { source: 'default scene' });
-  const view = { markers: true, compareSpecular: false, glsl: false, plots: true, selectedLight: 0 };
+  const view = {
+    layout: 'single', difference: 'off', markers: true, glsl: false, plots: true, selectedLight: 0,
+    pitfalls: { ...NO_PITFALLS },
+  };
   const state = { size: { width: 1, height: 1 }, gpu: null, meshSpec: scene.mesh, fixedSize: null, pending: false, lastFrameMs: 0, shownProgram: null };
 
   function updateLightViews() {
@@ -76,38 +84,111 @@ function start() {
     $('glsl-fragment').textContent = current.source.fragment;
   }
 
+  // One sub-view of the layout: which scene variant and mode it draws, and its caption.
+  function subview(kind) {
+    const m = scene.material;
+    if (kind === 'phong-specular') return { scene: { ...scene, material: { ...m, specular: 'phong' } }, mode: scene.shading, label: `Phong: max(r·v, 0)^${m.alpha}` };
+    if (kind === 'blinn-specular') return { scene: { ...scene, material: { ...m, specular: 'blinn-phong', alpha: 4 * m.alpha } }, mode: scene.shading, label: `Blinn-Phong: max(n·h, 0)^${4 * m.alpha}` };
+    const mode = kind === 'scene' ? scene.shading : kind;
+    return { scene, mode, label: `${MODE_CAPTIONS[mode].name}: ${MODE_CAPTIONS[mode].formula}` };
+  }
+
+  // Draw a layout of n side-by-side views into the canvas.
+  function drawLayout(kinds, size, pitfalls) {
+    const n = kinds.length;
+    kinds.forEach((kind, k) => {
+      const x = Math.floor((k * size.width) / n), w = Math.floor(((k + 1) * size.width) / n) - x;
+      const v = subview(kind);
+      renderer.draw(state.gpu, v.scene, { x, y: 0, width: w, height: size.height, mode: v.mode, pitfalls });
+      if (view.markers) overlay.draw(scene, { x, y: 0, width: w, height: size.height });
+    });
+  }
+
+  // The difference map: |A - B| of two full-size renders, read back and coloured on the CPU.
+  const DIFFERENCE_PAIRS = {
+    'Gouraud vs Phong': ['gouraud', 'phong'], 'flat vs Phong': ['flat', 'phong'], 'flat vs Gouraud': ['flat', 'gouraud'],
+  };
+  function drawDifference(size) {
+    const pair = DIFFERENCE_PAIRS[view.difference];
+    const [a, b] = pair ?? [scene.shading, scene.shading];
+    renderer.draw(state.gpu, scene, { ...size, mode: a, pitfalls: pair ? NO_PITFALLS : view.pitfalls });
+    const imgA = readImage(gl);
+    renderer.draw(state.gpu, scene, { ...size, mode: b });
+    const imgB = readImage(gl);
+    const heat = differenceHeatmap(imgA, imgB);
+    const c = $('heat');
+    c.width = size.width; c.height = size.height;
+    c.getContext('2d').putImageData(new ImageData(heat.image.data, size.width, size.height), 0, 0);
+    $('heat-legend').textContent = `|${a}${pair ? '' : ' with pitfalls'} − ${b}|: max ${heat.max}/255, mean ${heat.mean.toFixed(2)}/255, ${heat.differing} pixels differ · black 0 → red → yellow → white ${heat.scale}/255`;
+    return heat;
+  }
+
+  const onePixel = new Uint8Array(4);
   function frame() {
     state.pending = false;
     const size = fitCanvas(state.size, canvas, state.fixedSize);
     const t0 = performance.now();
     try {
-      if (view.compareSpecular) {
-        // Left: Phong's r.v with alpha; right: Blinn-Phong's n.h with 4 alpha.
-        const half = Math.floor(size.width / 2);
-        const left = { ...scene, material: { ...scene.material, specular: 'phong' } };
-        const right = { ...scene, material: { ...scene.material, specular: 'blinn-phong', alpha: 4 * scene.material.alpha } };
-        renderer.draw(state.gpu, left, { x: 0, y: 0, width: half, height: size.height });
-        if (view.markers) overlay.draw(scene, { x: 0, y: 0, width: half, height: size.height });
-        renderer.draw(state.gpu, right, { x: half, y: 0, width: size.width - half, height: size.height });
-        if (view.markers) overlay.draw(scene, { x: half, y: 0, width: size.width - half, height: size.height });
-        $('split-left').textContent = `Phong: max(r·v, 0)^${scene.material.alpha}`;
-        $('split-right').textContent = `Blinn-Phong: max(n·h, 0)^${4 * scene.material.alpha}`;
-      } else {
-        renderer.draw(state.gpu, scene, size);
-        if (view.markers) overlay.draw(scene, size);
-      }
-      $('split-labels').hidden = !view.compareSpecular;
+      const kinds = VIEW_LAYOUTS[view.layout];
+      const diffOn = view.difference !== 'off';
+      if (diffOn) state.heat = drawDifference(size);
+      else drawLayout(kinds, size, view.pitfalls);
+      // Close the frame with a one-pixel read, so the time shown is the GPU's too.
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, onePixel);
+      state.lastFrameMs = performance.now() - t0;
+      $('heat').hidden = !diffOn;
+      $('heat-legend').hidden = !diffOn;
+      const labels = diffOn ? [] : kinds.length > 1 ? kinds.map((k) => subview(k).label) : [];
+      $('split-labels').hidden = labels.length === 0;
+      $('split-labels').replaceChildren(...labels.map((text) => { const el = document.createElement('span'); el.textContent = text; return el; }));
       showProgram();
     } catch (err) {
       showMessage('Cannot draw this scene', err);
       return;
     }
-    state.lastFrameMs = performance.now() - t0;
     const cap = MODE_CAPTIONS[scene.shading];
     $('mode-name').textContent = `${cap.name}:`;
     $('formula').textContent = cap.formula;
-    $('stats').textContent = state.gpu ? `${state.gpu.triangleCount} triangles, ${state.gpu.vertexCount} vertices` : '';
+    $('stats').textContent = state.gpu ? `${state.gpu.triangleCount} triangles, ${state.gpu.vertexCount} vertices · frame ${state.lastFrameMs.toFixed(1)} ms` : '';
   }
+
+  // The pixel probe: a click (not a drag) on the canvas.
+  function probeAt(clientX, clientY) {
+    if (!state.gpu) return null;
+    const rect = canvas.getBoundingClientRect();
+    const kinds = VIEW_LAYOUTS[view.layout];
+    const n = view.difference === 'off' ? kinds.length : 1;
+    const k = Math.min(n - 1, Math.floor(((clientX - rect.left) / rect.width) * n));
+    const v = n > 1 ? subview(kinds[k]) : { scene, mode: scene.shading };
+    const w = rect.width / n;
+    const ray = pixelRay(v.scene, w, rect.height, clientX - rect.left - k * w, clientY - rect.top);
+    const mesh = state.gpu.mesh;
+    state.probeNormals ??= vertexNormals(mesh.positions, mesh.cells);
+    state.probeFaces ??= faceNormals(mesh.positions, mesh.cells);
+    const r = probe(v.scene, mesh, mesh.normals ?? state.probeNormals, state.probeFaces, ray, v.mode);
+    showProbe(r);
+    return r;
+  }
+  function showProbe(r) {
+    const f = (a) => `(${[...a].map((x) => x.toFixed(3)).join(', ')})`;
+    const lines = [];
+    if (!r) lines.push('No surface under this pixel.');
+    else {
+      lines.push(`${MODE_CAPTIONS[r.mode].name}, triangle ${r.triangle}, evaluated at ${f(r.evaluatedAt)}`);
+      lines.push(`N = ${f(r.normal)}   V = ${f(r.view)}`);
+      r.lights.forEach((L, k) => {
+        if (L.type === 'ambient') { lines.push(`light ${k + 1} (ambient): ka·Ia = ${f(L.ambient)}`); return; }
+        lines.push(`light ${k + 1} (${L.type}): L = ${f(L.i)}  cos θ = ${L.costheta.toFixed(3)}  ${scene.material.specular === 'blinn-phong' ? `H = ${f(L.h)}` : `R = ${f(L.r)}`}  factor ${L.attenuation.toFixed(3)}`);
+        lines.push(`    ambient ${f(L.ambient)}  diffuse ${f(L.diffuse)}  specular ${f(L.specular)}`);
+      });
+      if (r.vertexColors) lines.push(`Gouraud interpolates ${r.vertexColors.map(f).join(', ')} with weights ${f(r.barycentric)}`);
+      lines.push(`colour = ${f(r.color)} (×255: ${r.color.map((x) => Math.round(x * 255)).join(', ')})`);
+    }
+    $('probe-text').textContent = lines.join('\n');
+    $('probe').hidden = false;
+  }
+  $('probe-close').addEventListener('click', () => { $('probe').hidden = true; });
+
   function requestRender() {
     if (!state.pending) {
       state.pending = true;
@@ -124,6 +205,8 @@ function start() {
       const gpu = renderer.upload(mesh);
       if (state.gpu) renderer.release(state.gpu);
       state.gpu = gpu;
+      state.probeNormals = null;
+      state.probeFaces = null;
       state.meshSpec = spec;
       scene.mesh = spec;
       hideMessage();
@@ -156,7 +239,7 @@ function start() {
   // Mouse: drag to orbit about `at`, wheel to zoom.
   let drag = null;
   canvas.addEventListener('pointerdown', (e) => {
-    drag = { x: e.clientX, y: e.clientY };
+    drag = { x: e.clientX, y: e.clientY, x0: e.clientX, y0: e.clientY };
     canvas.setPointerCapture(e.pointerId);
   });
   canvas.addEventListener('pointermove', (e) => {
@@ -168,7 +251,11 @@ function start() {
     requestRender();
   });
   const endDrag = () => { drag = null; };
-  canvas.addEventListener('pointerup', endDrag);
+  canvas.addEventListener('pointerup', (e) => {
+    // A click that did not move is a probe, not an orbit.
+    if (drag && Math.hypot(e.clientX - drag.x0, e.clientY - drag.y0) < 3) probeAt(e.clientX, e.clientY);
+    endDrag();
+  });
   canvas.addEventListener('pointercancel', endDrag);
   canvas.addEventListener('wheel', (e) => {
     e.preventDefault();
@@ -210,6 +297,9 @@ function start() {
       return readImage(gl);
     },
     get lastFrameMs() { return state.lastFrameMs; },
+    /** The probe at a point of the canvas (client coordinates), as a click would show it. */
+    probeAt,
+    get heat() { return state.heat; },
   };
 }
 

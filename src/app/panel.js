@@ -6,6 +6,17 @@ import { SHADING_MODES, LIGHT_TYPES, SPECULAR_MODELS } from '../scene.js';
 
 const MAX_LIGHTS = 8;
 
+// What the canvas shows: one view, or several side by side with one shared camera.
+export const VIEW_LAYOUTS = Object.freeze({
+  single: ['scene'],
+  'flat | Gouraud': ['flat', 'gouraud'],
+  'Gouraud | Phong': ['gouraud', 'phong'],
+  'flat | Gouraud | Phong': ['flat', 'gouraud', 'phong'],
+  'Phong | Blinn-Phong (4α)': ['phong-specular', 'blinn-specular'],
+});
+// The difference map: off, or |A - B| between two shading modes (the pitfalls apply to A).
+export const DIFFERENCES = Object.freeze(['off', 'Gouraud vs Phong', 'flat vs Phong', 'flat vs Gouraud', 'with pitfalls vs without']);
+
 // A new light of each type, placed where it shows on the default view.
 export function newLight(type) {
   switch (type) {
@@ -23,6 +34,7 @@ function vectorControls(folder, vec, label, min, max, onChange) {
 export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, onLightsChange, onResetCamera, onSelectLight }) {
   const gui = new GUI({ title: 'Shading lab' });
   const changed = () => onChange();
+  // (lil-gui's dropdown takes an object's keys as the labels)
 
   const meshState = {
     mesh: scene.mesh.obj ?? scene.mesh.shape,
@@ -50,6 +62,12 @@ export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, o
   showSphereControls();
 
   gui.add(scene, 'shading', SHADING_MODES).name('shading').onChange(changed);
+
+  const tf = gui.addFolder('Transform');
+  // A non-uniform scale is what makes M^-T differ from M: try it with the "normals by M" pitfall.
+  ['x', 'y', 'z'].forEach((axis, i) => tf.add(scene.transform.scale, String(i), 0.1, 3, 0.01).name(`scale.${axis}`).onChange(changed));
+  ['x', 'y', 'z'].forEach((axis, i) => tf.add(scene.transform.rotate, String(i), -180, 180, 1).name(`rotate.${axis} (deg)`).onChange(changed));
+  tf.close();
 
   const mat = gui.addFolder('Material');
   mat.addColor(scene.material, 'ka').name('ka (ambient)').onChange(changed);
@@ -106,11 +124,20 @@ export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, o
   cam.close();
 
   const viewFolder = gui.addFolder('View');
+  viewFolder.add(view, 'layout', Object.keys(VIEW_LAYOUTS)).name('views').onChange(changed);
+  viewFolder.add(view, 'difference', DIFFERENCES).name('difference map').onChange(changed);
   viewFolder.add(view, 'markers').name('light markers').onChange(changed);
-  viewFolder.add(view, 'compareSpecular').name('Phong | Blinn-Phong (4α)').onChange(changed);
   viewFolder.add(view, 'glsl').name('show generated GLSL').onChange(changed);
   viewFolder.add(view, 'plots').name('falloff plots').onChange(changed);
   viewFolder.addColor(scene, 'background').name('background').onChange(changed);
+
+  // The lecture's warnings, switched on to see what they do (the difference map shows how much).
+  const pit = gui.addFolder('Pitfalls');
+  pit.add(view.pitfalls, 'noRenormalize').name('no renormalization (Phong)').onChange(changed);
+  pit.add(view.pitfalls, 'modelMatrixNormals').name('normals by M, not M^-T').onChange(changed);
+  pit.add(view.pitfalls, 'noMax').name('no max(cos θ, 0)').onChange(changed);
+  pit.add(view.pitfalls, 'noSpecularGuard').name('no cos θ > 0 guard').onChange(changed);
+  pit.close();
 
   return {
     gui,

@@ -55,6 +55,16 @@ async function control(name, selector = 'select') {
   return el;
 }
 
+// Open a closed panel folder by its title (lil-gui hides a closed folder's controls).
+async function openFolder(title) {
+  await page.evaluate((t) => {
+    const el = [...document.querySelectorAll('.lil-title')].find((e) => e.textContent === t);
+    if (!el) throw new Error(`no folder "${t}"`);
+    if (el.closest('.lil-gui').classList.contains('lil-closed')) el.click();
+  }, title);
+  await new Promise((r) => setTimeout(r, 350)); // lil-gui's open transition
+}
+
 describe('the app in Chromium', () => {
   it('starts on the lit teapot: the canvas is not blank', async () => {
     const img = await snapshot();
@@ -108,7 +118,7 @@ describe('the app in Chromium', () => {
     await page.waitForFunction(() => window.lab.scene.mesh.shape === 'sphere');
     await nextFrame();
     // A UV sphere has 2 * segments * (rings - 1) triangles and 2 + (rings - 1) * segments vertices.
-    expect(await page.$eval('#stats', (el) => el.textContent)).toBe(`${2 * 32 * 15} triangles, ${2 + 15 * 32} vertices`);
+    expect(await page.$eval('#stats', (el) => el.textContent)).toMatch(new RegExp(`^${2 * 32 * 15} triangles, ${2 + 15 * 32} vertices · frame [0-9.]+ ms$`));
     expect(differing(before, await snapshot())).toBeGreaterThan(500);
     const segments = await control('segments', 'input');
     await segments.click({ count: 3 });
@@ -116,7 +126,7 @@ describe('the app in Chromium', () => {
     await segments.press('Enter');
     await page.waitForFunction(() => window.lab.scene.mesh.segments === 8);
     await nextFrame();
-    expect(await page.$eval('#stats', (el) => el.textContent)).toBe(`${2 * 8 * 15} triangles, ${2 + 15 * 8} vertices`);
+    expect(await page.$eval('#stats', (el) => el.textContent)).toMatch(new RegExp(`^${2 * 8 * 15} triangles, ${2 + 15 * 8} vertices`));
   });
 
   it('adds a light from the panel, edits it, and removes it again', async () => {
@@ -165,15 +175,95 @@ describe('the app in Chromium', () => {
     expect(differing(phong, await snapshot())).toBe(0);
   });
 
-  it('draws Phong and Blinn-Phong side by side', async () => {
+  it('draws Phong and Blinn-Phong side by side, and flat | Gouraud | Phong with one camera', async () => {
     const single = await snapshot();
-    await (await control('Phong | Blinn-Phong (4α)', 'input')).click();
+    const layout = await control('views');
+    await layout.select('Phong | Blinn-Phong (4α)');
     await nextFrame();
     const split = await snapshot();
     expect(differing(single, split)).toBeGreaterThan(1000);
-    expect(await page.$eval('#split-right', (el) => el.textContent)).toBe('Blinn-Phong: max(n·h, 0)^40');
-    await (await control('Phong | Blinn-Phong (4α)', 'input')).click();
+    expect(await page.$$eval('#split-labels span', (els) => els.map((e) => e.textContent))).toEqual(['Phong: max(r·v, 0)^10', 'Blinn-Phong: max(n·h, 0)^40']);
+    await layout.select('flat | Gouraud | Phong');
     await nextFrame();
+    const labels = await page.$$eval('#split-labels span', (els) => els.map((e) => e.textContent.split(':')[0]));
+    expect(labels).toEqual(['Flat', 'Gouraud', 'Phong']);
+    const three = await snapshot();
+    // The right third is the Phong view of the same camera: it differs from the flat third.
+    const third = Math.floor(three.width / 3);
+    let diff = 0;
+    for (let y = 0; y < three.height; y++) for (let x = 0; x < third; x++) {
+      const a = (y * three.width + x) * 4, b = (y * three.width + x + 2 * third) * 4;
+      if (Math.abs(three.data[a] - three.data[b]) > 6) diff++;
+    }
+    expect(diff).toBeGreaterThan(500);
+    await layout.select('single');
+    await nextFrame();
+    expect(differing(single, await snapshot())).toBe(0);
+  });
+
+  it('shows a difference map with its scale, all zero for a mode against itself', async () => {
+    await (await control('difference map')).select('Gouraud vs Phong');
+    await nextFrame();
+    const heat = await page.evaluate(() => window.lab.heat);
+    expect(heat.max).toBeGreaterThan(5);
+    expect(await page.$eval('#heat-legend', (el) => el.textContent)).toMatch(/^\|gouraud − phong\|: max \d+\/255/);
+    // "with pitfalls vs without" with no pitfall on: a mode against itself.
+    await (await control('difference map')).select('with pitfalls vs without');
+    await nextFrame();
+    expect(await page.evaluate(() => window.lab.heat.max)).toBe(0);
+    // Each pitfall then shows up in the map.
+    await openFolder('Pitfalls');
+    for (const name of ['no renormalization (Phong)', 'no max(cos θ, 0)']) {
+      await (await control(name, 'input')).click();
+      await nextFrame();
+      expect(await page.evaluate(() => window.lab.heat.max), name).toBeGreaterThan(3);
+      await (await control(name, 'input')).click();
+    }
+    await (await control('difference map')).select('off');
+    await nextFrame();
+    expect(await page.$eval('#heat', (el) => el.hidden)).toBe(true);
+  });
+
+  it('shows M vs M^-T once the scale is non-uniform', async () => {
+    await openFolder('Pitfalls');
+    await openFolder('Transform');
+    const before = await snapshot();
+    await (await control('normals by M, not M^-T', 'input')).click();
+    await nextFrame();
+    expect(differing(before, await snapshot())).toBe(0); // uniform scale: M and M^-T agree
+    const sy = await control('scale.y', 'input');
+    await sy.click({ count: 3 });
+    await sy.type('0.4');
+    await sy.press('Enter');
+    await page.waitForFunction(() => window.lab.scene.transform.scale[1] === 0.4);
+    await nextFrame();
+    const wrong = await snapshot();
+    await (await control('normals by M, not M^-T', 'input')).click();
+    await nextFrame();
+    expect(differing(wrong, await snapshot())).toBeGreaterThan(500);
+    await sy.click({ count: 3 });
+    await sy.type('1');
+    await sy.press('Enter');
+    await page.waitForFunction(() => window.lab.scene.transform.scale[1] === 1);
+    await nextFrame();
+  });
+
+  it('probes a pixel on click: N, L, V, R and each term', async () => {
+    const box = await page.$eval('#view', (el) => { const r = el.getBoundingClientRect(); return { x: r.left + r.width / 2, y: r.top + r.height / 2 }; });
+    await page.mouse.click(box.x, box.y);
+    await page.waitForFunction(() => !document.getElementById('probe').hidden);
+    const text = await page.$eval('#probe-text', (el) => el.textContent);
+    expect(text).toMatch(/^Phong, triangle \d+/);
+    expect(text).toMatch(/N = \(/);
+    expect(text).toMatch(/light 1 \(point\): L = \(.*R = \(/);
+    expect(text).toMatch(/ambient \(.*diffuse \(.*specular \(/);
+    // The probe's colour is the JS twin's; the canvas pixel under the click is the GPU's.
+    const r = await page.evaluate(({ x, y }) => window.lab.probeAt(x, y), box);
+    const img = await snapshot();
+    const px = Math.floor(img.width / 2), py = Math.floor(img.height / 2);
+    const o = (py * img.width + px) * 4;
+    for (let c = 0; c < 3; c++) expect(Math.abs(img.data[o + c] - r.color[c] * 255)).toBeLessThanOrEqual(3);
+    await page.click('#probe-close');
   });
 
   it('draws the same Phong image as headless-gl for a reference scene (within 2/255 inside the silhouette)', async () => {
