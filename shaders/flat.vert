@@ -8,12 +8,20 @@ attribute vec3 a_normal;    // the face's unit normal, object space
 attribute vec3 a_centroid;  // the face's centroid, object space
 #include "transform.glsl"
 #include "lights.glsl"
+#include "debug.glsl"
 varying vec3 v_color;
+#if DEBUG_NAN
+varying float v_bad;  // 1 where this vertex computed a NaN or an overflow
+#endif
 
 void main() {
   vec3 c = (u_modelView * vec4(a_centroid, 1.0)).xyz;
   vec3 n = normalize(u_normalMatrix * a_normal);
   vec3 v = normalize(-c);
-  v_color = clamp(lighting(c, n, v), 0.0, 1.0);
+  vec3 R = lighting(c, n, v);
+  v_color = clamp(R, 0.0, 1.0);
+#if DEBUG_NAN
+  v_bad = isBad(R) || isBad(n) || isBad(c) ? 1.0 : 0.0;
+#endif
   gl_Position = u_projection * (u_modelView * vec4(a_position, 1.0));
 }

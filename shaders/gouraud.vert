@@ -6,13 +6,21 @@ attribute vec3 a_position;  // object space
 attribute vec3 a_normal;    // object space, unit (the averaged vertex normal)
 #include "transform.glsl"
 #include "lights.glsl"
+#include "debug.glsl"
 varying vec3 v_color;
+#if DEBUG_NAN
+varying float v_bad;  // 1 where this vertex computed a NaN or an overflow
+#endif
 
 void main() {
   vec4 p = u_modelView * vec4(a_position, 1.0);
   // Renormalize: M^-T of a scaled modelview does not keep unit length.
   vec3 n = normalize(u_normalMatrix * a_normal);
   vec3 v = normalize(-p.xyz);
-  v_color = clamp(lighting(p.xyz, n, v), 0.0, 1.0);
+  vec3 R = lighting(p.xyz, n, v);
+  v_color = clamp(R, 0.0, 1.0);
+#if DEBUG_NAN
+  v_bad = isBad(R) || isBad(n) || isBad(p.xyz) ? 1.0 : 0.0;
+#endif
   gl_Position = u_projection * p;
 }

@@ -38,7 +38,7 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
     } else {
       vec3 toLight = L.position - p;
       float d = length(toLight);
-      i = toLight / d;
+      i = d > 0.0 ? toLight / d : n;
       f = attenuation(L.attenuation, d);
       if (L.type == LIGHT_SPOT) {
         float cosS = dot(L.direction, -i);

@@ -28,7 +28,8 @@
 #if LIGHT_DIR_VARYINGS
 #define TO_LIGHT(k, toLight, d) (v_lightDir[k])
 #else
-#define TO_LIGHT(k, toLight, d) ((toLight) / (d))
+// A light exactly at the surface point has no direction: take it as straight overhead (i = n).
+#define TO_LIGHT(k, toLight, d) ((d) > 0.0 ? (toLight) / (d) : n)
 #endif
 
 #if HAS_AMBIENT_LIGHT

@@ -27,8 +27,11 @@ uniform bool u_blinnPhong;
 #if ATTENUATION || GENERIC_LIGHTS
 // The lecture's softened falloff: I(p, p0) = I(p0) / (a + b d + c d^2), d = |p - p0|.
 // (0, 0, 1) is the lecture's 1 / d^2; (1, 0, 0) is no falloff.
+// Capped at MAX_ATTENUATION: a light on the surface (d -> 0 with a = 0) would divide by zero,
+// and infinity times a zero intensity is NaN. 1e4 saturates any colour and fits mediump.
+#define MAX_ATTENUATION 1e4
 float attenuation(vec3 abc, float d) {
-  return 1.0 / (abc.x + abc.y * d + abc.z * d * d);
+  return min(1.0 / (abc.x + abc.y * d + abc.z * d * d), MAX_ATTENUATION);
 }
 #endif
 
@@ -70,7 +73,9 @@ vec3 phongReflection(vec3 n, vec3 i, vec3 v, vec3 h, vec3 Ia, vec3 Id, vec3 Is, 
 #else
   float costhetag0 = costheta > 0.0 ? 1.0 : 0.0;
 #endif
-  vec3 Rs = m.ks * Is * pow(max(cosphi, 0.0), m.alpha) * costhetag0;
+  // pow(0, 0) is undefined in GLSL ES (shininess 0 at a grazing angle): no pow where r.v <= 0.
+  float shine = cosphi > 0.0 ? pow(cosphi, m.alpha) : 0.0;
+  vec3 Rs = m.ks * Is * shine * costhetag0;
   return Ra + Rd + Rs;
 #else
   return Ra + Rd;

@@ -13,6 +13,7 @@ varying vec3 v_lightDir[LIGHT_DIR_VARYINGS];
 #endif
 #endif
 #include "lights.glsl"
+#include "debug.glsl"
 
 void main() {
   // Renormalize n: the interpolation of unit vectors is shorter than unit between vertices
@@ -27,5 +28,9 @@ void main() {
   // exact: the position is affine across the triangle, so its interpolation is the true point.
   vec3 v = normalize(-v_position);
 #endif
-  gl_FragColor = vec4(clamp(lighting(v_position, n, v), 0.0, 1.0), 1.0);
+  vec3 R = lighting(v_position, n, v);
+  gl_FragColor = vec4(clamp(R, 0.0, 1.0), 1.0);
+#if DEBUG_NAN
+  if (isBad(R) || isBad(n) || isBad(v) || isBad(v_position)) gl_FragColor = DEBUG_COLOR;
+#endif
 }

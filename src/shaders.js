@@ -14,6 +14,7 @@ import gouraudVert from '../shaders/gouraud.vert?raw';
 import phongVert from '../shaders/phong.vert?raw';
 import phongFrag from '../shaders/phong.frag?raw';
 import interpolatedColorFrag from '../shaders/interpolated-color.frag?raw';
+import debugGlsl from '../shaders/debug.glsl?raw';
 import { preprocess } from './glsl-preprocess.js';
 
 export { preprocess };
@@ -29,6 +30,7 @@ export const SHADER_FILES = Object.freeze({
   'phong.vert': phongVert,
   'phong.frag': phongFrag,
   'interpolated-color.frag': interpolatedColorFrag,
+  'debug.glsl': debugGlsl,
 });
 
 // Which files make each shading mode's program.
@@ -70,14 +72,14 @@ export function sceneFeatures(out, scene) {
 //   noMax               diffuse without max(cos theta, 0)
 //   noSpecularGuard     specular without the cos theta > 0 guard
 export const PITFALLS = Object.freeze(['noRenormalize', 'modelMatrixNormals', 'noMax', 'noSpecularGuard']);
-export const NO_PITFALLS = Object.freeze({ noRenormalize: false, modelMatrixNormals: false, noMax: false, noSpecularGuard: false });
+export const NO_PITFALLS = Object.freeze({ noRenormalize: false, modelMatrixNormals: false, noMax: false, noSpecularGuard: false, debugNaN: false });
 
 /**
  * One integer that names the program a (mode, scene, pitfalls) needs: equal integers, same
  * program. Computed every frame without allocating, so the renderer finds its cached program.
  */
 export function programSignature(f, mode, generic = false, pit = NO_PITFALLS) {
-  const pitfalls = (pit.noRenormalize && mode === 'phong' ? 1 << 21 : 0) | (pit.noMax ? 1 << 22 : 0) | (pit.noSpecularGuard ? 1 << 23 : 0);
+  const pitfalls = (pit.noRenormalize && mode === 'phong' ? 1 << 21 : 0) | (pit.noMax ? 1 << 22 : 0) | (pit.noSpecularGuard ? 1 << 23 : 0) | (pit.debugNaN ? 1 << 24 : 0);
   if (generic) return (1 << 20) | MODE_INDEX[mode] | pitfalls;
   return MODE_INDEX[mode] | (f.point << 2) | (f.spot << 6) | (f.directional << 10) |
     (f.ambient << 14) | (f.specular << 15) | (f.blinnPhong << 16) | (f.attenuation << 17) | pitfalls;
@@ -85,7 +87,8 @@ export function programSignature(f, mode, generic = false, pit = NO_PITFALLS) {
 
 /** The #defines for a mode and a scene's features (see shaders/lights.glsl). */
 export function programDefines(f, mode, generic = false, pit = NO_PITFALLS) {
-  const pitfalls = { PITFALL_NO_MAX: pit.noMax ? 1 : 0, PITFALL_NO_GUARD: pit.noSpecularGuard ? 1 : 0 };
+  // debugNaN rides along with the pitfalls: a per-draw switch that changes the program.
+  const pitfalls = { PITFALL_NO_MAX: pit.noMax ? 1 : 0, PITFALL_NO_GUARD: pit.noSpecularGuard ? 1 : 0, DEBUG_NAN: pit.debugNaN ? 1 : 0 };
   const noRenormalize = Boolean(pit.noRenormalize) && mode === 'phong';
   if (generic) return { GENERIC_LIGHTS: 1, SPECULAR: 1, BLINN_PHONG: 0, HALFWAY_VARYINGS: 0, ATTENUATION: 1, LIGHT_DIR_VARYINGS: 0, PITFALL_NO_RENORMALIZE: 0, ...pitfalls };
   const lit = f.point + f.spot + f.directional;

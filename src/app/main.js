@@ -139,6 +139,8 @@ function start() {
       $('heat').hidden = !diffOn;
       $('heat-legend').hidden = !diffOn;
       const labels = diffOn ? [] : kinds.length > 1 ? kinds.map((k) => subview(k).label) : [];
+      $('split-note').hidden = diffOn || view.layout !== 'Phong | Blinn-Phong (4α)';
+      $('split-note').textContent = 'h bisects i and v, so the angle between n and h is about half the angle between r and v: (n·h)^4α falls off like (r·v)^α near the peak (docs/lighting.md).';
       $('split-labels').hidden = labels.length === 0;
       $('split-labels').replaceChildren(...labels.map((text) => { const el = document.createElement('span'); el.textContent = text; return el; }));
       showProgram();

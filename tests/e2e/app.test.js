@@ -183,6 +183,7 @@ describe('the app in Chromium', () => {
     const split = await snapshot();
     expect(differing(single, split)).toBeGreaterThan(1000);
     expect(await page.$$eval('#split-labels span', (els) => els.map((e) => e.textContent))).toEqual(['Phong: max(r·v, 0)^10', 'Blinn-Phong: max(n·h, 0)^40']);
+    expect(await page.$eval('#split-note', (el) => !el.hidden && el.textContent)).toMatch(/about half the angle/);
     await layout.select('flat | Gouraud | Phong');
     await nextFrame();
     const labels = await page.$$eval('#split-labels span', (els) => els.map((e) => e.textContent.split(':')[0]));
