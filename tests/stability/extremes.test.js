@@ -1,0 +1,79 @@
+// The extremes suite (table in ./cases.js): through the JS pipeline (scene reader, normals,
+// matrices, the lighting twin) and a headless render in every mode with the debugNaN switch,
+// which marks any NaN or overflow the GPU computes with alpha 0.
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { mat4 } from 'gl-matrix';
+import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../../src/node/headless.js';
+import { renderScene, loadSceneMesh } from '../../src/node/render.js';
+import { readScene } from '../../src/scene.js';
+import { faceNormals, vertexNormals } from '../../src/normals.js';
+import { lookAt, normalMatrix } from '../../src/camera.js';
+import { modelMatrix } from '../../src/transform.js';
+import { lighting } from '../../src/lighting.js';
+import { CASES } from './cases.js';
+
+let gl;
+beforeAll(() => { gl = createHeadlessContext(64, 64); });
+afterAll(() => { if (gl) destroyHeadless(gl); });
+
+const finite = (a) => Array.prototype.every.call(a, Number.isFinite);
+
+describe('numerical extremes', () => {
+  it('has at least 30 cases', () => {
+    expect(CASES.length).toBeGreaterThanOrEqual(30);
+  });
+
+  for (const c of CASES) {
+    it(`${c.name}: ${c.expect === 'image' ? 'renders without NaN' : 'is refused by name'}`, async () => {
+      if (c.expect !== 'image') {
+        expect(() => readScene(c.scene ?? {})).toThrow(c.expect.error);
+        return;
+      }
+      const scene = readScene(c.scene ?? {});
+      const mesh = c.mesh ?? await loadSceneMesh(scene);
+      // JS pipeline: normals, matrices, light terms at every vertex.
+      const fn = faceNormals(mesh.positions, mesh.cells);
+      const vn = vertexNormals(mesh.positions, mesh.cells, { faceNormals: fn });
+      expect(finite(fn) && finite(vn)).toBe(true);
+      const view = lookAt(scene.camera.eye, scene.camera.at, scene.camera.up);
+      const mv = mat4.multiply(mat4.create(), view, modelMatrix(mat4.create(), scene.transform));
+      expect(finite(view) && finite(mv) && finite(normalMatrix(mv))).toBe(true);
+      for (let v = 0; v < mesh.positions.length / 3; v += Math.max(1, Math.floor(mesh.positions.length / 3 / 200))) {
+        const p = [...mesh.positions.subarray(v * 3, v * 3 + 3)];
+        const n = [...vn.subarray(v * 3, v * 3 + 3)];
+        if (n.every((x) => x === 0)) continue; // an isolated vertex: no surface to light
+        const R = lighting([], scene.lights.filter((L) => !(L.position && L.position.every((x, k) => x === p[k]))), scene.material, p, n, [0, 0, 1]);
+        expect(finite(R), `light terms at vertex ${v}`).toBe(true);
+      }
+      // GPU: every mode, with NaN marking on.
+      const [w, h] = c.size ?? [64, 64];
+      resizeHeadless(gl, w, h);
+      for (const mode of ['flat', 'gouraud', 'phong']) {
+        const img = await renderScene(scene, { width: w, height: h, mode, gl, mesh, pitfalls: { debugNaN: true } });
+        let marked = 0;
+        for (let i = 3; i < img.data.length; i += 4) if (img.data[i] === 0) marked++;
+        expect(marked, `${mode}: ${marked} pixels computed a NaN or an overflow`).toBe(0);
+        // And a picture: the surface shows against the background, unless the case is dark by design.
+        const bg = scene.background.map((x) => Math.round(x * 255));
+        let drawn = 0;
+        for (let i = 0; i < img.data.length; i += 4) if (Math.abs(img.data[i] - bg[0]) + Math.abs(img.data[i + 1] - bg[1]) + Math.abs(img.data[i + 2] - bg[2]) > 3) drawn++;
+        if (!c.dark) expect(drawn, `${mode}: nothing visible`).toBeGreaterThan(0);
+      }
+    });
+  }
+});
+
+describe('the NaN marker itself', () => {
+  it('marks pixels when the lighting does go NaN (the pitfall-free equation cannot, so force one)', async () => {
+    // attenuation [1e-45, 0, 0] underflows to a denormal/zero in float32: 1 / 0 = inf, times Ia = 0 is NaN
+    // in the uncapped form. The cap keeps it finite, so to see the marker work, use a NaN normal:
+    // a zero normal attribute normalizes to NaN on this driver or to 0; feed NaN positions instead.
+    const scene = readScene({});
+    const mesh = { positions: new Float32Array([0, 0, 0, NaN, 0, 0, 0, 1, 0, -1, -1, 0, 1, -1, 0, 0, 1, 0.5]), cells: new Uint32Array([3, 4, 5]), normals: new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1, NaN, NaN, NaN, NaN, NaN, NaN, NaN, NaN, NaN]) };
+    resizeHeadless(gl, 32, 32);
+    const img = await renderScene(scene, { width: 32, height: 32, mode: 'phong', gl, mesh, pitfalls: { debugNaN: true } });
+    let marked = 0;
+    for (let i = 3; i < img.data.length; i += 4) if (img.data[i] === 0) marked++;
+    expect(marked).toBeGreaterThan(10);
+  });
+});
