@@ -77,3 +77,30 @@ describe('the NaN marker itself', () => {
     expect(marked).toBeGreaterThan(10);
   });
 });
+
+describe('a mirroring transform', () => {
+  it('keeps the outside facing the viewer: the mirrored sphere is the mirror image of the sphere lit from the mirrored side', async () => {
+    const S = 96;
+    resizeHeadless(gl, S, S);
+    const lightAt = (x) => [{ type: 'point', position: [x, 1.5, 3], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [1, 0, 0] }];
+    const mirrored = readScene({ transform: { scale: [-1, 1, 1] }, lights: lightAt(2) });
+    const plain = readScene({ lights: lightAt(-2) });
+    const a = await renderScene(mirrored, { width: S, height: S, mode: 'phong', gl });
+    const b = await renderScene(plain, { width: S, height: S, mode: 'phong', gl });
+    let worst = 0, over = 0;
+    for (let y = 0; y < S; y++) {
+      for (let x = 0; x < S; x++) {
+        const i = (y * S + x) * 4, j = (y * S + (S - 1 - x)) * 4;
+        const d = Math.max(...[0, 1, 2].map((k) => Math.abs(a.data[i + k] - b.data[j + k])));
+        worst = Math.max(worst, d);
+        if (d > 2) over++;
+      }
+    }
+    // Only silhouette pixels may differ (the rasterizer's tie-breaking is not mirror-symmetric).
+    expect(over).toBeLessThan(S * 0.5);
+    // Culling the wrong side would show the inside: dark where the outside is lit.
+    const lit = (img) => img.data.filter((v, i) => i % 4 === 0 && v > 100).length;
+    expect(lit(a)).toBeGreaterThan(200);
+    expect(Math.abs(lit(a) - lit(b))).toBeLessThan(lit(b) * 0.05);
+  });
+});
