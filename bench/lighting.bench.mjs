@@ -64,31 +64,44 @@ async function part2() {
   const server = await createServer({ root: ROOT, configFile: path.join(ROOT, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1' } });
   await server.listen();
   const { browser, close } = await launchBrowser();
+  const out = [];
   try {
     const page = await browser.newPage();
     const errors = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(new URL('bench/three.html', server.resolvedUrls.local[0]).href, { waitUntil: 'load' });
-    await page.waitForFunction(() => typeof window.benchSetup === 'function');
-    const config = { width: 1024, height: 768, segments: 256, rings: 128, frames: quick ? 5 : 15 };
-    const info = await page.evaluate((c) => window.benchSetup(c), config);
-    const t = await page.evaluate((frames) => window.benchRun(frames), config.frames);
-    if (errors.length) throw new Error(errors.join('\n'));
-    return { config, info, t };
+    // Two meshes: one where shading dominates the frame, one where rasterizing triangles does
+    // (a cost both renderers pay alike); and the lab's own Gouraud frame as the floor.
+    const configs = [
+      { width: 1024, height: 768, segments: 64, rings: 32 },
+      { width: 1024, height: 768, segments: 256, rings: 128 },
+      { width: 1024, height: 768, segments: 256, rings: 128, shading: 'gouraud' },
+    ];
+    for (const config of configs) {
+      await page.goto(new URL('bench/three.html', server.resolvedUrls.local[0]).href, { waitUntil: 'load' });
+      await page.waitForFunction(() => typeof window.benchSetup === 'function');
+      const info = await page.evaluate((c) => window.benchSetup(c), config);
+      const t = await page.evaluate((frames) => window.benchRun(frames), quick ? 5 : 21);
+      if (errors.length) throw new Error(errors.join('\n'));
+      out.push({ config, info, t, ratio: t.lab / t.three });
+    }
   } finally {
     await close();
     await server.close();
   }
+  return out;
 }
 
 const rows = part1();
 process.stdout.write(`\nSpecialized against generic program (headless-gl ${versionOf('gl')}, medians of ${FRAMES} interleaved frames):\n${table(rows, Object.keys(rows[0]))}\n`);
 const three = await part2();
-const ratio = three.t.lab / three.t.three;
-process.stdout.write(`\nPhong frame in headless Chromium (SwiftShader), ${three.config.width}x${three.config.height}, ` +
-  `sphere ${three.config.segments}x${three.config.rings} (${three.info.triangles} triangles), one point light, medians of ${three.config.frames} alternating frames:\n` +
-  `  shading lab (Phong shading, Blinn-Phong specular): ${three.t.lab.toFixed(2)} ms\n` +
-  `  three.js ${versionOf('three')} MeshPhongMaterial (WebGL 2):  ${three.t.three.toFixed(2)} ms\n` +
-  `  ratio lab / three: ${ratio.toFixed(2)} (goal: at most 0.80)\n`);
-const file = writeResult('lighting', { specializedVsGeneric: rows, three: { ...three, ratio, threeVersion: versionOf('three') } });
+const threeRows = three.map(({ config, info, t, ratio }) => ({
+  mesh: `sphere ${config.segments}x${config.rings} (${info.triangles} triangles)`,
+  lab: `${config.shading === 'gouraud' ? 'Gouraud (floor: no per-pixel lighting)' : 'Phong shading, Blinn-Phong'}`,
+  'lab ms': t.lab.toFixed(2),
+  'three ms': t.three.toFixed(2),
+  'lab / three': ratio.toFixed(2),
+}));
+process.stdout.write(`\nOne frame in headless Chromium (SwiftShader), 1024x768, one point light, medians of ${quick ? 5 : 21} alternating frames;\n` +
+  `three.js ${versionOf('three')} MeshPhongMaterial (WebGL 2) against the lab (WebGL 1). Goal: lab / three at most 0.80 for Phong.\n${table(threeRows, Object.keys(threeRows[0]))}\n`);
+const file = writeResult('lighting', { specializedVsGeneric: rows, three: { runs: three, threeVersion: versionOf('three') } });
 process.stdout.write(`results: ${path.relative(ROOT, file)}\n`);

@@ -238,9 +238,14 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
   function draw(gpu, scene, { x = 0, y = 0, width, height, mode = scene.shading, generic = false, pitfalls = NO_PITFALLS } = {}) {
     const p = programFor(mode, scene, { generic, pitfalls });
     gl.viewport(x, y, width, height);
-    // The clear below must stay inside this viewport.
-    gl.enable(gl.SCISSOR_TEST);
-    gl.scissor(x, y, width, height);
+    // A sub-viewport's clear must stay inside it; a full-buffer draw needs no scissor test.
+    const full = x === 0 && y === 0 && width === gl.drawingBufferWidth && height === gl.drawingBufferHeight;
+    if (full) {
+      gl.disable(gl.SCISSOR_TEST);
+    } else {
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(x, y, width, height);
+    }
     const bg = scene.background;
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clearDepth(1);
