@@ -3,6 +3,9 @@ import { defineConfig } from 'vite';
 export default defineConfig({
   server: { host: '127.0.0.1', port: 5173 },
   build: { target: 'es2022' },
+  // Pre-bundle every dependency the app imports, the lazily loaded models too: otherwise the
+  // dev server discovers them on first use and reloads the page.
+  optimizeDeps: { include: ['gl-matrix', 'lil-gui', 'teapot', 'bunny'] },
   test: {
     include: ['tests/**/*.test.js'],
     // headless-gl is a native addon: one process per test file, not worker threads.

@@ -61,7 +61,7 @@ function part1() {
 }
 
 async function part2() {
-  const server = await createServer({ root: ROOT, configFile: path.join(ROOT, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1' } });
+  const server = await createServer({ root: ROOT, configFile: path.join(ROOT, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1', hmr: false } });
   await server.listen();
   const { browser, close } = await launchBrowser();
   const out = [];

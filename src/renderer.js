@@ -48,8 +48,12 @@ function lightLocations(gl, program) {
 const set3 = (gl, location, a) => gl.uniform3f(location, a[0], a[1], a[2]);
 const set3s = (gl, location, s, a) => gl.uniform3f(location, s * a[0], s * a[1], s * a[2]);
 
-export function createRenderer(gl, { files = SHADER_FILES } = {}) {
+export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) {
   if (!gl) throw new Error('createRenderer: no WebGL context');
+  let files = initialFiles;
+  // Programs of the previous shader files, kept while their replacements are tried: a shader
+  // that fails to compile leaves the last good program drawing (see setShaderFiles).
+  const fallback = new Map();
   // 32-bit indices: core in WebGL 2, an extension (almost always present) in WebGL 1.
   const uint32 = (typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext) || gl.getExtension('OES_element_index_uint');
   const programs = new Map(); // signature -> program
@@ -67,7 +71,15 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     let p = programs.get(signature);
     if (!p) {
       const src = programSource(mode, programDefines(f, mode, generic, pitfalls), files);
-      p = compileProgram(gl, src);
+      try {
+        p = compileProgram(gl, src);
+      } catch (err) {
+        const old = fallback.get(signature);
+        if (old) { err.fallback = old; }
+        throw err;
+      }
+      const old = fallback.get(signature);
+      if (old) { gl.deleteProgram(old.program); fallback.delete(signature); }
       p.mode = mode;
       p.signature = signature;
       p.generic = generic;
@@ -236,7 +248,16 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
    * the lecture's mistakes on purpose (see shaders.js: PITFALLS).
    */
   function draw(gpu, scene, { x = 0, y = 0, width, height, mode = scene.shading, generic = false, pitfalls = NO_PITFALLS } = {}) {
-    const p = programFor(mode, scene, { generic, pitfalls });
+    let p;
+    let failure = null;
+    try {
+      p = programFor(mode, scene, { generic, pitfalls });
+    } catch (err) {
+      // A new shader that does not compile: draw with the last good program, then report.
+      if (!err.fallback) throw err;
+      p = err.fallback;
+      failure = err;
+    }
     gl.viewport(x, y, width, height);
     // A sub-viewport's clear must stay inside it; a full-buffer draw needs no scissor test.
     const full = x === 0 && y === 0 && width === gl.drawingBufferWidth && height === gl.drawingBufferHeight;
@@ -304,11 +325,27 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     } else {
       gl.drawArrays(gl.TRIANGLES, 0, part.count);
     }
+    if (failure) throw failure;
+  }
+
+  /**
+   * Replace the shader files (an edited shader, a changed define). Programs are rebuilt from the
+   * new files on their next use; until one compiles, the old program keeps drawing and draw()
+   * throws the ShaderError (info log and numbered source) after drawing with it.
+   */
+  function setShaderFiles(next) {
+    for (const [signature, p] of programs) {
+      if (fallback.has(signature)) gl.deleteProgram(p.program); else fallback.set(signature, p);
+    }
+    programs.clear();
+    files = next;
   }
 
   function dispose() {
     for (const p of programs.values()) gl.deleteProgram(p.program);
+    for (const p of fallback.values()) gl.deleteProgram(p.program);
     programs.clear();
+    fallback.clear();
   }
 
   return {
@@ -317,6 +354,8 @@ export function createRenderer(gl, { files = SHADER_FILES } = {}) {
     release,
     draw,
     programFor,
+    setShaderFiles,
+    get files() { return files; },
     /** The programs compiled so far: key, mode, defines, compile and link times, source. */
     programs: () => [...programs.values()].map(({ key, mode, defines, compileMs, linkMs, source }) => ({ key, mode, defines, compileMs, linkMs, source })),
     dispose,

@@ -16,6 +16,9 @@ import { fitCanvas } from './canvas.js';
 import { MODE_CAPTIONS } from './captions.js';
 import { plotAttenuation, plotSpot } from './plots.js';
 import { readImage } from '../image.js';
+import { sceneToHash, sceneFromHash } from './url-state.js';
+import { SHADER_FILES } from '../shaders.js';
+import { bindShortcuts, SHORTCUTS } from './shortcuts.js';
 
 // OBJ files under models/ are bundled as text (no network request at run time).
 const OBJ_FILES = import.meta.glob('/models/*.obj', { query: '?raw', import: 'default' });
@@ -44,14 +47,21 @@ function start() {
     showMessage('This browser has no WebGL', new Error('The shading lab draws with WebGL 1. Enable hardware acceleration (or WebGL) in the browser settings, or try another browser.'));
     return null;
   }
-  const renderer = createRenderer(gl);
-  const overlay = createOverlay(gl);
-  const scene = readScene(structuredClone(DEFAULT_SCENE), { source: 'default scene' });
+  let renderer = createRenderer(gl);
+  let overlay = createOverlay(gl);
+  // The scene: from the link when it holds one (a bad link says why and falls back).
+  let initial = null;
+  try {
+    initial = sceneFromHash(location.hash);
+  } catch (err) {
+    showMessage('This link holds a scene that cannot be read', err);
+  }
+  const scene = initial ?? readScene(structuredClone(DEFAULT_SCENE), { source: 'default scene' });
   const view = {
     layout: 'single', difference: 'off', markers: true, glsl: false, plots: true, selectedLight: 0,
     pitfalls: { ...NO_PITFALLS },
   };
-  const state = { size: { width: 1, height: 1 }, gpu: null, meshSpec: scene.mesh, fixedSize: null, pending: false, lastFrameMs: 0, shownProgram: null };
+  const state = { size: { width: 1, height: 1 }, gpu: null, mesh: null, meshSpec: scene.mesh, fixedSize: null, pending: false, lastFrameMs: 0, shownProgram: null, lost: false, urlTimer: 0, lastPush: 0 };
 
   function updateLightViews() {
     overlay.setMarkers(lightMarkers(scene.lights));
@@ -145,9 +155,10 @@ function start() {
       $('split-labels').replaceChildren(...labels.map((text) => { const el = document.createElement('span'); el.textContent = text; return el; }));
       showProgram();
     } catch (err) {
-      showMessage('Cannot draw this scene', err);
+      showMessage(err.name === 'ShaderError' ? 'A shader did not compile (the last good program is still drawing)' : 'Cannot draw this scene', err);
       return;
     }
+    if ($('message-title').textContent.startsWith('A shader did not compile')) hideMessage();
     const cap = MODE_CAPTIONS[scene.shading];
     $('mode-name').textContent = `${cap.name}:`;
     $('formula').textContent = cap.formula;
@@ -191,20 +202,38 @@ function start() {
   }
   $('probe-close').addEventListener('click', () => { $('probe').hidden = true; });
 
+  // The scene goes into the URL a moment after each change: one history entry per burst of
+  // edits (a drag is one entry), so Back and Forward step between views, not between frames.
+  function scheduleUrl() {
+    clearTimeout(state.urlTimer);
+    state.urlTimer = setTimeout(() => {
+      const hash = sceneToHash(scene);
+      if (hash === location.hash) return;
+      const now = performance.now();
+      if (now - state.lastPush > 1000) history.pushState(null, '', hash); else history.replaceState(null, '', hash);
+      state.lastPush = now;
+    }, 250);
+  }
+
   function requestRender() {
+    scheduleUrl();
+    // Nothing is drawn for a hidden tab or a lost context; visibilitychange and
+    // webglcontextrestored ask again.
+    if (document.hidden || state.lost) return;
     if (!state.pending) {
       state.pending = true;
       requestAnimationFrame(frame);
     }
   }
   /** Draw now, synchronously (for readPixels in the same task). */
-  function renderNow() { state.pending = false; frame(); }
+  function renderNow() { state.pending = false; if (!state.lost) frame(); }
 
   async function setMesh(spec) {
     const previous = state.meshSpec;
     try {
       const mesh = await loadMesh(spec, { readText });
       const gpu = renderer.upload(mesh);
+      state.mesh = mesh;
       if (state.gpu) renderer.release(state.gpu);
       state.gpu = gpu;
       state.probeNormals = null;
@@ -221,19 +250,24 @@ function start() {
   }
 
   let home = structuredClone(scene.camera);
-  const makePanel = () => buildPanel({
-    scene,
-    view,
-    meshChoices: ['sphere', 'cube', 'teapot', 'bunny', ...objChoices],
-    onChange: () => { updateLightViews(); requestRender(); },
-    onMeshChange: setMesh,
-    onLightsChange: () => { updateLightViews(); requestRender(); },
-    onSelectLight: (k) => { view.selectedLight = k; },
+  const panelCallbacks = {
     onResetCamera: () => {
       scene.camera.eye.splice(0, 3, ...home.eye);
       scene.camera.at.splice(0, 3, ...home.at);
       requestRender();
     },
+  };
+  const makePanel = () => buildPanel({
+    scene,
+    view,
+    onScreenshot: () => saveScreenshot(),
+    onHelp: () => { $('help').hidden = !$('help').hidden; },
+    meshChoices: ['sphere', 'cube', 'teapot', 'bunny', ...objChoices],
+    onChange: () => { updateLightViews(); requestRender(); },
+    onMeshChange: setMesh,
+    onLightsChange: () => { updateLightViews(); requestRender(); },
+    onSelectLight: (k) => { view.selectedLight = k; },
+    onResetCamera: () => panelCallbacks.onResetCamera(),
   });
   let panel = makePanel();
   updateLightViews();
@@ -266,6 +300,79 @@ function start() {
     requestRender();
   }, { passive: false });
   window.addEventListener('resize', requestRender);
+  document.addEventListener('visibilitychange', () => { if (!document.hidden) requestRender(); });
+
+  // A lost context (the GPU reset, too many contexts, WEBGL_lose_context) takes every buffer
+  // and program with it: stop drawing, and rebuild all of them when it comes back.
+  canvas.addEventListener('webglcontextlost', (e) => {
+    e.preventDefault(); // without this the context is never restored
+    state.lost = true;
+    state.pending = false;
+  });
+  canvas.addEventListener('webglcontextrestored', () => {
+    const files = renderer.files;
+    renderer = createRenderer(gl, { files });
+    overlay = createOverlay(gl);
+    state.gpu = state.mesh ? renderer.upload(state.mesh) : null;
+    state.shownProgram = null;
+    state.lost = false;
+    updateLightViews();
+    requestRender();
+  });
+
+  // Back and Forward: the link's scene, without writing a new history entry.
+  window.addEventListener('popstate', async () => {
+    try {
+      const next = sceneFromHash(location.hash) ?? readScene(structuredClone(DEFAULT_SCENE));
+      await applyScene(next);
+    } catch (err) {
+      showMessage('This link holds a scene that cannot be read', err);
+    }
+  });
+
+  function saveScreenshot() {
+    renderNow();
+    canvas.toBlob((blob) => {
+      const a = document.createElement('a');
+      a.href = URL.createObjectURL(blob);
+      a.download = `shading-lab-${scene.shading}.png`;
+      a.click();
+      setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+    }, 'image/png');
+  }
+
+  const help = $('help');
+  $('help-list').replaceChildren(...SHORTCUTS.map(([key, what]) => {
+    const row = document.createElement('div');
+    const k = document.createElement('kbd');
+    k.textContent = key;
+    row.append(k, ` ${what}`);
+    return row;
+  }));
+  $('help-close').addEventListener('click', () => { help.hidden = true; });
+  bindShortcuts(window, {
+    mode: (m) => { scene.shading = m; panel.refresh(); requestRender(); },
+    toggleSpecular: () => { scene.material.specular = scene.material.specular === 'phong' ? 'blinn-phong' : 'phong'; panel.refresh(); requestRender(); },
+    cycleLayout: () => { const keys = Object.keys(VIEW_LAYOUTS); view.layout = keys[(keys.indexOf(view.layout) + 1) % keys.length]; panel.refresh(); requestRender(); },
+    toggleDifference: () => { view.difference = view.difference === 'off' ? 'Gouraud vs Phong' : 'off'; panel.refresh(); requestRender(); },
+    toggleMarkers: () => { view.markers = !view.markers; panel.refresh(); requestRender(); },
+    toggleGlsl: () => { view.glsl = !view.glsl; panel.refresh(); requestRender(); },
+    resetCamera: () => panelCallbacks.onResetCamera(),
+    screenshot: saveScreenshot,
+    help: () => { help.hidden = !help.hidden; },
+  });
+
+  async function applyScene(next) {
+    for (const key of Object.keys(next)) {
+      if (key !== 'mesh') scene[key] = next[key];
+    }
+    home = structuredClone(next.camera);
+    await setMesh(next.mesh);
+    panel.destroy();
+    panel = makePanel();
+    updateLightViews();
+    renderNow();
+  }
 
   const ready = setMesh(scene.mesh);
 
@@ -279,18 +386,14 @@ function start() {
     renderNow,
     setMesh,
     /** Replace the whole scene (JSON text or object), keeping the panel bound to it. */
-    async loadScene(input) {
-      const next = readScene(input, { source: 'scene' });
-      for (const key of Object.keys(next)) {
-        if (key !== 'mesh') scene[key] = next[key];
-      }
-      home = structuredClone(next.camera);
-      await setMesh(next.mesh);
-      panel.destroy();
-      panel = makePanel();
-      updateLightViews();
-      renderNow();
+    loadScene: (input) => applyScene(readScene(input, { source: 'scene' })),
+    /** Replace one shader file (an edit): a compile error is shown and the last good program keeps drawing. */
+    setShaderFile(name, text) {
+      renderer.setShaderFiles({ ...renderer.files, [name]: text });
+      requestRender();
     },
+    resetShaders() { renderer.setShaderFiles(SHADER_FILES); requestRender(); },
+    saveScreenshot,
     /** Fix the drawing buffer at width x height CSS pixels (null: follow the window). */
     setSize(width, height) { state.fixedSize = width ? { width, height } : null; renderNow(); },
     /** Draw and read the canvas back: { width, height, data } with row 0 at the top. */

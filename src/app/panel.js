@@ -31,7 +31,7 @@ function vectorControls(folder, vec, label, min, max, onChange) {
   ['x', 'y', 'z'].forEach((axis, i) => folder.add(vec, String(i), min, max, 0.01).name(`${label}.${axis}`).onChange(onChange));
 }
 
-export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, onLightsChange, onResetCamera, onSelectLight }) {
+export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, onLightsChange, onResetCamera, onSelectLight, onScreenshot, onHelp }) {
   const gui = new GUI({ title: 'Shading lab' });
   const changed = () => onChange();
   // (lil-gui's dropdown takes an object's keys as the labels)
@@ -130,6 +130,8 @@ export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, o
   viewFolder.add(view, 'glsl').name('show generated GLSL').onChange(changed);
   viewFolder.add(view, 'plots').name('falloff plots').onChange(changed);
   viewFolder.addColor(scene, 'background').name('background').onChange(changed);
+  viewFolder.add({ save: onScreenshot }, 'save').name('save PNG (s)');
+  viewFolder.add({ help: onHelp }, 'help').name('keyboard shortcuts (?)');
 
   // The lecture's warnings, switched on to see what they do (the difference map shows how much).
   const pit = gui.addFolder('Pitfalls');

@@ -13,9 +13,10 @@ import { readScene } from '../../src/scene.js';
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 let server, browser, close, page;
 const problems = [];
+const navigations = [];
 
 beforeAll(async () => {
-  server = await createServer({ root, configFile: path.join(root, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1' } });
+  server = await createServer({ root, configFile: path.join(root, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1', hmr: false } });
   await server.listen();
   ({ browser, close } = await launchBrowser());
   page = await browser.newPage();
@@ -23,6 +24,7 @@ beforeAll(async () => {
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
+  page.on('framenavigated', (f) => { if (f === page.mainFrame()) navigations.push(f.url()); });
   await page.goto(server.resolvedUrls.local[0], { waitUntil: 'load' });
   await page.waitForFunction(() => Boolean(window.lab && window.lab.ready)); // a Promise would be awaited
   await page.evaluate(() => window.lab.ready);
@@ -59,7 +61,7 @@ async function control(name, selector = 'select') {
 async function openFolder(title) {
   await page.evaluate((t) => {
     const el = [...document.querySelectorAll('.lil-title')].find((e) => e.textContent === t);
-    if (!el) throw new Error(`no folder "${t}"`);
+    if (!el) throw new Error(`no folder "${t}" (there are: ${[...document.querySelectorAll('.lil-title')].map((e) => e.textContent).join(', ')})`);
     if (el.closest('.lil-gui').classList.contains('lil-closed')) el.click();
   }, title);
   await new Promise((r) => setTimeout(r, 350)); // lil-gui's open transition
@@ -302,7 +304,9 @@ describe('the app in Chromium', () => {
     expect(over / compared).toBeLessThanOrEqual(0.001);
   });
 
-  it('logged no console error in the whole run', () => {
+  it('logged no console error in the whole run, and never reloaded', () => {
     expect(problems).toEqual([]);
+    // pushState (the scene in the URL) counts as a navigation too: only the path may not change.
+    expect(new Set(navigations.map((u) => u.split('#')[0]))).toEqual(new Set([navigations[0].split('#')[0]]));
   });
 });

@@ -239,3 +239,30 @@ describe('programs generated for the scene', () => {
     }
   });
 });
+
+describe('a shader that stops compiling', () => {
+  it('throws a ShaderError with the info log and numbered source, and the last good program keeps drawing', async () => {
+    const { SHADER_FILES } = await import('../../src/shaders.js');
+    const renderer = createRenderer(gl);
+    const scene = sceneWith(LIGHTS.point);
+    const gpu = renderer.upload(mesh);
+    const read = () => { const px = new Uint8Array(SIZE * SIZE * 4); gl.readPixels(0, 0, SIZE, SIZE, gl.RGBA, gl.UNSIGNED_BYTE, px); return px; };
+    renderer.draw(gpu, scene, { width: SIZE, height: SIZE, mode: 'phong' });
+    const good = read();
+    renderer.setShaderFiles({ ...SHADER_FILES, 'phong.frag': SHADER_FILES['phong.frag'].replace('vec3 n = normalize(v_normal);', 'vec3 n = normalize(v_normal) + undefinedThing;') });
+    let err;
+    gl.clearColor(0, 0, 0, 1); gl.clear(gl.COLOR_BUFFER_BIT);
+    try { renderer.draw(gpu, scene, { width: SIZE, height: SIZE, mode: 'phong' }); } catch (e) { err = e; }
+    expect(err?.name).toBe('ShaderError');
+    expect(err.message).toMatch(/fragment shader phong\.frag failed to compile/);
+    expect(err.message).toMatch(/undefinedThing/);
+    expect(err.message).toMatch(/\n\s*\d+ \| .*undefinedThing/); // the numbered line
+    expect(read()).toEqual(good); // drawn with the last good program
+    // Fixed again: it compiles, and the picture is the same.
+    renderer.setShaderFiles(SHADER_FILES);
+    renderer.draw(gpu, scene, { width: SIZE, height: SIZE, mode: 'phong' });
+    expect(read()).toEqual(good);
+    renderer.release(gpu);
+    renderer.dispose();
+  });
+});

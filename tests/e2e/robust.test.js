@@ -1,0 +1,194 @@
+// Robust in a real browser: lost contexts, links that hold the view, Back and Forward, keyboard
+// shortcuts, the screenshot, a shader that stops compiling, and a browser without WebGL.
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { createServer } from 'vite';
+import puppeteer from 'puppeteer-core';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { launchBrowser, chromiumPath } from '../helpers/browser.js';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+let server, browser, close, page, url;
+const problems = [];
+
+beforeAll(async () => {
+  server = await createServer({ root, configFile: path.join(root, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1', hmr: false } });
+  await server.listen();
+  url = server.resolvedUrls.local[0];
+  ({ browser, close } = await launchBrowser());
+  page = await browser.newPage();
+  await page.setViewport({ width: 800, height: 600, deviceScaleFactor: 1 });
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  await open(url);
+});
+
+afterAll(async () => {
+  await close?.();
+  await server?.close();
+});
+
+async function open(where) {
+  await page.goto(where, { waitUntil: 'load' });
+  await page.waitForFunction(() => Boolean(window.lab && window.lab.ready));
+  await page.evaluate(() => window.lab.ready);
+  await page.evaluate(() => { window.lab.view.markers = false; window.lab.setSize(200, 150); });
+}
+const snapshot = () => page.evaluate(() => { const s = window.lab.snapshot(); return { width: s.width, height: s.height, data: Array.from(s.data) }; });
+const frames = (n = 2) => page.evaluate((k) => new Promise((r) => { const step = (i) => (i ? requestAnimationFrame(() => step(i - 1)) : r()); step(k); }), n);
+const same = (a, b) => a.data.every((v, i) => v === b.data[i]);
+
+describe('robustness in Chromium', () => {
+  it('survives 100 context losses and restores with the same picture', async () => {
+    const before = await snapshot();
+    const result = await page.evaluate(async () => {
+      const canvas = document.getElementById('view');
+      const gl = canvas.getContext('webgl');
+      const ext = gl.getExtension('WEBGL_lose_context');
+      if (!ext) return { error: 'no WEBGL_lose_context' };
+      let losses = 0, restores = 0;
+      canvas.addEventListener('webglcontextlost', () => { losses++; });
+      canvas.addEventListener('webglcontextrestored', () => { restores++; });
+      for (let k = 0; k < 100; k++) {
+        const restored = new Promise((r) => canvas.addEventListener('webglcontextrestored', r, { once: true }));
+        ext.loseContext();
+        await new Promise((r) => setTimeout(r, 0));
+        ext.restoreContext();
+        await restored;
+      }
+      return { losses, restores };
+    });
+    expect(result).toEqual({ losses: 100, restores: 100 });
+    await frames();
+    expect(same(before, await snapshot())).toBe(true);
+  });
+
+  it('keeps the view in the URL: a copied link reopens it, Back and Forward step through views', async () => {
+    await page.evaluate(() => { window.lab.scene.shading = 'gouraud'; window.lab.scene.material.alpha = 33; window.lab.requestRender(); });
+    await page.waitForFunction(() => location.hash.startsWith('#scene='));
+    await new Promise((r) => setTimeout(r, 1100)); // the next change is a new history entry
+    const gouraudLink = await page.evaluate(() => location.href);
+    const gouraud = await snapshot();
+    await page.evaluate(() => { window.lab.scene.shading = 'flat'; window.lab.requestRender(); });
+    await page.waitForFunction((u) => location.href !== u, {}, gouraudLink);
+    const flat = await snapshot();
+    expect(same(gouraud, flat)).toBe(false);
+    await page.goBack();
+    await page.waitForFunction(() => window.lab.scene.shading === 'gouraud');
+    await frames();
+    expect(same(gouraud, await snapshot())).toBe(true);
+    await page.goForward();
+    await page.waitForFunction(() => window.lab.scene.shading === 'flat');
+    // A fresh page from the link: the same view.
+    await open(gouraudLink);
+    expect(await page.evaluate(() => [window.lab.scene.shading, window.lab.scene.material.alpha])).toEqual(['gouraud', 33]);
+    expect(same(gouraud, await snapshot())).toBe(true);
+  });
+
+  it('says what is wrong with a bad link and shows the default scene', async () => {
+    await open(`${url}#scene=eyJzaGFkaW5nIjoidG9vbiJ9`); // {"shading":"toon"}
+    expect(await page.$eval('#message', (el) => el.hidden)).toBe(false);
+    expect(await page.$eval('#message-text', (el) => el.textContent)).toMatch(/link: shading: expected one of "flat", "gouraud", "phong", got "toon"/);
+    expect(await page.evaluate(() => window.lab.scene.mesh.shape)).toBe('teapot');
+  });
+
+  it('switches modes and toggles from the keyboard, and lists the shortcuts in a help overlay', async () => {
+    await open(url);
+    for (const [key, mode] of [['1', 'flat'], ['2', 'gouraud'], ['3', 'phong']]) {
+      await page.keyboard.press(key);
+      expect(await page.evaluate(() => window.lab.scene.shading)).toBe(mode);
+    }
+    await page.keyboard.press('b');
+    expect(await page.evaluate(() => window.lab.scene.material.specular)).toBe('blinn-phong');
+    await page.keyboard.press('b');
+    await page.keyboard.press('v');
+    expect(await page.evaluate(() => window.lab.view.layout)).toBe('flat | Gouraud');
+    await page.keyboard.press('?');
+    expect(await page.$eval('#help', (el) => el.hidden)).toBe(false);
+    expect(await page.$$eval('#help-list kbd', (els) => els.map((e) => e.textContent))).toEqual(['1', '2', '3', 'b', 'v', 'd', 'm', 'g', 'r', 's', '?']);
+    await page.keyboard.press('?');
+    expect(await page.$eval('#help', (el) => el.hidden)).toBe(true);
+  });
+
+  it('saves the canvas as a PNG of the drawn picture', async () => {
+    const png = await page.evaluate(() => new Promise((resolve) => {
+      const orig = URL.createObjectURL;
+      URL.createObjectURL = (blob) => {
+        URL.createObjectURL = orig;
+        blob.arrayBuffer().then((b) => resolve({ type: blob.type, size: b.byteLength, magic: Array.from(new Uint8Array(b, 0, 4)) }));
+        return orig(blob);
+      };
+      window.lab.saveScreenshot();
+    }));
+    expect(png.type).toBe('image/png');
+    expect(png.magic).toEqual([0x89, 0x50, 0x4e, 0x47]);
+    expect(png.size).toBeGreaterThan(1000); // a picture, not an empty canvas
+  });
+
+  it('shows a shader compile error with its log and numbered source, and keeps drawing with the last good program', async () => {
+    await open(url);
+    const good = await snapshot();
+    await page.evaluate(() => {
+      const files = window.lab.renderer.files;
+      window.lab.setShaderFile('phong.frag', files['phong.frag'].replace('vec3 n = normalize(v_normal);', 'vec3 n = normalize(v_normal) * notDeclared;'));
+      window.lab.renderNow();
+    });
+    expect(await page.$eval('#message-title', (el) => el.textContent)).toMatch(/did not compile/);
+    const text = await page.$eval('#message-text', (el) => el.textContent);
+    expect(text).toMatch(/fragment shader phong\.frag failed to compile/);
+    expect(text).toMatch(/notDeclared/);
+    expect(text).toMatch(/\n\s*\d+ \| /);
+    expect(same(good, await snapshot())).toBe(true);
+    await page.evaluate(() => { window.lab.resetShaders(); window.lab.renderNow(); });
+    expect(await page.$eval('#message', (el) => el.hidden)).toBe(true);
+    expect(same(good, await snapshot())).toBe(true);
+  });
+
+  it('does not draw while the tab is hidden', async () => {
+    const drawn = await page.evaluate(async () => {
+      Object.defineProperty(document, 'hidden', { configurable: true, get: () => true });
+      const before = window.lab.lastFrameMs;
+      const t0 = performance.now();
+      let frames = 0;
+      const orig = window.lab.renderer.draw;
+      window.lab.renderer.draw = (...a) => { frames++; return orig(...a); };
+      window.lab.scene.shading = 'flat';
+      window.lab.requestRender();
+      await new Promise((r) => setTimeout(r, 200));
+      window.lab.renderer.draw = orig;
+      delete document.hidden;
+      return { frames, before, t0 };
+    });
+    expect(drawn.frames).toBe(0);
+  });
+
+  it('logged no console error in the whole run', () => {
+    // The shader test's ShaderError is shown in the page, not logged.
+    expect(problems).toEqual([]);
+  });
+});
+
+describe('a browser without WebGL', () => {
+  it('gets a clear message, not a blank page', async () => {
+    const dir = mkdtempSync(path.join(tmpdir(), 'shading-lab-nogl-'));
+    const b = await puppeteer.launch({
+      executablePath: chromiumPath(), headless: true, userDataDir: dir,
+      args: ['--no-sandbox', '--disable-gpu', '--disable-3d-apis', '--disable-webgl', '--disable-dev-shm-usage', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'],
+    });
+    try {
+      const p = await b.newPage();
+      const errors = [];
+      p.on('pageerror', (e) => errors.push(e.message));
+      await p.goto(url, { waitUntil: 'load' });
+      await p.waitForFunction(() => !document.getElementById('message').hidden);
+      expect(await p.$eval('#message-title', (el) => el.textContent)).toBe('This browser has no WebGL');
+      expect(await p.$eval('#mode-name', (el) => el.textContent)).toBe('No WebGL');
+      expect(errors).toEqual([]);
+    } finally {
+      await b.close();
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+});
