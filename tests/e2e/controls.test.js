@@ -1,0 +1,143 @@
+// Every control in the panel, exercised once as a user would (select, click, type), and the
+// page left of the panel must change — or the test says why it should not.
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { createServer } from 'vite';
+import { PNG } from 'pngjs';
+import { launchBrowser } from '../helpers/browser.js';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+let server, browser, close, page;
+const problems = [];
+
+// Controls whose effect is not on the page by design.
+const NO_VISIBLE_CHANGE = {
+  'new light type': 'only chooses what "add light" adds (exercised by it next)',
+  'save PNG (s)': 'downloads a file; tests/e2e/robust.test.js checks the PNG',
+};
+
+beforeAll(async () => {
+  server = await createServer({ root, configFile: path.join(root, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1', hmr: false } });
+  await server.listen();
+  ({ browser, close } = await launchBrowser());
+  page = await browser.newPage();
+  await page.setViewport({ width: 900, height: 700, deviceScaleFactor: 1 });
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  await page.goto(server.resolvedUrls.local[0], { waitUntil: 'load' });
+  await page.waitForFunction(() => Boolean(window.lab && window.lab.ready));
+  await page.evaluate(() => window.lab.ready);
+  // Start from a sphere, so its segments and rings controls are shown; a spot light, so every
+  // light control exists.
+  await page.evaluate(() => window.lab.loadScene({
+    mesh: { shape: 'sphere', segments: 24, rings: 12 },
+    lights: [
+      { type: 'point', position: [1.5, 1, 2], Ia: [0.1, 0.1, 0.1], Id: [0.7, 0.7, 0.7], Is: [0.7, 0.7, 0.7], attenuation: [1, 0, 0.05] },
+      { type: 'spot', position: [-1, 1, 2], direction: [0.4, -0.4, -1], exponent: 5, cutoff: 35, Ia: [0, 0, 0], Id: [0.6, 0.6, 0.6], Is: [0.5, 0.5, 0.5], attenuation: [1, 0, 0] },
+    ],
+  }));
+  // Open every folder.
+  await page.evaluate(() => document.querySelectorAll('.lil-gui.lil-closed > .lil-title').forEach((t) => t.click()));
+  await new Promise((r) => setTimeout(r, 400));
+});
+
+afterAll(async () => {
+  await close?.();
+  await server?.close();
+});
+
+// The page left of the panel (canvas, overlays, plots, captions), as raw RGBA.
+async function view() {
+  const left = await page.evaluate(() => Math.floor(document.querySelector('.lil-gui.lil-root').getBoundingClientRect().left));
+  const png = PNG.sync.read(await page.screenshot({ clip: { x: 0, y: 0, width: left, height: 700 } }));
+  return png.data;
+}
+const settle = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 60)))));
+const changed = (a, b) => { let n = 0; for (let i = 0; i < a.length; i += 4) if (Math.abs(a[i] - b[i]) + Math.abs(a[i + 1] - b[i + 1]) + Math.abs(a[i + 2] - b[i + 2]) > 6) n++; return n; };
+
+// Every controller, by folder path and label, in panel order.
+const listControls = () => page.evaluate(() => [...document.querySelectorAll('.lil-controller')].map((c) => {
+  const folders = [];
+  for (let g = c.closest('.lil-gui'); g; g = g.parentElement?.closest('.lil-gui')) folders.unshift(g.querySelector(':scope > .lil-title')?.textContent);
+  return { id: `${folders.join(' / ')} / ${c.querySelector('.lil-name')?.textContent}`, name: c.querySelector('.lil-name')?.textContent, type: [...c.classList].find((x) => x !== 'lil-controller' && x.startsWith('lil-')), visible: c.offsetParent !== null };
+}));
+
+async function act(id, type) {
+  const handle = await page.evaluateHandle((wanted) => [...document.querySelectorAll('.lil-controller')].find((c) => {
+    const folders = [];
+    for (let g = c.closest('.lil-gui'); g; g = g.parentElement?.closest('.lil-gui')) folders.unshift(g.querySelector(':scope > .lil-title')?.textContent);
+    return `${folders.join(' / ')} / ${c.querySelector('.lil-name')?.textContent}` === wanted;
+  }), id);
+  const el = handle.asElement();
+  if (!el) throw new Error(`control ${id} is gone`);
+  if (type === 'lil-option') {
+    const select = await el.$('select');
+    const next = await select.evaluate((s) => s.options[(s.selectedIndex + 1) % s.options.length].value);
+    await select.select(next);
+  } else if (type === 'lil-boolean') {
+    await (await el.$('input')).click();
+  } else if (type === 'lil-function') {
+    await (await el.$('button')).click();
+  } else if (type === 'lil-number') {
+    const input = await el.$('input');
+    const v = Number(await input.evaluate((i) => i.value));
+    const degrees = /deg/.test(id);
+    const next = v === 0 ? (degrees ? 40 : 0.3) : Math.abs(v) < 1 ? v * 0.5 + 0.3 : v * 0.7;
+    await input.click({ count: 3 });
+    await input.type(String(Number(next.toFixed(3))));
+    await input.press('Enter');
+  } else if (type === 'lil-color') {
+    const input = await el.$('input[type=text]');
+    const v = await input.evaluate((i) => i.value);
+    const next = v.toLowerCase() === 'ff3020' ? '20a0ff' : 'ff3020';
+    await input.click({ count: 3 });
+    await input.type(next);
+    await input.press('Enter');
+  } else {
+    throw new Error(`no way to exercise ${id} (${type})`);
+  }
+}
+
+describe('every control in the panel', () => {
+  it('changes what the page shows', async () => {
+    const all = await listControls();
+    // The mesh selector last: it hides the sphere's controls. Removing lights last: it rebuilds the folders.
+    const order = [
+      ...all.filter((c) => c.name !== 'mesh' && c.name !== 'remove this light'),
+      ...all.filter((c) => c.name === 'remove this light').slice(0, 1),
+      ...all.filter((c) => c.name === 'mesh'),
+    ];
+    const silent = [];
+    const exercised = [];
+    for (const c of order) {
+      // The pitfalls and the lights' highlights show best in Phong shading (no renormalization
+      // is Phong's own): look at them there.
+      if (c.id.includes('/ Pitfalls /') || c.id.includes('/ Lights /')) await page.evaluate(() => { window.lab.scene.shading = 'phong'; window.lab.renderNow(); });
+      await settle();
+      const before = await view();
+      await act(c.id, c.type);
+      await settle();
+      if (c.name === 'mesh') await page.waitForFunction(() => window.lab.scene.mesh.shape !== 'sphere');
+      const n = changed(before, await view());
+      exercised.push(c.id);
+      if (n < 20 && !(c.name in NO_VISIBLE_CHANGE)) silent.push(`${c.id} (${c.type}): ${n} pixels changed`);
+      // Undo what would hide later controls: closing the help, leaving split or difference views.
+      await page.evaluate(() => {
+        document.getElementById('help').hidden = true;
+        if (window.lab.view.difference !== 'off' || window.lab.view.layout !== 'single') { window.lab.view.difference = 'off'; window.lab.view.layout = 'single'; window.lab.requestRender(); }
+      });
+      await settle();
+    }
+    expect(silent).toEqual([]);
+    // Every control was reached (the remove buttons of the other lights do the same as the first).
+    const types = new Set(all.map((c) => c.type));
+    expect([...types].sort()).toEqual(['lil-boolean', 'lil-color', 'lil-function', 'lil-number', 'lil-option']);
+    expect(exercised.length).toBe(order.length);
+    expect(exercised.length).toBeGreaterThan(60);
+  }, 240_000);
+
+  it('logged no console error', () => {
+    expect(problems).toEqual([]);
+  });
+});
