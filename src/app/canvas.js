@@ -9,6 +9,9 @@ export function fitCanvas(out, canvas, fixed) {
     canvas.style.width = `${fixed.width}px`;
     canvas.style.height = `${fixed.height}px`;
   } else {
+    // Back to the stylesheet's size (100vw x 100vh) after a fixed size.
+    canvas.style.width = '';
+    canvas.style.height = '';
     const dpr = window.devicePixelRatio || 1;
     const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
     const h = Math.max(1, Math.round(canvas.clientHeight * dpr));

@@ -164,6 +164,17 @@ describe('robustness in Chromium', () => {
     expect(drawn.frames).toBe(0);
   });
 
+  it('follows the window size and devicePixelRatio', async () => {
+    await page.evaluate(() => window.lab.setSize(null));
+    await page.setViewport({ width: 640, height: 480, deviceScaleFactor: 2 });
+    await frames(3);
+    const size = await page.evaluate(() => { const c = document.getElementById('view'); return [c.width, c.height, c.clientWidth, c.clientHeight]; });
+    expect(size).toEqual([1280, 960, 640, 480]);
+    await page.setViewport({ width: 500, height: 400, deviceScaleFactor: 1 });
+    await frames(3);
+    expect(await page.evaluate(() => { const c = document.getElementById('view'); return [c.width, c.height]; })).toEqual([500, 400]);
+  });
+
   it('logged no console error in the whole run', () => {
     // The shader test's ShaderError is shown in the page, not logged.
     expect(problems).toEqual([]);
