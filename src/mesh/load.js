@@ -4,14 +4,15 @@ import { sphere } from './sphere.js';
 import { cube } from './cube.js';
 import { teapot, bunny } from './models.js';
 import { parseOBJ } from './obj.js';
-import { weld } from './weld.js';
 import { fitUnitSphere } from './fit.js';
 
 export async function loadMesh(spec, { readText } = {}) {
   let mesh;
   if (spec.obj !== undefined) {
     if (!readText) throw new Error(`cannot read ${spec.obj}: no file reader was given`);
-    mesh = weld(parseOBJ(await readText(spec.obj), { source: spec.obj }));
+    // parseOBJ merges repeated positions itself (exactly, as weld(mesh, { tolerance: 0 }) did
+    // here before); its warnings and welded count ride along on the mesh.
+    mesh = parseOBJ(await readText(spec.obj), { source: spec.obj });
   } else if (spec.shape === 'sphere') {
     mesh = sphere({ segments: spec.segments, rings: spec.rings, radius: spec.radius });
   } else if (spec.shape === 'cube') {

@@ -139,7 +139,7 @@ describe('vertexNormals (the lecture\'s average, computed in O(F))', () => {
 
   it('rejects weightings it does not implement, by name', () => {
     const { positions, cells } = cube();
-    expect(() => vertexNormals(positions, cells, { weighting: 'area' })).toThrow(/weighting "area"/);
+    expect(() => vertexNormals(positions, cells, { weighting: 'cotan' })).toThrow(/weighting "cotan" is not one of unweighted, area, angle, max/);
   });
 });
 

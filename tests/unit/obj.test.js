@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
-import { readFileSync } from 'node:fs';
-import { parseOBJ, OBJError, weld } from '../../src/index.js';
+import { readFileSync, readdirSync } from 'node:fs';
+import { parseOBJ, OBJError, weld, OBJ_SIZE_LIMIT, formatOBJ, formatFloat32, bunny, vertexNormals } from '../../src/index.js';
 
 describe('parseOBJ', () => {
   it('reads v and f lines into typed arrays, 0-based', () => {
@@ -71,5 +71,206 @@ describe('weld', () => {
     const m = weld({ positions: new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0]), cells: new Uint32Array([0, 1, 2, 3, 5, 4]) });
     expect([...m.positions]).toEqual([0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0]);
     expect([...m.cells]).toEqual([0, 1, 2, 1, 3, 2]);
+  });
+});
+
+// ---- The full format: every form, every error, the warnings, and robustness. ----
+
+const fixture = (name) => readFileSync(new URL(`../fixtures/${name}`, import.meta.url), 'utf8');
+
+function closedOutward({ positions: P, cells }) {
+  const directed = new Set();
+  let volume = 0;
+  for (let c = 0; c < cells.length; c += 3) {
+    for (let k = 0; k < 3; k++) directed.add(`${cells[c + k]}>${cells[c + ((k + 1) % 3)]}`);
+    const [a, b, d] = [0, 1, 2].map((k) => cells[c + k] * 3);
+    volume += (P[a] * (P[b + 1] * P[d + 2] - P[b + 2] * P[d + 1]) - P[a + 1] * (P[b] * P[d + 2] - P[b + 2] * P[d]) + P[a + 2] * (P[b] * P[d + 1] - P[b + 1] * P[d])) / 6;
+  }
+  const closed = [...directed].every((e) => { const [a, b] = e.split('>'); return directed.has(`${b}>${a}`); });
+  return { closed, volume };
+}
+
+describe('parseOBJ: the format', () => {
+  it.each([
+    ['LF', fixture('forms.obj')],
+    ['CRLF', fixture('forms-crlf.obj')],
+    ['lone CR', fixture('forms.obj').replace(/\n/g, '\r')],
+    ['a byte-order mark', `\ufeff${fixture('forms.obj')}`],
+    ['no final line end', fixture('forms.obj').trimEnd()],
+  ])('reads every index form, negative indices, polygons, comments and continuations (%s)', (_, text) => {
+    const m = parseOBJ(text, { source: 'forms.obj' });
+    expect(m.positions.length / 3).toBe(8);
+    expect(m.cells.length / 3).toBe(12); // 5 quads fanned into 2, and 2 triangles
+    expect(m.warnings).toEqual([]);
+    expect(m.welded).toBe(0);
+    expect(closedOutward(m)).toEqual({ closed: true, volume: expect.closeTo(1, 6) }); // the unit cube
+  });
+
+  it('counts lines as an editor does: CRLF is one line end, a continued statement reports its first line', () => {
+    const text = 'v 0 0 0\r\nv 1 0 0\r\n# comment \\\r\nstill the comment\r\nv 0 1 \\\r\n 0\r\n\r\nf 1 2 9\r\n';
+    let err;
+    try { parseOBJ(text); } catch (e) { err = e; }
+    expect(err.line).toBe(8);
+    expect(() => parseOBJ('v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 4\r')).toThrow(/line 4:/);
+    const ok = parseOBJ('v 0 0 0\nv 1 \\\n0 0\nv 0 1 0\nf 1 2 3 # the end \\\n');
+    expect([...ok.positions]).toEqual([0, 0, 0, 1, 0, 0, 0, 1, 0]);
+  });
+
+  it('reads numbers as Number() does, in every notation', () => {
+    const tokens = ['0.1', '-.5', '+2.', '1e-7', '-1.5E+3', '123456789012345678', '0.000000000000000000000000123', '3.4028234e38', '-0', '007', '1e-46'];
+    const text = `v ${tokens.slice(0, 3).join(' ')}\nv ${tokens.slice(3, 6).join(' ')}\nv ${tokens.slice(6, 9).join(' ')}\nv ${tokens[9]} ${tokens[10]} 0\nf 1 2 3\n`;
+    const m = parseOBJ(text, { weld: false });
+    const expected = [...tokens, '0'].map((t) => Math.fround(Number(t)));
+    expect([...m.positions]).toEqual(expected);
+    expect(Object.is(m.positions[8], -0)).toBe(true);
+  });
+
+  it('merges repeated positions (by position index, whatever the vt and vn), unless told not to', () => {
+    const text = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 0 0\nvt 0 0\nvn 0 0 1\nvn 0 0 -1\nf 1/1/1 2/1/1 3/1/1\nf 3/1/2 4/1/2 1/1/2\n';
+    const m = parseOBJ(text);
+    expect(m.welded).toBe(1);
+    expect(m.positions.length / 3).toBe(3);
+    expect([...m.cells]).toEqual([0, 1, 2, 2, 1, 0]);
+    expect(parseOBJ(text, { weld: false }).positions.length / 3).toBe(4);
+    // With a tolerance (relative to the box's diagonal), near-equal positions merge too.
+    const near = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1.0000001 0 0\nf 1 2 3\nf 3 4 1\n';
+    expect(parseOBJ(near).welded).toBe(0);
+    expect(parseOBJ(near, { tolerance: 1e-6 }).welded).toBe(1);
+  });
+
+  it('warns, with the line, on non-planar and concave polygons and on what it ignores', () => {
+    const m = parseOBJ(fixture('warnings.obj'));
+    expect(m.warnings.map((w) => w.line)).toEqual([9, 11, 12, 13, 14, 17]);
+    const reasons = m.warnings.map((w) => w.reason);
+    expect(reasons[0]).toMatch(/^non-planar 4-gon/);
+    expect(reasons[1]).toMatch(/^concave 5-gon \(at its vertex 2\)/);
+    expect(reasons[2]).toMatch(/"l" \(line\) elements are not drawn/);
+    expect(reasons[3]).toMatch(/free-form geometry \("cstype"\)/);
+    expect(reasons[4]).toMatch(/free-form geometry \("curv"\)/);
+    expect(reasons[5]).toMatch(/unknown statement "thing"/);
+    expect(m.warningCount).toBe(6);
+    expect(m.cells.length / 3).toBe(2 + 3 + 1);
+  });
+
+  it('calls a quad non-planar from a fold of about a tenth of a degree, not from rounding', () => {
+    // Newell's plane of (0,0,0) (1,0,0) (1,1,0) (0,1,h): each vertex is h/4 off it, against a
+    // radius of 0.707. h = 0.01 (0.35% of the radius) warns; h = 1e-5, the rounding of
+    // coordinates printed with 5 decimals, does not.
+    const quad = (h) => parseOBJ(`v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 ${h}\nf 1 2 3 4\n`).warnings;
+    expect(quad(0.01)).toEqual([{ line: 5, reason: expect.stringMatching(/^non-planar 4-gon \(a vertex is 0\.0035 of its radius off its plane\)/) }]);
+    expect(quad(1e-5)).toEqual([]);
+  });
+
+  it('keeps the first 100 warnings and counts them all', () => {
+    const text = 'v 0 0 0\nv 1 0 0\nv 1 1 1\nv 0 1 0\n' + 'f 1 2 3 4\n'.repeat(150);
+    const m = parseOBJ(text);
+    expect(m.warnings).toHaveLength(100);
+    expect(m.warningCount).toBe(150);
+    expect(m.warnings[99].line).toBe(104);
+  });
+
+  const errorFixtures = readdirSync(new URL('../fixtures/', import.meta.url)).filter((f) => f.startsWith('bad-')).sort();
+  it('has an error fixture for each kind of error', () => expect(errorFixtures.length).toBeGreaterThanOrEqual(13));
+  it.each(errorFixtures)('rejects %s with the line and reason its first line states', (name) => {
+    const text = fixture(name);
+    const [, line, reason] = /^# error(?: at line (\d+))?: ([^\r\n]*)/.exec(text);
+    let err;
+    try { parseOBJ(text, { source: name }); } catch (e) { err = e; }
+    expect(err).toBeInstanceOf(OBJError);
+    expect(err.source).toBe(name);
+    expect(err.line).toBe(line ? Number(line) : null);
+    expect(err.reason.startsWith(reason)).toBe(true);
+    expect(err.message).toBe(`${name}: ${line ? `line ${line}: ` : ''}${err.reason}`);
+  });
+
+  it('refuses text over the size limit, before reading any of it', () => {
+    expect(OBJ_SIZE_LIMIT).toBe(64 * 1024 * 1024);
+    let err;
+    try { parseOBJ('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n', { limit: 16, source: 'big.obj' }); } catch (e) { err = e; }
+    expect(err).toBeInstanceOf(OBJError);
+    expect(err.line).toBeNull();
+    expect(err.reason).toMatch(/more than the 0\.0 MiB limit/);
+    expect(() => parseOBJ(42)).toThrow(OBJError);
+  });
+});
+
+describe('parseOBJ and formatOBJ: the bunny round trip', () => {
+  it.each([['positions only', false], ['with normals and uvs', true]])('gives the bunny back bit for bit (%s)', async (_, extras) => {
+    const m = await bunny();
+    const normals = extras ? vertexNormals(m.positions, m.cells) : null;
+    const uvs = extras ? new Float32Array(m.positions.length / 3 * 2).map((_, i) => (i % 7) / 7) : null;
+    const text = formatOBJ({ ...m, normals, uvs }, { comment: 'the Stanford bunny' });
+    const back = parseOBJ(text);
+    expect(back.positions).toEqual(m.positions);
+    expect(back.cells).toEqual(m.cells);
+    expect(back.warnings).toEqual([]);
+  });
+
+  it('prints each float32 with the fewest digits that read back as it', () => {
+    expect(formatFloat32(0.1)).toBe('0.1');
+    expect(formatFloat32(Math.fround(0.1))).toBe('0.1');
+    expect(formatFloat32(1 / 3)).toBe('0.33333334');
+    expect(formatFloat32(-0)).toBe('0');
+    expect(formatFloat32(1e21)).toBe('1e21');
+    expect(formatFloat32(1.5e-40)).toBe(String(Number(formatFloat32(1.5e-40))));
+    for (const x of [Math.PI, -123.456, 3.4028234663852886e38, 1.401298464324817e-45, 65504.0001]) {
+      expect(Math.fround(Number(formatFloat32(x)))).toBe(Math.fround(x));
+    }
+  });
+});
+
+describe('parseOBJ: robustness (a taste of the fuzzing to come)', () => {
+  // A seeded generator, so a failure is reproducible.
+  function rng(seed) {
+    let s = seed >>> 0;
+    return () => { s = (Math.imul(s, 1664525) + 1013904223) >>> 0; return s / 2 ** 32; };
+  }
+
+  it('either reads or throws an OBJError for 500 mutations of a valid file, none hanging', () => {
+    const base = fixture('forms.obj');
+    const alphabet = ' \t\n\r/\\#-+.e0123456789vfnt';
+    const random = rng(12345);
+    let read = 0, rejected = 0;
+    for (let k = 0; k < 500; k++) {
+      let text = base;
+      const edits = 1 + Math.floor(random() * 8);
+      for (let e = 0; e < edits; e++) {
+        const at = Math.floor(random() * text.length);
+        const ch = alphabet[Math.floor(random() * alphabet.length)];
+        const op = random();
+        text = op < 0.33 ? text.slice(0, at) + text.slice(at + 1) : op < 0.66 ? text.slice(0, at) + ch + text.slice(at) : text.slice(0, at) + ch + text.slice(at + 1);
+      }
+      const t0 = performance.now();
+      try {
+        const m = parseOBJ(text);
+        const n = m.positions.length / 3;
+        expect(m.cells.every((i) => i < n)).toBe(true);
+        expect(m.positions.every(Number.isFinite)).toBe(true);
+        read++;
+      } catch (err) {
+        if (!(err instanceof OBJError)) throw err;
+        expect(typeof err.reason).toBe('string');
+        rejected++;
+      }
+      // A 1.3 KB text takes well under a millisecond; a second means a hang (on a loaded
+      // machine a GC pause can take a tenth of that, so no tighter).
+      expect(performance.now() - t0).toBeLessThan(1000);
+    }
+    expect(read).toBeGreaterThan(0);
+    expect(rejected).toBeGreaterThan(0);
+  });
+
+  it.each([
+    ['a 500,000-vertex polygon', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf ' + '1 2 3 '.repeat(166666) + '\n'],
+    ['a million-digit number', `v 1${'0'.repeat(1e6)} 0 0\nf 1 1 1\n`],
+    ['a million continuations', `v 0 0 0${' \\\n'.repeat(1e6)}\nf 1 1 1\n`],
+    ['a million slashes', `v 0 0 0\nf 1${'/'.repeat(1e6)}\n`],
+    ['a million comment characters', `#${'#'.repeat(1e6)}\nv 0 0 0\nf 1 1 1\n`],
+    ['a million unknown statements', 'x\n'.repeat(5e5) + 'v 0 0 0\nf 1 1 1\n'],
+  ])('takes time linear in the text for %s', (_, text) => {
+    const t0 = performance.now();
+    try { parseOBJ(text); } catch (err) { if (!(err instanceof OBJError)) throw err; }
+    // Each is 1-3 MB; a linear pass takes tens of milliseconds. A quadratic one would take hours.
+    expect(performance.now() - t0).toBeLessThan(2000);
   });
 });

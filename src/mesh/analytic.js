@@ -1,0 +1,33 @@
+// The shapes whose true normal is known in closed form, and that normal as a function of the
+// position: what the vertex normals of a tessellation are measured against (normal-error.js).
+// The function has the gl-matrix shape normalAt(out, x, y, z) -> out, so a caller can run it
+// over a mesh without allocating.
+import { torusNormal } from './torus.js';
+import { ellipsoidNormal } from './ellipsoid.js';
+
+/** The unit sphere's (any radius, centred at the origin) normal: p / |p|. */
+export function sphereNormal(out, x, y, z) {
+  const len = Math.hypot(x, y, z);
+  out[0] = x / len; out[1] = y / len; out[2] = z / len;
+  return out;
+}
+
+/**
+ * normalAt(out, x, y, z) for a shape spec with the generators' parameter names, or null for
+ * a shape with no closed-form normal (cube edges, teapot, bunny, OBJ files):
+ * { shape: 'sphere' }, { shape: 'torus', radius }, { shape: 'ellipsoid', radii }.
+ */
+export function analyticNormal(spec) {
+  switch (spec?.shape) {
+    case 'sphere': return sphereNormal;
+    case 'torus': {
+      const radius = spec.radius ?? 1;
+      return (out, x, y, z) => torusNormal(out, x, y, z, radius);
+    }
+    case 'ellipsoid': {
+      const radii = spec.radii ?? [1, 0.75, 0.5];
+      return (out, x, y, z) => ellipsoidNormal(out, x, y, z, radii);
+    }
+    default: return null;
+  }
+}
