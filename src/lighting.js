@@ -6,19 +6,42 @@
 // Here lights are scene lights as the scene file gives them: positions and directions in the
 // same space as the point p (the tests use world space; the GPU works in eye space, where the
 // renderer has moved them). Directions need not be unit length: they are normalized here.
+//
+// Every function takes an optional last argument `ar`, the arithmetic: `round(x)` is applied
+// to the result of each operation (in the order the GLSL evaluates them), `length3(x, y, z)` is
+// GLSL's length() and `pow(x, y)` its pow(). The default, FLOAT64, is plain JavaScript: round is
+// the identity and length3 is Math.hypot, so without `ar` every result is what it always was.
+// src/reference/precision.js makes float32 and mediump (fp16) arithmetics, to see what a
+// shader's precision costs.
 
-const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+/** JavaScript's own arithmetic (float64): what every function here uses when given none. */
+export const FLOAT64 = Object.freeze({ name: 'float64', round: (x) => x, length3: Math.hypot, pow: Math.pow });
 
-/** float attenuation(vec3 abc, float d): 1 / (a + b d + c d^2). */
-export function attenuation(abc, d) {
-  return 1 / (abc[0] + abc[1] * d + abc[2] * d * d);
+const dot = (a, b, R) => R(R(R(a[0] * b[0]) + R(a[1] * b[1])) + R(a[2] * b[2]));
+
+/** MAX_ATTENUATION of the GLSL: a light on the surface (d -> 0, a = 0) saturates instead of NaN. */
+export const MAX_ATTENUATION = 1e4;
+
+/** float attenuation(vec3 abc, float d): min(1 / (a + b d + c d^2), MAX_ATTENUATION). */
+export function attenuation(abc, d, ar = FLOAT64) {
+  const R = ar.round;
+  return Math.min(R(1 / R(R(abc[0] + R(abc[1] * d)) + R(R(abc[2] * d) * d))), MAX_ATTENUATION);
+}
+
+/** vec3 normalize(vec3 a): a / |a| (GLSL's built-in, as the shaders use it on n, v and h). */
+export function normalize(out, a, ar = FLOAT64) {
+  const R = ar.round;
+  const l = ar.length3(a[0], a[1], a[2]);
+  out[0] = R(a[0] / l); out[1] = R(a[1] / l); out[2] = R(a[2] / l);
+  return out;
 }
 
 /** The halfway vector h = (i + v) / |i + v| (Blinn-Phong). */
-export function halfway(out, i, v) {
-  const x = i[0] + v[0], y = i[1] + v[1], z = i[2] + v[2];
-  const l = Math.hypot(x, y, z);
-  out[0] = x / l; out[1] = y / l; out[2] = z / l;
+export function halfway(out, i, v, ar = FLOAT64) {
+  const R = ar.round;
+  const x = R(i[0] + v[0]), y = R(i[1] + v[1]), z = R(i[2] + v[2]);
+  const l = ar.length3(x, y, z);
+  out[0] = R(x / l); out[1] = R(y / l); out[2] = R(z / l);
   return out;
 }
 
@@ -26,22 +49,25 @@ export function halfway(out, i, v) {
  * vec3 phongReflection(n, i, v, h, Ia, Id, Is, m): Ra + Rd + Rs for unit n, i, v (and h, used
  * by Blinn-Phong only) and attenuated intensities. m = { ka, kd, ks, alpha, specular }.
  */
-export function phongReflection(out, n, i, v, h, Ia, Id, Is, m) {
-  const costheta = dot(i, n);
+export function phongReflection(out, n, i, v, h, Ia, Id, Is, m, ar = FLOAT64) {
+  const R = ar.round;
+  const costheta = dot(i, n, R);
   const diffuse = Math.max(costheta, 0);
   let cosphi;
   if (m.specular === 'blinn-phong') {
-    cosphi = dot(n, h);
+    cosphi = dot(n, h, R);
   } else {
     // r = 2 (i . n) n - i
-    const r0 = 2 * costheta * n[0] - i[0], r1 = 2 * costheta * n[1] - i[1], r2 = 2 * costheta * n[2] - i[2];
-    cosphi = r0 * v[0] + r1 * v[1] + r2 * v[2];
+    const c2 = R(2 * costheta);
+    const r0 = R(R(c2 * n[0]) - i[0]), r1 = R(R(c2 * n[1]) - i[1]), r2 = R(R(c2 * n[2]) - i[2]);
+    cosphi = R(R(R(r0 * v[0]) + R(r1 * v[1])) + R(r2 * v[2]));
   }
   const costhetag0 = costheta > 0 ? 1 : 0;
   const hasSpecular = m.ks[0] > 0 || m.ks[1] > 0 || m.ks[2] > 0; // SPECULAR 0: no term at all
-  const shine = hasSpecular ? Math.pow(Math.max(cosphi, 0), m.alpha) * costhetag0 : 0;
+  // No pow where r.v <= 0, as in the GLSL: pow(0, 0) is undefined there (JS would say 1).
+  const shine = hasSpecular && cosphi > 0 ? ar.pow(cosphi, m.alpha) * costhetag0 : 0;
   for (let k = 0; k < 3; k++) {
-    out[k] = m.ka[k] * Ia[k] + m.kd[k] * Id[k] * diffuse + m.ks[k] * Is[k] * shine;
+    out[k] = R(R(R(m.ka[k] * Ia[k]) + R(R(m.kd[k] * Id[k]) * diffuse)) + R(R(m.ks[k] * Is[k]) * shine));
   }
   return out;
 }
@@ -50,48 +76,71 @@ export function phongReflection(out, n, i, v, h, Ia, Id, Is, m) {
  * What one light delivers at point p: { i, f } with i the unit vector towards the light and f
  * the factor on its intensities (attenuation, and the spot's cone), as in lights.glsl.
  */
-export function incidence(L, p) {
+export function incidence(L, p, ar = FLOAT64, n = null) {
+  const R = ar.round;
   if (L.type === 'directional') {
-    const l = Math.hypot(...L.direction);
-    return { i: [-L.direction[0] / l, -L.direction[1] / l, -L.direction[2] / l], f: 1 };
+    const l = ar.length3(L.direction[0], L.direction[1], L.direction[2]);
+    return { i: [R(-L.direction[0] / l), R(-L.direction[1] / l), R(-L.direction[2] / l)], f: 1 };
   }
-  const tx = L.position[0] - p[0], ty = L.position[1] - p[1], tz = L.position[2] - p[2];
-  const d = Math.hypot(tx, ty, tz);
-  const i = [tx / d, ty / d, tz / d];
-  let f = attenuation(L.attenuation, d);
+  const tx = R(L.position[0] - p[0]), ty = R(L.position[1] - p[1]), tz = R(L.position[2] - p[2]);
+  const d = ar.length3(tx, ty, tz);
+  // A light exactly at p has no direction: the GLSL's TO_LIGHT takes i = n there.
+  const i = d > 0 ? [R(tx / d), R(ty / d), R(tz / d)] : n ? [n[0], n[1], n[2]] : [0, 0, 0];
+  let f = attenuation(L.attenuation, d, ar);
   if (L.type === 'spot') {
-    const ul = Math.hypot(...L.direction);
+    const ul = ar.length3(L.direction[0], L.direction[1], L.direction[2]);
     // cos theta_s = u . (p - p0) / |p - p0| = u . (-i)
-    const cosS = -(L.direction[0] * i[0] + L.direction[1] * i[1] + L.direction[2] * i[2]) / ul;
-    const cosCutoff = Math.cos((L.cutoff * Math.PI) / 180);
-    f *= cosS >= cosCutoff && cosS > 0 ? Math.pow(cosS, L.exponent) : 0;
+    const cosS = R(-R(R(R(L.direction[0] * i[0]) + R(L.direction[1] * i[1])) + R(L.direction[2] * i[2])) / ul);
+    const cosCutoff = R(Math.cos((L.cutoff * Math.PI) / 180)); // a uniform: computed on the CPU
+    f = R(f * (cosS >= cosCutoff && cosS > 0 ? ar.pow(cosS, L.exponent) : 0));
   }
   return { i, f };
 }
 
-/** vec3 lighting(p, n, v): the sum over every light (not clamped; the caller clamps once). */
-export function lighting(out, lights, m, p, n, v) {
+// The sum over every light of lights.glsl's lighting(). `halfways` is null, or one vector per
+// light (by index in `lights`; ambient entries unused): the interpolated v_halfway varyings
+// that HALFWAY_VARYINGS reads instead of forming h from i and v.
+function sumLights(out, lights, m, p, n, v, halfways, ar) {
+  const R = ar.round;
   out[0] = 0; out[1] = 0; out[2] = 0;
   const one = [0, 0, 0];
   const h = [0, 0, 0];
   const zero = [0, 0, 0];
-  for (const L of lights) {
+  const scaled = (f) => (x) => R(f * x);
+  for (let k = 0; k < lights.length; k++) {
+    const L = lights[k];
     if (L.type === 'ambient') {
-      for (let k = 0; k < 3; k++) out[k] += m.ka[k] * L.Ia[k];
+      for (let c = 0; c < 3; c++) out[c] = R(out[c] + R(m.ka[c] * L.Ia[c]));
       continue;
     }
-    const { i, f } = incidence(L, p);
-    halfway(h, i, v);
-    const Ia = L.type === 'directional' ? zero : L.Ia.map((x) => f * x);
-    phongReflection(one, n, i, v, h, Ia, L.Id.map((x) => f * x), L.Is.map((x) => f * x), m);
-    out[0] += one[0]; out[1] += one[1]; out[2] += one[2];
+    const { i, f } = incidence(L, p, ar, n);
+    if (halfways) normalize(h, halfways[k], ar);
+    else halfway(h, i, v, ar);
+    const Ia = L.type === 'directional' ? zero : L.Ia.map(scaled(f));
+    phongReflection(one, n, i, v, h, Ia, L.Id.map(scaled(f)), L.Is.map(scaled(f)), m, ar);
+    out[0] = R(out[0] + one[0]); out[1] = R(out[1] + one[1]); out[2] = R(out[2] + one[2]);
   }
   return out;
 }
 
+/** vec3 lighting(p, n, v): the sum over every light (not clamped; the caller clamps once). */
+export function lighting(out, lights, m, p, n, v, ar = FLOAT64) {
+  return sumLights(out, lights, m, p, n, v, null, ar);
+}
+
+/**
+ * lighting(p, n, v) as lights.glsl compiles it with HALFWAY_VARYINGS (Phong shading with
+ * Blinn-Phong, at most six lights): light k's h is normalize(halfways[k]), the halfway vector
+ * phong.vert formed at the vertices and the rasterizer interpolated, not (i + v) / |i + v| here.
+ * `halfways` has one entry per light in `lights` (ambient entries are never read).
+ */
+export function lightingHalfwayVaryings(out, lights, m, p, n, v, halfways, ar = FLOAT64) {
+  return sumLights(out, lights, m, p, n, v, halfways, ar);
+}
+
 /** Shorthand for one point light: lighting(out, [L], m, p, n, v). */
-export function pointLightReflection(out, L, m, p, n, v) {
-  return lighting(out, [{ type: 'point', ...L }], m, p, n, v);
+export function pointLightReflection(out, L, m, p, n, v, ar = FLOAT64) {
+  return lighting(out, [{ type: 'point', ...L }], m, p, n, v, ar);
 }
 
 /** clamp(x, 0.0, 1.0) per component. */

@@ -139,3 +139,23 @@ describe('pointLightReflection and lighting', () => {
     expect(out[0]).toBeCloseTo(2 * (0.5 + 0.5 + 1), 12);
   });
 });
+
+describe('the guards the shaders have too', () => {
+  it('gives no highlight where r . v <= 0 even with shininess 0 (pow(0, 0) is undefined in GLSL)', () => {
+    const i = [0, 0, 1], v = [1, 0, 0]; // r = i, r . v = 0
+    const out = phongReflection([], [0, 0, 1], i, v, [0, 0, 1], I(0), I(0), I(1), { ...m, alpha: 0 });
+    expect(out[0]).toBe(0);
+    const out2 = phongReflection([], [0, 0, 1], [0, 0.6, 0.8], [0, 0, 1], [0, 0, 1], I(0), I(0), I(1), { ...m, alpha: 0 });
+    expect(out2[0]).toBe(1); // r . v > 0: x^0 = 1
+  });
+
+  it('caps attenuation, so a light on the surface saturates instead of dividing by zero', () => {
+    expect(attenuation([0, 0, 1], 0)).toBe(1e4);
+    expect(attenuation([0, 0, 1], 1e-3)).toBe(1e4);
+    expect(attenuation([0, 0, 1], 0.5)).toBe(4);
+    const L = { type: 'point', position: [0, 0, 0], Ia: I(0), Id: I(1), Is: I(0), attenuation: [0, 0, 1] };
+    const out = lighting([], [L], m, [0, 0, 0], [0, 0, 1], [0, 0, 1]);
+    expect(out.every(Number.isFinite)).toBe(true);
+    expect(out[0]).toBe(0.5 * 1e4); // i = n: cos theta = 1, times the cap
+  });
+});
