@@ -8,6 +8,8 @@ import { loadMesh } from '../mesh/load.js';
 import { orbit, zoom } from '../orbit.js';
 import { buildPanel, VIEW_LAYOUTS } from './panel.js';
 import { differenceHeatmap } from './heatmap.js';
+import { referenceImage } from '../reference/reference.js';
+import { chooseCheapest } from './auto.js';
 import { probe } from '../probe.js';
 import { pixelRay } from '../rays.js';
 import { faceNormals, vertexNormals } from '../normals.js';
@@ -59,7 +61,7 @@ function start() {
   const scene = initial ?? readScene(structuredClone(DEFAULT_SCENE), { source: 'default scene' });
   const view = {
     layout: 'single', difference: 'off', markers: true, glsl: false, plots: true, selectedLight: 0,
-    pitfalls: { ...NO_PITFALLS },
+    pitfalls: { ...NO_PITFALLS }, budget: 2,
   };
   const state = { size: { width: 1, height: 1 }, gpu: null, mesh: null, meshSpec: scene.mesh, fixedSize: null, pending: false, lastFrameMs: 0, shownProgram: null, lost: false, urlTimer: 0, lastPush: 0 };
 
@@ -118,7 +120,21 @@ function start() {
   const DIFFERENCE_PAIRS = {
     'Gouraud vs Phong': ['gouraud', 'phong'], 'flat vs Phong': ['flat', 'phong'], 'flat vs Gouraud': ['flat', 'gouraud'],
   };
+  // The exact reference for the current scene and size, kept until either changes (it is
+  // computed in JavaScript: a ray cast for a sphere, a float64 rasterization otherwise).
+  function exactReference(size) {
+    const key = `${sceneToHash(scene)}|${size.width}x${size.height}`;
+    if (state.reference?.key !== key) state.reference = { key, image: referenceImage(scene, state.mesh, { width: size.width, height: size.height }) };
+    return state.reference.image;
+  }
+
   function drawDifference(size) {
+    if (view.difference === 'mode vs exact reference') {
+      renderer.draw(state.gpu, scene, { ...size, pitfalls: view.pitfalls });
+      const heat = differenceHeatmap(readImage(gl), exactReference(size));
+      paintHeat(heat, size, `|${scene.shading} − exact|`);
+      return heat;
+    }
     const pair = DIFFERENCE_PAIRS[view.difference];
     const [a, b] = pair ?? [scene.shading, scene.shading];
     renderer.draw(state.gpu, scene, { ...size, mode: a, pitfalls: pair ? NO_PITFALLS : view.pitfalls });
@@ -126,11 +142,35 @@ function start() {
     renderer.draw(state.gpu, scene, { ...size, mode: b });
     const imgB = readImage(gl);
     const heat = differenceHeatmap(imgA, imgB);
+    paintHeat(heat, size, `|${a}${pair ? '' : ' with pitfalls'} − ${b}|`);
+    return heat;
+  }
+
+  function paintHeat(heat, size, what) {
     const c = $('heat');
     c.width = size.width; c.height = size.height;
     c.getContext('2d').putImageData(new ImageData(heat.image.data, size.width, size.height), 0, 0);
-    $('heat-legend').textContent = `|${a}${pair ? '' : ' with pitfalls'} − ${b}|: max ${heat.max}/255, mean ${heat.mean.toFixed(2)}/255, ${heat.differing} pixels differ · black 0 → red → yellow → white ${heat.scale}/255`;
-    return heat;
+    $('heat-legend').textContent = `${what}: max ${heat.max}/255, mean ${heat.mean.toFixed(2)}/255, ${heat.differing} pixels differ · black 0 → red → yellow → white ${heat.scale}/255`;
+  }
+
+  async function runAuto() {
+    $('auto-result').textContent = 'Measuring…';
+    $('auto-result').hidden = false;
+    await new Promise((r) => setTimeout(r, 0));
+    const result = chooseCheapest({ gl, renderer, scene, current: state.gpu, budget: view.budget });
+    if (result.choice) {
+      scene.shading = result.choice.mode;
+      if (result.choice.segments) {
+        await setMesh({ shape: 'sphere', segments: result.choice.segments, rings: result.choice.segments / 2, radius: scene.mesh.radius, fit: false });
+        panel.setMesh(scene.mesh);
+      }
+      panel.refresh();
+    }
+    const table = result.rows.map((r) => `${r.mode.padEnd(8)}${r.segments ? String(r.segments).padStart(4) : '   -'}  ${r.ms.toFixed(2).padStart(7)} ms  p99 ${String(r.p99).padStart(3)}  max ${String(r.max).padStart(3)}`);
+    $('auto-result').textContent = `Auto: ${result.reason}\n\nmode   segs     frame   error (/255, at 160²)\n${table.join('\n')}`;
+    state.auto = result;
+    requestRender();
+    return result;
   }
 
   const onePixel = new Uint8Array(4);
@@ -261,6 +301,7 @@ function start() {
     scene,
     view,
     onScreenshot: () => saveScreenshot(),
+    onAuto: () => runAuto(),
     onHelp: () => { $('help').hidden = !$('help').hidden; },
     meshChoices: ['sphere', 'cube', 'teapot', 'bunny', ...objChoices],
     onChange: () => { updateLightViews(); requestRender(); },
@@ -405,6 +446,7 @@ function start() {
     /** The probe at a point of the canvas (client coordinates), as a click would show it. */
     probeAt,
     get heat() { return state.heat; },
+    runAuto,
   };
 }
 

@@ -15,7 +15,7 @@ export const VIEW_LAYOUTS = Object.freeze({
   'Phong | Blinn-Phong (4α)': ['phong-specular', 'blinn-specular'],
 });
 // The difference map: off, or |A - B| between two shading modes (the pitfalls apply to A).
-export const DIFFERENCES = Object.freeze(['off', 'Gouraud vs Phong', 'flat vs Phong', 'flat vs Gouraud', 'with pitfalls vs without']);
+export const DIFFERENCES = Object.freeze(['off', 'mode vs exact reference', 'Gouraud vs Phong', 'flat vs Phong', 'flat vs Gouraud', 'with pitfalls vs without']);
 
 // A new light of each type, placed where it shows on the default view.
 export function newLight(type) {
@@ -31,7 +31,7 @@ function vectorControls(folder, vec, label, min, max, onChange) {
   ['x', 'y', 'z'].forEach((axis, i) => folder.add(vec, String(i), min, max, 0.01).name(`${label}.${axis}`).onChange(onChange));
 }
 
-export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, onLightsChange, onResetCamera, onSelectLight, onScreenshot, onHelp }) {
+export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, onLightsChange, onResetCamera, onSelectLight, onScreenshot, onHelp, onAuto }) {
   const gui = new GUI({ title: 'Shading lab' });
   const changed = () => onChange();
   // (lil-gui's dropdown takes an object's keys as the labels)
@@ -132,6 +132,12 @@ export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, o
   viewFolder.addColor(scene, 'background').name('background').onChange(changed);
   viewFolder.add({ save: onScreenshot }, 'save').name('save PNG (s)');
   viewFolder.add({ help: onHelp }, 'help').name('keyboard shortcuts (?)');
+
+  // Auto: the cheapest mode (and, for a sphere, tessellation) within an error budget, measured.
+  const auto = gui.addFolder('Auto');
+  auto.add(view, 'budget', 0.5, 20, 0.5).name('error budget (/255, p99)');
+  auto.add({ choose: onAuto }, 'choose').name('choose the cheapest');
+  auto.close();
 
   // The lecture's warnings, switched on to see what they do (the difference map shows how much).
   const pit = gui.addFolder('Pitfalls');

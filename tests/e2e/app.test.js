@@ -304,6 +304,44 @@ describe('the app in Chromium', () => {
     expect(over / compared).toBeLessThanOrEqual(0.001);
   });
 
+  it('maps a mode against the exact reference: Phong close to it, Gouraud further', async () => {
+    await page.evaluate(async () => {
+      window.lab.view.markers = false;
+      await window.lab.loadScene({ mesh: { shape: 'sphere', segments: 16, rings: 8 }, material: { ka: [0.3, 0.3, 0.3], kd: [0.5, 0.5, 0.5], ks: [0.8, 0.8, 0.8], alpha: 32 }, lights: [{ type: 'point', position: [1, 1, 2], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [1, 0, 0] }] });
+      window.lab.setSize(200, 200);
+    });
+    await (await control('difference map')).select('mode vs exact reference');
+    await nextFrame();
+    const phong = await page.evaluate(() => window.lab.heat);
+    expect(await page.$eval('#heat-legend', (el) => el.textContent)).toMatch(/^\|phong − exact\|/);
+    await page.evaluate(() => { window.lab.scene.shading = 'gouraud'; window.lab.renderNow(); });
+    const gouraud = await page.evaluate(() => window.lab.heat);
+    expect(gouraud.mean).toBeGreaterThan(2 * phong.mean);
+    expect(gouraud.max).toBeGreaterThan(40); // the lost highlight
+    await (await control('difference map')).select('off');
+    await page.evaluate(() => { window.lab.scene.shading = 'phong'; window.lab.renderNow(); });
+  });
+
+  it('chooses the cheapest mode and tessellation within the error budget, and says why', async () => {
+    await openFolder('Auto');
+    const budget = await control('error budget (/255, p99)', 'input');
+    await budget.click({ count: 3 });
+    await budget.type('3');
+    await budget.press('Enter');
+    await (await control('choose the cheapest', 'button')).click();
+    await page.waitForFunction(() => /^Auto: /.test(document.getElementById('auto-result').textContent), { timeout: 60000 });
+    const result = await page.evaluate(() => window.lab.runAuto());
+    expect(result.budget).toBe(3);
+    expect(result.rows).toHaveLength(15); // 3 modes x 5 tessellations
+    expect(result.choice).not.toBe(null);
+    expect(result.choice.p99).toBeLessThanOrEqual(3);
+    // The choice is applied: its mode and tessellation are now the scene's.
+    expect(await page.evaluate(() => [window.lab.scene.shading, window.lab.scene.mesh.segments])).toEqual([result.choice.mode, result.choice.segments]);
+    // Flat never meets a 3/255 budget on a curved surface; 8 segments of anything neither.
+    expect(result.rows.filter((r) => r.mode === 'flat').every((r) => r.p99 > 3)).toBe(true);
+    expect(await page.$eval('#auto-result', (el) => el.textContent)).toMatch(/the cheapest of \d+ that meet the budget/);
+  });
+
   it('logged no console error in the whole run, and never reloaded', () => {
     expect(problems).toEqual([]);
     // pushState (the scene in the URL) counts as a navigation too: only the path may not change.

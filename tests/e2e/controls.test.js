@@ -15,6 +15,7 @@ const problems = [];
 const NO_VISIBLE_CHANGE = {
   'new light type': 'only chooses what "add light" adds (exercised by it next)',
   'save PNG (s)': 'downloads a file; tests/e2e/robust.test.js checks the PNG',
+  'error budget (/255, p99)': 'a parameter of "choose the cheapest", exercised next; tests/e2e/app.test.js checks its effect',
 };
 
 beforeAll(async () => {

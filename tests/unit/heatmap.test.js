@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { differenceHeatmap, heatColor } from '../../src/app/heatmap.js';
+import { differenceHeatmap } from '../../src/app/heatmap.js';
 
 const img = (w, h, f) => {
   const data = new Uint8Array(w * h * 4);
@@ -27,10 +27,11 @@ describe('differenceHeatmap', () => {
     expect([...h.image.data.subarray(4, 7)]).toEqual([0, 0, 0]);
   });
 
-  it('ramps black, red, yellow, white', () => {
-    expect(heatColor([], 0)).toEqual([0, 0, 0]);
-    expect(heatColor([], 1 / 3)).toEqual([255, 0, 0]);
-    expect(heatColor([], 2 / 3)).toEqual([255, 255, 0]);
-    expect(heatColor([], 2)).toEqual([255, 255, 255]);
+  it('ramps black, red, yellow, white over the scale', () => {
+    const a = img(4, 1, () => [0, 0, 0]);
+    const b = img(4, 1, (i) => [[0, 0, 0], [10, 0, 0], [20, 0, 0], [30, 0, 0]][i]);
+    const h = differenceHeatmap(a, b, { scale: 30 });
+    const px = (k) => [...h.image.data.subarray(k * 4, k * 4 + 3)];
+    expect([px(0), px(1), px(2), px(3)]).toEqual([[0, 0, 0], [255, 0, 0], [255, 255, 0], [255, 255, 255]]);
   });
 });
