@@ -14,6 +14,7 @@ export { splitCreases, CREASE_ANGLE } from './mesh/creases.js';
 export { boundingBox, boundingDiagonal } from './mesh/bounds.js';
 export { fitUnitSphere } from './mesh/fit.js';
 export { loadMesh } from './mesh/load.js';
+export { withNormals } from './mesh/prepare.js';
 export { faceNormals, vertexNormals, flatAttributes, WEIGHTINGS } from './normals.js';
 export { normalError } from './mesh/normal-error.js';
 export { faceNormalLines, vertexNormalLines } from './mesh/normal-lines.js';

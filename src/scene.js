@@ -20,7 +20,8 @@ export class SceneError extends Error {
 }
 
 export const SHADING_MODES = Object.freeze(['flat', 'gouraud', 'phong']);
-export const SHAPES = Object.freeze(['sphere', 'cube', 'teapot', 'bunny']);
+export const SHAPES = Object.freeze(['sphere', 'cube', 'torus', 'ellipsoid', 'teapot', 'bunny']);
+export const WEIGHTINGS = Object.freeze(['unweighted', 'area', 'angle', 'max']);
 const MODEL_SHAPES = new Set(['teapot', 'bunny']);
 
 // The lecture's lab: a teapot lit by one point light at p0 = (0, 0, .6) with 1/d^2 falloff,
@@ -111,7 +112,7 @@ function readMesh(c, mesh) {
     if (typeof m.obj !== 'string' || m.obj.trim() === '') c.fail('mesh.obj', `expected a path to an OBJ file, got ${describe(m.obj)}`);
     return { obj: m.obj, fit: readFit(c, m.fit, true) };
   }
-  if (!('shape' in m)) c.fail('mesh', 'expected "shape" (one of sphere, cube, teapot, bunny) or "obj" (a path)');
+  if (!('shape' in m)) c.fail('mesh', `expected "shape" (one of ${SHAPES.join(', ')}) or "obj" (a path)`);
   const shape = c.oneOf(m.shape, 'mesh.shape', SHAPES);
   if (shape === 'sphere') {
     c.keys(m, 'mesh', ['shape', 'segments', 'rings', 'radius', 'fit']);
@@ -123,6 +124,36 @@ function readMesh(c, mesh) {
       fit: readFit(c, m.fit, false),
     };
   }
+  if (shape === 'torus') {
+    c.keys(m, 'mesh', ['shape', 'radius', 'tube', 'segments', 'sides', 'fit']);
+    const out = {
+      shape,
+      radius: m.radius === undefined ? 1 : c.number(m.radius, 'mesh.radius', { min: 0, exclusiveMin: true }),
+      tube: m.tube === undefined ? 0.25 : c.number(m.tube, 'mesh.tube', { min: 0, exclusiveMin: true }),
+      segments: m.segments === undefined ? 48 : c.number(m.segments, 'mesh.segments', { min: 3, max: 4096, integer: true }),
+      sides: m.sides === undefined ? 24 : c.number(m.sides, 'mesh.sides', { min: 3, max: 4096, integer: true }),
+      fit: readFit(c, m.fit, false),
+    };
+    if (!(out.tube < out.radius)) c.fail('mesh.tube', `must be less than the radius (${out.radius}): a self-intersecting torus has no well-defined normals`);
+    return out;
+  }
+  if (shape === 'ellipsoid') {
+    c.keys(m, 'mesh', ['shape', 'radii', 'segments', 'rings', 'fit']);
+    return {
+      shape,
+      radii: m.radii === undefined ? [1, 0.75, 0.5] : c.vec3(m.radii, 'mesh.radii', { min: 0, exclusiveMin: true }),
+      segments: m.segments === undefined ? 32 : c.number(m.segments, 'mesh.segments', { min: 3, max: 4096, integer: true }),
+      rings: m.rings === undefined ? 16 : c.number(m.rings, 'mesh.rings', { min: 2, max: 4096, integer: true }),
+      fit: readFit(c, m.fit, false),
+    };
+  }
+  if (shape === 'teapot') {
+    // Without a tessellation: the npm package's 992-triangle teapot; with one: Newell's patches.
+    c.keys(m, 'mesh', ['shape', 'tessellation', 'fit']);
+    const out = { shape, fit: readFit(c, m.fit, true) };
+    if (m.tessellation !== undefined) out.tessellation = c.number(m.tessellation, 'mesh.tessellation', { min: 1, max: 64, integer: true });
+    return out;
+  }
   c.keys(m, 'mesh', ['shape', 'fit']);
   return { shape, fit: readFit(c, m.fit, MODEL_SHAPES.has(shape)) };
 }
@@ -131,6 +162,17 @@ function readFit(c, v, dflt) {
   if (v === undefined) return dflt;
   if (typeof v !== 'boolean') c.fail('mesh.fit', `expected true or false, got ${describe(v)}`);
   return v;
+}
+
+function readNormals(c, n) {
+  if (n === undefined) return { weighting: 'unweighted', creaseAngle: null };
+  c.object(n, 'normals');
+  c.keys(n, 'normals', ['weighting', 'creaseAngle']);
+  return {
+    weighting: n.weighting === undefined ? 'unweighted' : c.oneOf(n.weighting, 'normals.weighting', WEIGHTINGS),
+    // Faces meeting at more than creaseAngle degrees keep separate vertices (a hard edge); null: none.
+    creaseAngle: n.creaseAngle === undefined || n.creaseAngle === null ? null : c.number(n.creaseAngle, 'normals.creaseAngle', { min: 0, max: 180 }),
+  };
 }
 
 function readTransform(c, t) {
@@ -269,9 +311,10 @@ export function readScene(input, { source = null } = {}) {
   const raw = typeof input === 'string' ? parseJSON(input, source) : input;
   const c = checker(source);
   c.object(raw, 'scene');
-  c.keys(raw, '', ['mesh', 'transform', 'camera', 'material', 'lights', 'shading', 'background']);
+  c.keys(raw, '', ['mesh', 'normals', 'transform', 'camera', 'material', 'lights', 'shading', 'background']);
   return {
     mesh: readMesh(c, raw.mesh),
+    normals: readNormals(c, raw.normals),
     transform: readTransform(c, raw.transform),
     camera: readCamera(c, raw.camera),
     material: readMaterial(c, raw.material),

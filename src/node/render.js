@@ -4,6 +4,7 @@ import { readFile } from 'node:fs/promises';
 import path from 'node:path';
 import { readScene } from '../scene.js';
 import { loadMesh } from '../mesh/load.js';
+import { withNormals } from '../mesh/prepare.js';
 import { createRenderer } from '../renderer.js';
 import { createHeadlessContext, readImage, destroyHeadless } from './headless.js';
 
@@ -27,7 +28,7 @@ export function loadSceneMesh(scene, baseDir = process.cwd()) {
       throw new Error(`mesh.obj: cannot read ${p} (${file}): ${err.code === 'ENOENT' ? 'no such file' : err.message}`);
     }
   };
-  return loadMesh(scene.mesh, { readText });
+  return loadMesh(scene.mesh, { readText }).then((mesh) => withNormals(mesh, scene.normals));
 }
 
 /**

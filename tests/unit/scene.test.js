@@ -32,6 +32,14 @@ describe('readScene', () => {
     expect(s.lights).toEqual([{ type: 'point', position: [0, 0, 0.6], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [0, 0, 1] }]);
   });
 
+  it('reads the analytic shapes, the teapot\'s tessellation and the normals entry', () => {
+    expect(readScene({ mesh: { shape: 'torus' } }).mesh).toEqual({ shape: 'torus', radius: 1, tube: 0.25, segments: 48, sides: 24, fit: false });
+    expect(readScene({ mesh: { shape: 'ellipsoid' } }).mesh).toEqual({ shape: 'ellipsoid', radii: [1, 0.75, 0.5], segments: 32, rings: 16, fit: false });
+    expect(readScene({ mesh: { shape: 'teapot', tessellation: 6 } }).mesh).toEqual({ shape: 'teapot', tessellation: 6, fit: true });
+    expect(readScene({}).normals).toEqual({ weighting: 'unweighted', creaseAngle: null });
+    expect(readScene({ normals: { weighting: 'angle', creaseAngle: 30 } }).normals).toEqual({ weighting: 'angle', creaseAngle: 30 });
+  });
+
   it('reads every light type with its defaults', () => {
     const s = readScene({ lights: [
       { type: 'ambient' },
@@ -62,7 +70,12 @@ describe('readScene', () => {
   });
 
   it.each([
-    [{ mesh: { shape: 'torus' } }, 'mesh.shape', /one of "sphere", "cube", "teapot", "bunny"/],
+    [{ mesh: { shape: 'klein bottle' } }, 'mesh.shape', /one of "sphere", "cube", "torus", "ellipsoid", "teapot", "bunny"/],
+    [{ mesh: { shape: 'torus', radius: 1, tube: 1.5 } }, 'mesh.tube', /less than the radius/],
+    [{ mesh: { shape: 'ellipsoid', radii: [1, 0, 1] } }, 'mesh.radii[1]', /> 0/],
+    [{ mesh: { shape: 'teapot', tessellation: 0 } }, 'mesh.tessellation', />= 1/],
+    [{ normals: { weighting: 'cotangent' } }, 'normals.weighting', /"unweighted", "area", "angle", "max"/],
+    [{ normals: { creaseAngle: 200 } }, 'normals.creaseAngle', /<= 180/],
     [{ mesh: { shape: 'sphere', segments: 2 } }, 'mesh.segments', />= 3/],
     [{ mesh: { shape: 'sphere', rings: 3.5 } }, 'mesh.rings', /integer/],
     [{ mesh: { obj: '' } }, 'mesh.obj', /path/],
