@@ -5,6 +5,11 @@ import { createOverlay } from '../overlay.js';
 import { lightMarkers } from '../markers.js';
 import { readScene, DEFAULT_SCENE } from '../scene.js';
 import { loadMesh } from '../mesh/load.js';
+import { withNormals } from '../mesh/prepare.js';
+import { OBJ_SIZE_LIMIT } from '../mesh/obj.js';
+import { analyticNormal } from '../mesh/analytic.js';
+import { normalError } from '../mesh/normal-error.js';
+import { normalLines } from '../normal-overlay.js';
 import { orbit, zoom } from '../orbit.js';
 import { buildPanel, VIEW_LAYOUTS } from './panel.js';
 import { differenceHeatmap } from './heatmap.js';
@@ -25,7 +30,10 @@ import { bindShortcuts, SHORTCUTS } from './shortcuts.js';
 // OBJ files under models/ are bundled as text (no network request at run time).
 const OBJ_FILES = import.meta.glob('/models/*.obj', { query: '?raw', import: 'default' });
 const objChoices = Object.keys(OBJ_FILES).map((p) => p.slice(1)).sort();
+// Files the user opened or dropped, by name (their text stays in memory, nowhere else).
+const userFiles = new Map();
 const readText = async (p) => {
+  if (userFiles.has(p)) return userFiles.get(p);
   const load = OBJ_FILES[`/${p.replace(/^\.?\//, '')}`];
   if (!load) throw new Error(`${p}: no such model (the app has: ${objChoices.join(', ') || 'none'})`);
   return load();
@@ -51,6 +59,7 @@ function start() {
   }
   let renderer = createRenderer(gl);
   let overlay = createOverlay(gl);
+  let normalsOverlay = createOverlay(gl);
   // The scene: from the link when it holds one (a bad link says why and falls back).
   let initial = null;
   try {
@@ -60,10 +69,10 @@ function start() {
   }
   const scene = initial ?? readScene(structuredClone(DEFAULT_SCENE), { source: 'default scene' });
   const view = {
-    layout: 'single', difference: 'off', markers: true, glsl: false, plots: true, selectedLight: 0,
+    layout: 'single', difference: 'off', markers: true, glsl: false, plots: true, selectedLight: 0, normalLines: 'none',
     pitfalls: { ...NO_PITFALLS }, budget: 2,
   };
-  const state = { size: { width: 1, height: 1 }, gpu: null, mesh: null, meshSpec: scene.mesh, fixedSize: null, pending: false, lastFrameMs: 0, shownProgram: null, lost: false, urlTimer: 0, lastPush: 0 };
+  const state = { size: { width: 1, height: 1 }, gpu: null, mesh: null, raw: null, meshNote: '', normalsKey: '', meshSpec: scene.mesh, fixedSize: null, pending: false, lastFrameMs: 0, shownProgram: null, lost: false, urlTimer: 0, lastPush: 0 };
 
   function updateLightViews() {
     overlay.setMarkers(lightMarkers(scene.lights));
@@ -112,6 +121,7 @@ function start() {
       const x = Math.floor((k * size.width) / n), w = Math.floor(((k + 1) * size.width) / n) - x;
       const v = subview(kind);
       renderer.draw(state.gpu, v.scene, { x, y: 0, width: w, height: size.height, mode: v.mode, pitfalls });
+      if (view.normalLines !== 'none') normalsOverlay.draw(scene, { x, y: 0, width: w, height: size.height });
       if (view.markers) overlay.draw(scene, { x, y: 0, width: w, height: size.height });
     });
   }
@@ -202,7 +212,7 @@ function start() {
     const cap = MODE_CAPTIONS[scene.shading];
     $('mode-name').textContent = `${cap.name}:`;
     $('formula').textContent = cap.formula;
-    $('stats').textContent = state.gpu ? `${state.gpu.triangleCount} triangles, ${state.gpu.vertexCount} vertices · frame ${state.lastFrameMs.toFixed(1)} ms` : '';
+    $('stats').textContent = state.gpu ? `${state.gpu.triangleCount} triangles, ${state.gpu.vertexCount} vertices${state.meshNote} · frame ${state.lastFrameMs.toFixed(1)} ms` : '';
   }
 
   // The pixel probe: a click (not a drag) on the canvas.
@@ -268,18 +278,64 @@ function start() {
   /** Draw now, synchronously (for readPixels in the same task). */
   function renderNow() { state.pending = false; if (!state.lost) frame(); }
 
+  // What the caption says of the mesh: welded and split vertices, and for shapes with a
+  // closed-form normal, how far the vertex normals are from it.
+  function describeMesh(mesh, spec) {
+    const parts = [];
+    if (mesh.welded) parts.push(`${mesh.welded} welded`);
+    if (mesh.split) parts.push(`${mesh.split} split at creases`);
+    const truth = analyticNormal(spec);
+    if (truth && !spec.fit) {
+      const e = normalError(mesh.normals, mesh.positions, truth);
+      parts.push(`${scene.normals.weighting} normals ${e.mean.toFixed(3)}° mean, ${e.max.toFixed(3)}° max off the true normal`);
+    }
+    if (mesh.warningCount) parts.push(`${mesh.warningCount} warning${mesh.warningCount === 1 ? '' : 's'} (first: line ${mesh.warnings[0].line}: ${mesh.warnings[0].reason})`);
+    return parts.length ? ` (${parts.join('; ')})` : '';
+  }
+
+  // New normals for the mesh on screen (weighting or crease changed): no reload from source.
+  function refreshNormals() {
+    if (!state.raw) return;
+    try {
+      const mesh = withNormals(state.raw, scene.normals);
+      const gpu = renderer.upload(mesh);
+      renderer.release(state.gpu);
+      state.gpu = gpu;
+      state.mesh = mesh;
+      state.probeNormals = null; state.probeFaces = null;
+      state.meshNote = describeMesh(mesh, state.meshSpec);
+      updateNormalLines();
+    } catch (err) {
+      showMessage('Cannot compute these normals', err);
+    }
+    requestRender();
+  }
+
+  function updateNormalLines() {
+    if (!state.mesh || view.normalLines === 'none') return;
+    const key = `${view.normalLines}|${JSON.stringify(scene.transform)}|${state.mesh.positions.length}|${scene.normals.weighting}|${scene.normals.creaseAngle}`;
+    if (key === state.normalsKey) return;
+    state.normalsKey = key;
+    normalsOverlay.setMarkers(normalLines(state.mesh, scene.transform, view.normalLines));
+  }
+
   async function setMesh(spec) {
     const previous = state.meshSpec;
     try {
-      const mesh = await loadMesh(spec, { readText });
+      const raw = await loadMesh(spec, { readText });
+      const mesh = withNormals(raw, scene.normals);
       const gpu = renderer.upload(mesh);
+      state.raw = raw;
       state.mesh = mesh;
+      state.meshNote = describeMesh(mesh, spec);
+      state.normalsKey = '';
       if (state.gpu) renderer.release(state.gpu);
       state.gpu = gpu;
       state.probeNormals = null;
       state.probeFaces = null;
       state.meshSpec = spec;
       scene.mesh = spec;
+      updateNormalLines();
       hideMessage();
     } catch (err) {
       // The model on screen stays; the selector goes back to it.
@@ -303,9 +359,11 @@ function start() {
     onScreenshot: () => saveScreenshot(),
     onAuto: () => runAuto(),
     onHelp: () => { $('help').hidden = !$('help').hidden; },
-    meshChoices: ['sphere', 'cube', 'teapot', 'bunny', ...objChoices],
-    onChange: () => { updateLightViews(); requestRender(); },
+    meshChoices: ['sphere', 'ellipsoid', 'torus', 'cube', 'teapot', 'teapot (Bézier patches)', 'bunny', ...objChoices, ...userFiles.keys()],
+    onChange: () => { updateLightViews(); updateNormalLines(); requestRender(); },
     onMeshChange: setMesh,
+    onNormalsChange: refreshNormals,
+    onOpenFile: () => $('file').click(),
     onLightsChange: () => { updateLightViews(); requestRender(); },
     onSelectLight: (k) => { view.selectedLight = k; },
     onResetCamera: () => panelCallbacks.onResetCamera(),
@@ -354,6 +412,9 @@ function start() {
     const files = renderer.files;
     renderer = createRenderer(gl, { files });
     overlay = createOverlay(gl);
+    normalsOverlay = createOverlay(gl);
+    state.normalsKey = '';
+    updateNormalLines();
     state.gpu = state.mesh ? renderer.upload(state.mesh) : null;
     state.shownProgram = null;
     state.lost = false;
@@ -369,6 +430,31 @@ function start() {
     } catch (err) {
       showMessage('This link holds a scene that cannot be read', err);
     }
+  });
+
+  // Opening and dropping OBJ files: read as text (never into the DOM), parsed like any other;
+  // a bad file says which line and why, and the model on screen stays.
+  async function openFile(file) {
+    if (!file) return;
+    if (file.size > OBJ_SIZE_LIMIT) {
+      showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; the largest OBJ file the lab reads is ${OBJ_SIZE_LIMIT / 1048576} MB.`));
+      return;
+    }
+    if (!/\.obj$/i.test(file.name)) {
+      showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is not an .obj file: the lab reads Wavefront OBJ (v and f lines).`));
+      return;
+    }
+    userFiles.set(file.name, await file.text());
+    const before = state.meshSpec;
+    await setMesh({ obj: file.name, fit: true });
+    if (state.meshSpec !== before && state.meshSpec.obj === file.name) panel.addMeshChoice(file.name);
+    else userFiles.delete(file.name);
+  }
+  $('file').addEventListener('change', (e) => { openFile(e.target.files[0]); e.target.value = ''; });
+  window.addEventListener('dragover', (e) => { e.preventDefault(); });
+  window.addEventListener('drop', (e) => {
+    e.preventDefault();
+    openFile(e.dataTransfer?.files?.[0]);
   });
 
   function saveScreenshot() {
@@ -446,6 +532,8 @@ function start() {
     /** The probe at a point of the canvas (client coordinates), as a click would show it. */
     probeAt,
     get heat() { return state.heat; },
+    openFile,
+    get meshNote() { return state.meshNote; },
     runAuto,
   };
 }

@@ -2,7 +2,7 @@
 // the mesh controls ask for a new mesh; adding or removing a light rebuilds the light folders.
 // lil-gui writes colour arrays [r, g, b] in place. View options live in `view`.
 import GUI from 'lil-gui';
-import { SHADING_MODES, LIGHT_TYPES, SPECULAR_MODELS } from '../scene.js';
+import { SHADING_MODES, LIGHT_TYPES, SPECULAR_MODELS, WEIGHTINGS } from '../scene.js';
 
 const MAX_LIGHTS = 8;
 
@@ -31,35 +31,55 @@ function vectorControls(folder, vec, label, min, max, onChange) {
   ['x', 'y', 'z'].forEach((axis, i) => folder.add(vec, String(i), min, max, 0.01).name(`${label}.${axis}`).onChange(onChange));
 }
 
-export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, onLightsChange, onResetCamera, onSelectLight, onScreenshot, onHelp, onAuto }) {
+export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, onNormalsChange, onOpenFile, onLightsChange, onResetCamera, onSelectLight, onScreenshot, onHelp, onAuto }) {
   const gui = new GUI({ title: 'Shading lab' });
   const changed = () => onChange();
   // (lil-gui's dropdown takes an object's keys as the labels)
 
+  const meshName = (spec) => (spec.obj ?? (spec.shape === 'teapot' && spec.tessellation ? 'teapot (Bézier patches)' : spec.shape));
   const meshState = {
-    mesh: scene.mesh.obj ?? scene.mesh.shape,
+    mesh: meshName(scene.mesh),
     segments: scene.mesh.segments ?? 32,
     rings: scene.mesh.rings ?? 16,
+    tessellation: scene.mesh.tessellation ?? 8,
   };
   const meshFolder = gui.addFolder('Mesh');
-  const meshCtl = meshFolder.add(meshState, 'mesh', meshChoices).name('mesh');
+  let meshCtl = meshFolder.add(meshState, 'mesh', meshChoices).name('mesh');
   const segCtl = meshFolder.add(meshState, 'segments', 3, 256, 1).name('segments');
   const ringCtl = meshFolder.add(meshState, 'rings', 2, 128, 1).name('rings');
-  const showSphereControls = () => {
-    const isSphere = meshState.mesh === 'sphere';
-    segCtl.show(isSphere);
-    ringCtl.show(isSphere);
+  const tessCtl = meshFolder.add(meshState, 'tessellation', 1, 32, 1).name('patch tessellation');
+  const showShapeControls = () => {
+    const rings = ['sphere', 'ellipsoid'].includes(meshState.mesh);
+    segCtl.show(rings || meshState.mesh === 'torus');
+    ringCtl.show(rings);
+    tessCtl.show(meshState.mesh === 'teapot (Bézier patches)');
   };
   const meshSpec = () => {
-    if (meshState.mesh === 'sphere') return { shape: 'sphere', segments: meshState.segments, rings: meshState.rings, radius: 1, fit: false };
-    if (meshState.mesh.endsWith('.obj')) return { obj: meshState.mesh, fit: true };
-    return { shape: meshState.mesh, fit: meshState.mesh === 'teapot' || meshState.mesh === 'bunny' };
+    const m = meshState.mesh;
+    if (m === 'sphere') return { shape: 'sphere', segments: meshState.segments, rings: meshState.rings, radius: 1, fit: false };
+    if (m === 'ellipsoid') return { shape: 'ellipsoid', radii: [1, 0.75, 0.5], segments: meshState.segments, rings: meshState.rings, fit: false };
+    if (m === 'torus') return { shape: 'torus', radius: 1, tube: 0.25, segments: meshState.segments, sides: Math.max(3, Math.round(meshState.segments / 2)), fit: false };
+    if (m === 'teapot (Bézier patches)') return { shape: 'teapot', tessellation: meshState.tessellation, fit: true };
+    if (m.endsWith('.obj')) return { obj: m, fit: true };
+    return { shape: m, fit: m === 'teapot' || m === 'bunny' };
   };
-  const requestMesh = () => { showSphereControls(); onMeshChange(meshSpec()); };
+  const requestMesh = () => { showShapeControls(); onMeshChange(meshSpec()); };
   meshCtl.onChange(requestMesh);
   segCtl.onFinishChange(requestMesh);
   ringCtl.onFinishChange(requestMesh);
-  showSphereControls();
+  tessCtl.onFinishChange(requestMesh);
+  showShapeControls();
+  meshFolder.add({ open: onOpenFile }, 'open').name('open an OBJ file… (or drop one)');
+  // Normals: the lecture's average or a weighted one, and hard edges past a crease angle.
+  const normalsState = { hardEdges: scene.normals.creaseAngle !== null, creaseAngle: scene.normals.creaseAngle ?? 30 };
+  meshFolder.add(scene.normals, 'weighting', WEIGHTINGS).name('vertex normal weights').onChange(() => onNormalsChange());
+  const hardCtl = meshFolder.add(normalsState, 'hardEdges').name('hard edges (crease)');
+  const creaseCtl = meshFolder.add(normalsState, 'creaseAngle', 1, 179, 1).name('crease angle (deg)');
+  const applyCrease = () => { scene.normals.creaseAngle = normalsState.hardEdges ? normalsState.creaseAngle : null; creaseCtl.enable(normalsState.hardEdges); onNormalsChange(); };
+  hardCtl.onChange(applyCrease);
+  creaseCtl.onFinishChange(applyCrease);
+  creaseCtl.enable(normalsState.hardEdges);
+  meshFolder.add(view, 'normalLines', ['none', 'face', 'vertex', 'both']).name('draw normals').onChange(changed);
 
   gui.add(scene, 'shading', SHADING_MODES).name('shading').onChange(changed);
 
@@ -152,10 +172,19 @@ export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, o
     get lightFolders() { return lightFolders; },
     /** Put the mesh selector back (after a mesh failed to load). */
     setMesh(spec) {
-      meshState.mesh = spec.obj ?? spec.shape;
-      if (spec.shape === 'sphere') { meshState.segments = spec.segments; meshState.rings = spec.rings; }
-      meshCtl.updateDisplay(); segCtl.updateDisplay(); ringCtl.updateDisplay();
-      showSphereControls();
+      meshState.mesh = meshName(spec);
+      if (spec.segments) meshState.segments = spec.segments;
+      if (spec.rings) meshState.rings = spec.rings;
+      if (spec.tessellation) meshState.tessellation = spec.tessellation;
+      meshCtl.updateDisplay(); segCtl.updateDisplay(); ringCtl.updateDisplay(); tessCtl.updateDisplay();
+      showShapeControls();
+    },
+    /** Add a user's file to the mesh choices (after it loaded). */
+    addMeshChoice(name) {
+      if (!meshChoices.includes(name)) meshChoices.push(name);
+      meshCtl = meshCtl.options(meshChoices).name('mesh').onChange(requestMesh);
+      meshState.mesh = name;
+      meshCtl.updateDisplay();
     },
     refresh() { gui.controllersRecursive().forEach((c) => c.updateDisplay()); },
     destroy() { gui.destroy(); },

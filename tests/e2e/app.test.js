@@ -120,7 +120,7 @@ describe('the app in Chromium', () => {
     await page.waitForFunction(() => window.lab.scene.mesh.shape === 'sphere');
     await nextFrame();
     // A UV sphere has 2 * segments * (rings - 1) triangles and 2 + (rings - 1) * segments vertices.
-    expect(await page.$eval('#stats', (el) => el.textContent)).toMatch(new RegExp(`^${2 * 32 * 15} triangles, ${2 + 15 * 32} vertices · frame [0-9.]+ ms$`));
+    expect(await page.$eval('#stats', (el) => el.textContent)).toMatch(new RegExp(`^${2 * 32 * 15} triangles, ${2 + 15 * 32} vertices \\(unweighted normals [0-9.]+° mean, [0-9.]+° max off the true normal\\) · frame [0-9.]+ ms$`));
     expect(differing(before, await snapshot())).toBeGreaterThan(500);
     const segments = await control('segments', 'input');
     await segments.click({ count: 3 });

@@ -15,6 +15,8 @@ const problems = [];
 const NO_VISIBLE_CHANGE = {
   'new light type': 'only chooses what "add light" adds (exercised by it next)',
   'save PNG (s)': 'downloads a file; tests/e2e/robust.test.js checks the PNG',
+  'open an OBJ file… (or drop one)': 'opens the system file picker; tests/e2e/robust.test.js loads a file through it',
+  'hard edges (crease)': 'the 24 x 12 sphere has no edge sharper than 30 degrees, so nothing splits; tests/render/normals.test.js creases the cube',
   'error budget (/255, p99)': 'a parameter of "choose the cheapest", exercised next; tests/e2e/app.test.js checks its effect',
 };
 
@@ -104,8 +106,10 @@ describe('every control in the panel', () => {
   it('changes what the page shows', async () => {
     const all = await listControls();
     // The mesh selector last: it hides the sphere's controls. Removing lights last: it rebuilds the folders.
+    // Shown only for the patch teapot: exercised after choosing it, below.
+    const later = all.filter((c) => c.name === 'patch tessellation');
     const order = [
-      ...all.filter((c) => c.name !== 'mesh' && c.name !== 'remove this light'),
+      ...all.filter((c) => c.name !== 'mesh' && c.name !== 'remove this light' && c.name !== 'patch tessellation'),
       ...all.filter((c) => c.name === 'remove this light').slice(0, 1),
       ...all.filter((c) => c.name === 'mesh'),
     ];
@@ -130,11 +134,25 @@ describe('every control in the panel', () => {
       });
       await settle();
     }
+    // The patch teapot's tessellation: choose that mesh as a user would, then move the slider.
+    const meshSelect = await page.evaluateHandle(() => [...document.querySelectorAll('.lil-controller')].find((c) => c.querySelector('.lil-name')?.textContent === 'mesh').querySelector('select'));
+    await meshSelect.asElement().select('teapot (Bézier patches)');
+    await page.waitForFunction(() => window.lab.scene.mesh.tessellation > 0);
+    await settle();
+    for (const c of later) {
+      const before = await view();
+      await act(c.id, c.type);
+      await page.waitForFunction(() => window.lab.scene.mesh.tessellation !== 8);
+      await settle();
+      const n = changed(before, await view());
+      exercised.push(c.id);
+      if (n < 20) silent.push(`${c.id} (${c.type}): ${n} pixels changed`);
+    }
     expect(silent).toEqual([]);
     // Every control was reached (the remove buttons of the other lights do the same as the first).
     const types = new Set(all.map((c) => c.type));
     expect([...types].sort()).toEqual(['lil-boolean', 'lil-color', 'lil-function', 'lil-number', 'lil-option']);
-    expect(exercised.length).toBe(order.length);
+    expect(exercised.length).toBe(order.length + later.length);
     expect(exercised.length).toBeGreaterThan(60);
   }, 240_000);
 

@@ -175,6 +175,55 @@ describe('robustness in Chromium', () => {
     expect(await page.evaluate(() => { const c = document.getElementById('view'); return [c.width, c.height]; })).toEqual([500, 400]);
   });
 
+  it('opens an OBJ file from the picker, and from a drop: the mesh appears with its counts', async () => {
+    await open(url);
+    const { writeFileSync } = await import('node:fs');
+    const file = path.join(mkdtempSync(path.join(tmpdir(), 'shading-lab-obj-')), 'pyramid.obj');
+    writeFileSync(file, 'v 0 1 0\nv -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nf 1 2 3\nf 1 3 4\nf 1 4 5\nf 1 5 2\nf 2 5 4 3\n');
+    const before = await snapshot();
+    const input = await page.$('#file');
+    await input.uploadFile(file);
+    await page.waitForFunction(() => window.lab.scene.mesh.obj === 'pyramid.obj');
+    await frames();
+    expect(await page.$eval('#stats', (el) => el.textContent)).toMatch(/^6 triangles, 5 vertices/);
+    expect(same(before, await snapshot())).toBe(false);
+    // Dropped onto the page.
+    await page.evaluate(() => {
+      const dt = new DataTransfer();
+      dt.items.add(new File(['v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n'], 'tetra.obj'));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    });
+    await page.waitForFunction(() => window.lab.scene.mesh.obj === 'tetra.obj');
+    await frames();
+    expect(await page.$eval('#stats', (el) => el.textContent)).toMatch(/^4 triangles, 4 vertices/);
+  });
+
+  it('says which line of a bad OBJ file is wrong, keeps the previous model, and refuses files over the limit', async () => {
+    const before = await snapshot();
+    await page.evaluate(() => {
+      const dt = new DataTransfer();
+      dt.items.add(new File(['v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n'], 'broken.obj'));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    });
+    await page.waitForFunction(() => !document.getElementById('message').hidden);
+    expect(await page.$eval('#message-title', (el) => el.textContent)).toBe('Cannot load broken.obj');
+    expect(await page.$eval('#message-text', (el) => el.textContent)).toMatch(/^broken\.obj: line 4: .*7/);
+    expect(await page.evaluate(() => window.lab.scene.mesh.obj)).toBe('tetra.obj');
+    expect(same(before, await snapshot())).toBe(true);
+    // Over the limit: refused before reading, with the sizes.
+    await page.evaluate(() => window.lab.openFile({ name: 'huge.obj', size: 80 * 1048576, text: () => { throw new Error('must not be read'); } }));
+    expect(await page.$eval('#message-text', (el) => el.textContent)).toMatch(/huge\.obj is 80\.0 MB; the largest OBJ file the lab reads is 64 MB/);
+    // The file's text never becomes markup.
+    await page.evaluate(() => {
+      const dt = new DataTransfer();
+      dt.items.add(new File(['v 0 0 0\nf <img src=x onerror=alert(1)>\n'], 'evil.obj'));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    });
+    await page.waitForFunction(() => document.getElementById('message-title').textContent === 'Cannot load evil.obj');
+    expect(await page.$$eval('#message img', (els) => els.length)).toBe(0);
+    await page.click('#message-close');
+  });
+
   it('logged no console error in the whole run', () => {
     // The shader test's ShaderError is shown in the page, not logged.
     expect(problems).toEqual([]);
