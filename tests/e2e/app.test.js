@@ -4,35 +4,26 @@ import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { createServer } from 'vite';
-import { launchBrowser } from '../helpers/browser.js';
+import { startApp, openApp, ROOT } from '../helpers/app-page.js';
 import { createHeadlessContext, destroyHeadless } from '../../src/node/headless.js';
 import { renderScene } from '../../src/node/render.js';
 import { readScene } from '../../src/scene.js';
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-let server, browser, close, page;
+const root = ROOT;
+let app, page;
 const problems = [];
 const navigations = [];
 
 beforeAll(async () => {
-  server = await createServer({ root, configFile: path.join(root, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1', hmr: false } });
-  await server.listen();
-  ({ browser, close } = await launchBrowser());
-  page = await browser.newPage();
-  await page.setViewport({ width: 900, height: 650, deviceScaleFactor: 1 });
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  app = await startApp({ width: 900, height: 650 });
+  page = app.page;
   page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
   page.on('framenavigated', (f) => { if (f === page.mainFrame()) navigations.push(f.url()); });
-  await page.goto(server.resolvedUrls.local[0], { waitUntil: 'load' });
-  await page.waitForFunction(() => Boolean(window.lab && window.lab.ready)); // a Promise would be awaited
-  await page.evaluate(() => window.lab.ready);
+  await openApp(page, app.url);
 });
 
 afterAll(async () => {
-  await close?.();
-  await server?.close();
+  await app?.close();
 });
 
 const snapshot = () => page.evaluate(() => {
@@ -343,7 +334,7 @@ describe('the app in Chromium', () => {
   });
 
   it('logged no console error in the whole run, and never reloaded', () => {
-    expect(problems).toEqual([]);
+    expect([...problems, ...app.problems]).toEqual([]);
     // pushState (the scene in the URL) counts as a navigation too: only the path may not change.
     expect(new Set(navigations.map((u) => u.split('#')[0]))).toEqual(new Set([navigations[0].split('#')[0]]));
   });

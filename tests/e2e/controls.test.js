@@ -1,15 +1,10 @@
 // Every control in the panel, exercised once as a user would (select, click, type), and the
 // page left of the panel must change — or the test says why it should not.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { createServer } from 'vite';
 import { PNG } from 'pngjs';
-import { launchBrowser } from '../helpers/browser.js';
+import { startApp, openApp } from '../helpers/app-page.js';
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-let server, browser, close, page;
-const problems = [];
+let app, page;
 
 // Controls whose effect is not on the page by design.
 const NO_VISIBLE_CHANGE = {
@@ -21,16 +16,9 @@ const NO_VISIBLE_CHANGE = {
 };
 
 beforeAll(async () => {
-  server = await createServer({ root, configFile: path.join(root, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1', hmr: false } });
-  await server.listen();
-  ({ browser, close } = await launchBrowser());
-  page = await browser.newPage();
-  await page.setViewport({ width: 900, height: 700, deviceScaleFactor: 1 });
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-  await page.goto(server.resolvedUrls.local[0], { waitUntil: 'load' });
-  await page.waitForFunction(() => Boolean(window.lab && window.lab.ready));
-  await page.evaluate(() => window.lab.ready);
+  app = await startApp({ width: 900, height: 700 });
+  page = app.page;
+  await openApp(page, app.url);
   // Start from a sphere, so its segments and rings controls are shown; a spot light, so every
   // light control exists.
   await page.evaluate(() => window.lab.loadScene({
@@ -46,8 +34,7 @@ beforeAll(async () => {
 });
 
 afterAll(async () => {
-  await close?.();
-  await server?.close();
+  await app?.close();
 });
 
 // The page left of the panel (canvas, overlays, plots, captions), as raw RGBA.
@@ -157,6 +144,6 @@ describe('every control in the panel', () => {
   }, 240_000);
 
   it('logged no console error', () => {
-    expect(problems).toEqual([]);
+    expect(app.problems).toEqual([]);
   });
 });

@@ -3,37 +3,26 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { createServer } from 'vite';
 import puppeteer from 'puppeteer-core';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { launchBrowser, chromiumPath } from '../helpers/browser.js';
+import { chromiumPath } from '../helpers/browser.js';
+import { startApp, openApp } from '../helpers/app-page.js';
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-let server, browser, close, page, url;
-const problems = [];
+let app, page, url;
 
 beforeAll(async () => {
-  server = await createServer({ root, configFile: path.join(root, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1', hmr: false } });
-  await server.listen();
-  url = server.resolvedUrls.local[0];
-  ({ browser, close } = await launchBrowser());
-  page = await browser.newPage();
-  await page.setViewport({ width: 800, height: 600, deviceScaleFactor: 1 });
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  app = await startApp({ width: 800, height: 600 });
+  ({ page, url } = app);
   await open(url);
 });
 
 afterAll(async () => {
-  await close?.();
-  await server?.close();
+  await app?.close();
 });
 
 async function open(where) {
-  await page.goto(where, { waitUntil: 'load' });
-  await page.waitForFunction(() => Boolean(window.lab && window.lab.ready));
-  await page.evaluate(() => window.lab.ready);
+  await openApp(page, where);
   await page.evaluate(() => { window.lab.view.markers = false; window.lab.setSize(200, 150); });
 }
 const snapshot = () => page.evaluate(() => { const s = window.lab.snapshot(); return { width: s.width, height: s.height, data: Array.from(s.data) }; });
@@ -226,7 +215,7 @@ describe('robustness in Chromium', () => {
 
   it('logged no console error in the whole run', () => {
     // The shader test's ShaderError is shown in the page, not logged.
-    expect(problems).toEqual([]);
+    expect(app.problems).toEqual([]);
   });
 });
 

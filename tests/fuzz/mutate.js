@@ -1,15 +1,37 @@
 // A seeded generator of mutated inputs (mulberry32): the same seed, the same 10,000 inputs, so
 // any failure is kept as a regression case by its seed and index.
 
-export function rng(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
+export { rng } from '../helpers/rng.js';
+import { rng } from '../helpers/rng.js';
+
+/**
+ * Run `attempt(text)` on `count` mutated inputs made from `seeds` by a generator seeded with
+ * `seed`. attempt returns 'ok' or 'error' and throws on anything else; the throw is rethrown
+ * with the seed and index, so the failure can be kept as a regression case. Returns the counts
+ * and the timing: worst milliseconds for one input, and MB/s over all.
+ */
+export function fuzz({ seed, seeds, count = 10000, attempt }) {
+  const r = rng(seed);
+  const counts = { ok: 0, error: 0 };
+  let worstMs = 0, totalMs = 0, totalBytes = 0;
+  for (let k = 0; k < count; k++) {
+    let text = seeds[k % seeds.length];
+    const rounds = 1 + Math.floor(r() * 4);
+    for (let j = 0; j < rounds; j++) text = mutate(text, r);
+    const t0 = performance.now();
+    let result;
+    try {
+      result = attempt(text);
+    } catch (err) {
+      throw new Error(`seed ${seed}, input ${k}: ${err.name}: ${err.message}\n${JSON.stringify(text.slice(0, 300))}`);
+    }
+    const ms = performance.now() - t0;
+    counts[result]++;
+    worstMs = Math.max(worstMs, ms);
+    totalMs += ms;
+    totalBytes += text.length;
+  }
+  return { counts, worstMs, mbPerSecond: totalBytes / 1e6 / (totalMs / 1000) };
 }
 
 const NUMBERS = ['1e308', '-1e308', '1e-320', '1e999', '-0', 'NaN', 'Infinity', '-Infinity', '0x10', '1.', '.5', '00', '9'.repeat(400), '1e', '-'];

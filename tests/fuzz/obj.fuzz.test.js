@@ -4,7 +4,7 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { parseOBJ, OBJError } from '../../src/mesh/obj.js';
-import { rng, mutate } from './mutate.js';
+import { fuzz } from './mutate.js';
 
 const SEED = 4521226;
 const fixture = (name) => readFileSync(new URL(`../fixtures/${name}`, import.meta.url), 'utf8');
@@ -34,31 +34,12 @@ function check(text) {
 
 describe('fuzzing the OBJ reader', () => {
   it('lets only OBJError escape from 10,000 mutated files; every mesh it returns is sound', () => {
-    const r = rng(SEED);
     const heap0 = process.memoryUsage().heapUsed;
-    const counts = { ok: 0, error: 0 };
-    let worstMs = 0, totalMs = 0, totalBytes = 0;
-    for (let k = 0; k < 10000; k++) {
-      let text = seeds[k % seeds.length];
-      const rounds = 1 + Math.floor(r() * 4);
-      for (let j = 0; j < rounds; j++) text = mutate(text, r);
-      const t0 = performance.now();
-      let result;
-      try {
-        result = check(text);
-      } catch (err) {
-        throw new Error(`seed ${SEED}, input ${k}: ${err.name}: ${err.message}\n${JSON.stringify(text.slice(0, 300))}`);
-      }
-      const ms = performance.now() - t0;
-      counts[result]++;
-      worstMs = Math.max(worstMs, ms);
-      totalMs += ms;
-      totalBytes += text.length;
-    }
+    const { counts, worstMs, mbPerSecond } = fuzz({ seed: SEED, seeds, attempt: check });
     expect(counts.ok).toBeGreaterThan(500);
     expect(counts.error).toBeGreaterThan(500);
     expect(worstMs).toBeLessThan(250);
-    expect(totalBytes / 1e6 / (totalMs / 1000)).toBeGreaterThan(1);
+    expect(mbPerSecond).toBeGreaterThan(1);
     expect(process.memoryUsage().heapUsed - heap0).toBeLessThan(200 * 1024 * 1024);
   });
 

@@ -2,7 +2,7 @@
 // nothing hangs, time per byte stays bounded, memory stays bounded.
 import { describe, it, expect } from 'vitest';
 import { readScene, SceneError, DEFAULT_SCENE } from '../../src/scene.js';
-import { rng, mutate } from './mutate.js';
+import { fuzz } from './mutate.js';
 
 const SEED = 20261212;
 const seeds = [
@@ -25,34 +25,14 @@ function attempt(text) {
 
 describe('fuzzing the scene reader', () => {
   it('lets only SceneError escape from 10,000 mutated files, in bounded time and memory', () => {
-    const r = rng(SEED);
     const heap0 = process.memoryUsage().heapUsed;
-    const counts = { ok: 0, error: 0 };
-    let worstMs = 0, totalMs = 0, totalBytes = 0;
-    for (let k = 0; k < 10000; k++) {
-      let text = seeds[k % seeds.length];
-      const rounds = 1 + Math.floor(r() * 4);
-      for (let j = 0; j < rounds; j++) text = mutate(text, r);
-      const t0 = performance.now();
-      let result;
-      try {
-        result = attempt(text);
-      } catch (err) {
-        throw new Error(`seed ${SEED}, input ${k}: ${err.name}: ${err.message}\n${JSON.stringify(text.slice(0, 300))}`);
-      }
-      counts[result]++;
-      const ms = performance.now() - t0;
-      worstMs = Math.max(worstMs, ms);
-      totalMs += ms;
-      totalBytes += text.length;
-    }
-    // Both outcomes occur: the mutations are neither all harmless nor all fatal.
+    const { counts, worstMs, mbPerSecond } = fuzz({ seed: SEED, seeds, attempt: attempt });
     expect(counts.ok).toBeGreaterThan(100);
     expect(counts.error).toBeGreaterThan(1000);
     // Nothing hangs: no single input of these (a few KB) takes a noticeable time, and the
     // reader's throughput is far from pathological (these files read at well over 1 MB/s).
     expect(worstMs).toBeLessThan(250);
-    expect(totalBytes / 1e6 / (totalMs / 1000)).toBeGreaterThan(1);
+    expect(mbPerSecond).toBeGreaterThan(1);
     expect(process.memoryUsage().heapUsed - heap0).toBeLessThan(200 * 1024 * 1024);
   });
 

@@ -1,18 +1,8 @@
 import { describe, it, expect } from 'vitest';
 import { mat4, mat3, vec3 } from 'gl-matrix';
 import { lookAt, lookAtInverse, lookAtInverseTranspose, normalMatrix, modelMatrix } from '../../src/index.js';
+import { rng } from '../helpers/rng.js';
 
-// A small deterministic generator (mulberry32), so failures reproduce.
-function rng(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 const rand3 = (r, s = 10) => [(r() * 2 - 1) * s, (r() * 2 - 1) * s, (r() * 2 - 1) * s];
 
 function expectClose(actual, expected, tol = 1e-6) {

@@ -1,23 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { sphere, cube, teapot, bunny, faceNormals, fitUnitSphere, loadMesh } from '../../src/index.js';
+import { edgeReport } from '../helpers/mesh.js';
 
-// Every edge of a closed, consistently oriented mesh is used exactly twice, once each way.
-function edgeReport(cells) {
-  const directed = new Map();
-  for (let c = 0; c < cells.length; c += 3) {
-    for (let k = 0; k < 3; k++) {
-      const key = `${cells[c + k]}>${cells[c + ((k + 1) % 3)]}`;
-      directed.set(key, (directed.get(key) ?? 0) + 1);
-    }
-  }
-  let unmatched = 0, repeated = 0;
-  for (const [key, n] of directed) {
-    const [a, b] = key.split('>');
-    if (n > 1) repeated++;
-    if (!directed.has(`${b}>${a}`)) unmatched++;
-  }
-  return { unmatched, repeated };
-}
 
 describe('sphere', () => {
   it.each([[3, 2], [8, 4], [64, 32], [17, 9]])('%ix%i is welded, closed, outward and on the radius', (segments, rings) => {

@@ -9,6 +9,7 @@ import { cube } from '../../src/mesh/cube.js';
 import { lighting, clamp01 } from '../../src/lighting.js';
 import { rasterize, usesHalfwayVaryings } from '../../src/reference/index.js';
 import { sceneDefines } from '../../src/shaders.js';
+import { pixelRay } from '../../src/rays.js';
 
 const M = () => new Float64Array(16);
 
@@ -77,17 +78,8 @@ describe('rasterization rules', () => {
   });
 });
 
-// The float64 world ray through a pixel's centre, from gl-matrix alone.
-function worldRay(scene, width, height, px, py) {
-  const { eye, at, up, projection: p } = scene.camera;
-  const view = mat4.lookAt(M(), eye, at, up);
-  const proj = mat4.perspective(M(), (p.fovy * Math.PI) / 180, width / height, p.near, p.far);
-  const inv = mat4.invert(M(), mat4.multiply(M(), proj, view));
-  const x = ((px + 0.5) / width) * 2 - 1, y = 1 - ((py + 0.5) / height) * 2;
-  const un = (z) => { const q = vec4.transformMat4([], [x, y, z, 1], inv); return [q[0] / q[3], q[1] / q[3], q[2] / q[3]]; };
-  const origin = un(-1);
-  return { origin, dir: vec3.normalize([], vec3.sub([], un(1), origin)), far: un(1) };
-}
+// The float64 world ray through a pixel's centre (src/rays.js, gl-matrix alone).
+const worldRay = pixelRay;
 
 describe('perspective-correct interpolation, on one triangle seen at a slant', () => {
   // The triangle of tests/fixtures/triangle.obj (z = 0, normal +z), in perspective from the

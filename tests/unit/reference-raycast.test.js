@@ -8,22 +8,13 @@ import { sceneTransforms, surfaceAt, analyticShape, sphereShape, ellipsoidShape,
 import { ellipsoidNormal } from '../../src/mesh/ellipsoid.js';
 import { torusNormal } from '../../src/mesh/torus.js';
 import { hitSphere } from '../helpers/rays.js';
+import { pixelRay } from '../../src/rays.js';
 
 const SIZE = 64;
 const M = () => new Float64Array(16);
 
-// The world-space ray through a pixel's centre, from gl-matrix alone (tests/helpers/rays.js
-// builds the same in float32; float64 here, so a hit can be checked to 1e-9).
-function worldRay(scene, width, height, px, py) {
-  const { eye, at, up, projection: p } = scene.camera;
-  const view = mat4.lookAt(M(), eye, at, up);
-  const proj = mat4.perspective(M(), (p.fovy * Math.PI) / 180, width / height, p.near, p.far);
-  const inv = mat4.invert(M(), mat4.multiply(M(), proj, view));
-  const x = ((px + 0.5) / width) * 2 - 1, y = 1 - ((py + 0.5) / height) * 2;
-  const un = (z) => { const q = vec4.transformMat4([], [x, y, z, 1], inv); return [q[0] / q[3], q[1] / q[3], q[2] / q[3]]; };
-  const origin = un(-1);
-  return { origin, dir: vec3.normalize([], vec3.sub([], un(1), origin)) };
-}
+// The float64 world ray through a pixel's centre (src/rays.js, gl-matrix alone).
+const worldRay = pixelRay;
 // World-space point and direction of eye-space ones (the view matrix's inverse, float64).
 function toWorld(scene, p, w = 1) {
   const view = mat4.lookAt(new Float64Array(16), scene.camera.eye, scene.camera.at, scene.camera.up);

@@ -2,24 +2,8 @@
 // outward, and on their surfaces.
 import { describe, it, expect } from 'vitest';
 import { torus, ellipsoid, faceNormals } from '../../src/index.js';
+import { edgeReport } from '../helpers/mesh.js';
 
-// Every edge of a closed, consistently oriented mesh is used exactly twice, once each way.
-function edgeReport(cells) {
-  const directed = new Map();
-  for (let c = 0; c < cells.length; c += 3) {
-    for (let k = 0; k < 3; k++) {
-      const key = `${cells[c + k]}>${cells[c + ((k + 1) % 3)]}`;
-      directed.set(key, (directed.get(key) ?? 0) + 1);
-    }
-  }
-  let unmatched = 0, repeated = 0;
-  for (const [key, n] of directed) {
-    const [a, b] = key.split('>');
-    if (n > 1) repeated++;
-    if (!directed.has(`${b}>${a}`)) unmatched++;
-  }
-  return { unmatched, repeated };
-}
 
 const centroid = (P, cells, c) => [0, 1, 2].map((k) => (P[cells[c] * 3 + k] + P[cells[c + 1] * 3 + k] + P[cells[c + 2] * 3 + k]) / 3);
 

@@ -4,25 +4,10 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { teapotFromPatches, teapotPart, teapot, vertexNormals, boundingBox, WEIGHTINGS } from '../../src/index.js';
+import { edgeReport } from '../helpers/mesh.js';
 
 const TESSELLATIONS = [1, 2, 4, 8, 16];
 
-function edgeReport(cells) {
-  const directed = new Map();
-  for (let c = 0; c < cells.length; c += 3) {
-    for (let k = 0; k < 3; k++) {
-      const key = `${cells[c + k]}>${cells[c + ((k + 1) % 3)]}`;
-      directed.set(key, (directed.get(key) ?? 0) + 1);
-    }
-  }
-  let unmatched = 0, repeated = 0;
-  for (const [key, n] of directed) {
-    const [a, b] = key.split('>');
-    if (n > 1) repeated++;
-    if (!directed.has(`${b}>${a}`)) unmatched++;
-  }
-  return { unmatched, repeated };
-}
 
 function signedVolume(P, cells) {
   let volume = 0;

@@ -1,0 +1,32 @@
+// The app for the end-to-end tests: the Vite dev server (without HMR: a file edited while a
+// test runs must not reload the page) and a Chromium page on it that records every console
+// error and page error in `problems`.
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { createServer } from 'vite';
+import { launchBrowser } from './browser.js';
+
+export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+
+export async function startApp({ width = 900, height = 650, deviceScaleFactor = 1 } = {}) {
+  const server = await createServer({ root: ROOT, configFile: path.join(ROOT, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1', hmr: false } });
+  await server.listen();
+  const { browser, close: closeBrowser } = await launchBrowser();
+  const page = await browser.newPage();
+  await page.setViewport({ width, height, deviceScaleFactor });
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  return {
+    server, browser, page, problems,
+    url: server.resolvedUrls.local[0],
+    async close() { await closeBrowser(); await server.close(); },
+  };
+}
+
+/** Load `url` and wait until the app's first mesh is on screen. */
+export async function openApp(page, url) {
+  await page.goto(url, { waitUntil: 'load' });
+  await page.waitForFunction(() => Boolean(window.lab && window.lab.ready)); // a Promise would be awaited
+  await page.evaluate(() => window.lab.ready);
+}
