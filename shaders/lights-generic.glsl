@@ -37,8 +37,11 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
       i = -L.direction;
     } else {
       vec3 toLight = L.position - p;
-      float d = length(toLight);
-      i = d > 0.0 ? toLight / d : n;
+      float m = max(max(abs(toLight.x), abs(toLight.y)), abs(toLight.z));
+      vec3 u = m > 0.0 ? toLight / m : vec3(0.0);
+      float lu = length(u);
+      float d = m * lu;
+      i = lu > 0.0 ? u / lu : n;
       f = attenuation(L.attenuation, d);
       if (L.type == LIGHT_SPOT) {
         float cosS = dot(L.direction, -i);

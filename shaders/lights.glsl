@@ -23,13 +23,26 @@
 #define HALFWAY(k, i, v) normalize((i) + (v))
 #endif
 
-// The unit vector towards light k. Normally formed here from the exact interpolated position;
-// under the no-renormalization pitfall it is the lecture's interpolated unit vector, used as is.
+// The unit vector towards light k, from u = toLight / m (see DISTANCE below) and lu = |u|.
+// Normally formed here from the exact interpolated position; under the no-renormalization
+// pitfall it is the lecture's interpolated unit vector, used as is. A light exactly at the
+// surface point has no direction: take it as straight overhead (i = n).
 #if LIGHT_DIR_VARYINGS
-#define TO_LIGHT(k, toLight, d) (v_lightDir[k])
+#define TO_LIGHT(k, u, lu) (v_lightDir[k])
 #else
-// A light exactly at the surface point has no direction: take it as straight overhead (i = n).
-#define TO_LIGHT(k, toLight, d) ((d) > 0.0 ? (toLight) / (d) : n)
+#define TO_LIGHT(k, u, lu) ((lu) > 0.0 ? (u) / (lu) : n)
+#endif
+
+// The distance to a light, in a scaled space: squaring the components of a mediump vector of
+// length 200 already passes its 2^14 range, so divide by the largest component m first
+// (|u| <= sqrt(3)) and scale back: d = m |u|. One max and one divide per light.
+#if NUM_POINT_LIGHTS > 0 || NUM_SPOT_LIGHTS > 0
+float lightDistance(vec3 toLight, out vec3 u, out float lu) {
+  float m = max(max(abs(toLight.x), abs(toLight.y)), abs(toLight.z));
+  u = m > 0.0 ? toLight / m : vec3(0.0);
+  lu = length(u);
+  return m * lu;
+}
 #endif
 
 #if HAS_AMBIENT_LIGHT
@@ -82,9 +95,10 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
 #if NUM_POINT_LIGHTS > 0
   // @unroll
   for (int k = 0; k < NUM_POINT_LIGHTS; k++) {
-    vec3 toLight = u_pointLights[k].position - p;
-    float d = length(toLight);
-    vec3 i = TO_LIGHT(k, toLight, d);
+    vec3 u;
+    float lu;
+    float d = lightDistance(u_pointLights[k].position - p, u, lu);
+    vec3 i = TO_LIGHT(k, u, lu);
 #if ATTENUATION
     // Everything the light carries (Ia too, as in the lecture) falls off with distance.
     float f = attenuation(u_pointLights[k].attenuation, d);
@@ -97,9 +111,10 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
 #if NUM_SPOT_LIGHTS > 0
   // @unroll
   for (int k = 0; k < NUM_SPOT_LIGHTS; k++) {
-    vec3 toLight = u_spotLights[k].position - p;
-    float d = length(toLight);
-    vec3 i = TO_LIGHT(NUM_POINT_LIGHTS + k, toLight, d);
+    vec3 u;
+    float lu;
+    float d = lightDistance(u_spotLights[k].position - p, u, lu);
+    vec3 i = TO_LIGHT(NUM_POINT_LIGHTS + k, u, lu);
     // The lecture's spotlight: cos theta_s = u . (p - p0) / |p - p0| = u . (-i), raised to e,
     // and nothing outside the cutoff cone.
     float cosS = dot(u_spotLights[k].direction, -i);

@@ -30,8 +30,9 @@ uniform bool u_blinnPhong;
 // Capped at MAX_ATTENUATION: a light on the surface (d -> 0 with a = 0) would divide by zero,
 // and infinity times a zero intensity is NaN. 1e4 saturates any colour and fits mediump.
 #define MAX_ATTENUATION 1e4
+// Written a + d (b + c d) (Horner): no d^2 that overflows mediump where c d^2 itself would not.
 float attenuation(vec3 abc, float d) {
-  return min(1.0 / (abc.x + abc.y * d + abc.z * d * d), MAX_ATTENUATION);
+  return min(1.0 / (abc.x + d * (abc.y + abc.z * d)), MAX_ATTENUATION);
 }
 #endif
 

@@ -22,10 +22,10 @@ const dot = (a, b, R) => R(R(R(a[0] * b[0]) + R(a[1] * b[1])) + R(a[2] * b[2]));
 /** MAX_ATTENUATION of the GLSL: a light on the surface (d -> 0, a = 0) saturates instead of NaN. */
 export const MAX_ATTENUATION = 1e4;
 
-/** float attenuation(vec3 abc, float d): min(1 / (a + b d + c d^2), MAX_ATTENUATION). */
+/** float attenuation(vec3 abc, float d): min(1 / (a + d (b + c d)), MAX_ATTENUATION), Horner's form. */
 export function attenuation(abc, d, ar = FLOAT64) {
   const R = ar.round;
-  return Math.min(R(1 / R(R(abc[0] + R(abc[1] * d)) + R(R(abc[2] * d) * d))), MAX_ATTENUATION);
+  return Math.min(R(1 / R(abc[0] + R(d * R(abc[1] + R(abc[2] * d))))), MAX_ATTENUATION);
 }
 
 /** vec3 normalize(vec3 a): a / |a| (GLSL's built-in, as the shaders use it on n, v and h). */
@@ -83,9 +83,13 @@ export function incidence(L, p, ar = FLOAT64, n = null) {
     return { i: [R(-L.direction[0] / l), R(-L.direction[1] / l), R(-L.direction[2] / l)], f: 1 };
   }
   const tx = R(L.position[0] - p[0]), ty = R(L.position[1] - p[1]), tz = R(L.position[2] - p[2]);
-  const d = ar.length3(tx, ty, tz);
+  // DISTANCE in lights.glsl: scaled by the largest component m, so no square overflows mediump.
+  const m = Math.max(Math.abs(tx), Math.abs(ty), Math.abs(tz));
+  const ux = m > 0 ? R(tx / m) : 0, uy = m > 0 ? R(ty / m) : 0, uz = m > 0 ? R(tz / m) : 0;
+  const lu = ar.length3(ux, uy, uz);
+  const d = R(m * lu);
   // A light exactly at p has no direction: the GLSL's TO_LIGHT takes i = n there.
-  const i = d > 0 ? [R(tx / d), R(ty / d), R(tz / d)] : n ? [n[0], n[1], n[2]] : [0, 0, 0];
+  const i = lu > 0 ? [R(ux / lu), R(uy / lu), R(uz / lu)] : n ? [n[0], n[1], n[2]] : [0, 0, 0];
   let f = attenuation(L.attenuation, d, ar);
   if (L.type === 'spot') {
     const ul = ar.length3(L.direction[0], L.direction[1], L.direction[2]);

@@ -2,7 +2,8 @@
 // what can go wrong there (hazard), what the lab does about it (guard), and what must happen:
 // `expect: 'image'` renders without NaN anywhere (JS pipeline and GPU), `expect: { error }`
 // is refused with a clear message naming the field; `dark: true` where a black frame is the
-// right answer (an empty cone, a beam narrower than a pixel). docs/stability.md lists the table.
+// right answer (an empty cone, a beam narrower than a pixel); `mediump: 'fine' | 'breaks'` where
+// the emulated mediump verdict (./mediump.js) is part of the case. docs/stability.md lists the table.
 
 const tri = (positions, cells) => ({ positions: new Float32Array(positions), cells: new Uint32Array(cells) });
 const light = (extra = {}) => ({ type: 'point', position: [2, 2, 3], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [1, 0, 0], ...extra });
@@ -22,8 +23,8 @@ export const CASES = [
   { name: 'two-sided sheet: adjacent normals cancel', hazard: 'the vertex sum is exactly zero', guard: 'fallback: the first non-degenerate face\'s normal', mesh: tri([-1, -1, 0, 1, -1, 0, 0, 1, 0], [0, 1, 2, 0, 2, 1]), expect: 'image' },
   { name: 'teapot (npm mesh, open, with pole fans)', hazard: 'open boundary, many thin triangles at the lid knob', guard: 'no culling for open meshes; degenerate faces skipped', scene: { mesh: { shape: 'teapot' } }, expect: 'image' },
   // Scale and position
-  { name: 'coordinates at 1e-6', hazard: 'float32 cross products of 1e-6 edges are 1e-12: fine in float32, zero in mediump (2^-14)', guard: 'normals are computed in float64 on the CPU and normalized before upload', scene: sphereAt(1e-6, 3e-6, 1e-7, 1e-5), expect: 'image' },
-  { name: 'coordinates at 1e6', hazard: 'squared lengths 1e12: fine in float32, past mediump\'s 2^14', guard: 'float64 on the CPU; highp in the fragment shader where the device has it', scene: sphereAt(1e6, 3e6, 1e4, 1e7), expect: 'image' },
+  { name: 'coordinates at 1e-6', hazard: 'float32 cross products of 1e-6 edges are 1e-12: fine in float32, zero in mediump (2^-14)', guard: 'normals are computed in float64 on the CPU and normalized before upload', scene: sphereAt(1e-6, 3e-6, 1e-7, 1e-5), expect: 'image', mediump: 'breaks' },
+  { name: 'coordinates at 1e6', hazard: 'squared lengths 1e12: fine in float32, past mediump\'s 2^14', guard: 'float64 on the CPU; highp in the fragment shader where the device has it', scene: sphereAt(1e6, 3e6, 1e4, 1e7), expect: 'image', mediump: 'breaks' },
   { name: 'mesh far from the origin (translate 1e5), camera near it', hazard: 'world coordinates lose float32 precision (1e5 has an ulp of 0.0078)', guard: 'the modelview is composed in float32 on the CPU, so eye-space positions are small', scene: { transform: { translate: [1e5, 0, 0] }, camera: { eye: [1e5, 0, 3], at: [1e5, 0, 0], up: [0, 1, 0] }, lights: [light({ position: [1e5 + 2, 2, 3] })] }, expect: 'image' },
   { name: 'near-singular scale (1e-5 on one axis)', hazard: 'M^-T has entries of 1e5', guard: 'cofactors / det, then each normal is renormalized', scene: { transform: { scale: [1, 1e-5, 1] }, camera: { eye: [0, 3, 1], at: [0, 0, 0], up: [0, 1, 0] }, lights: [light({ position: [0, 3, 0] })] }, expect: 'image' },
   { name: 'zero scale', hazard: 'M is singular: M^-T does not exist', guard: 'rejected by the scene reader', scene: { transform: { scale: [1, 0, 1] } }, expect: { error: /transform\.scale\[1\]: a zero scale/ } },
@@ -31,7 +32,7 @@ export const CASES = [
   // Lights
   { name: 'light on the surface (d = 0), 1/d^2', hazard: 'i = toLight / 0, 1/d^2 = infinity, infinity * 0 = NaN', guard: 'i = n when d = 0; attenuation capped at 1e4', scene: { lights: [light({ position: [0, 0, 1], attenuation: [0, 0, 1] })] }, expect: 'image' },
   { name: 'light just above the surface (d = 1e-4), 1/d^2', hazard: '1/d^2 = 1e8', guard: 'attenuation capped at 1e4 (saturates white either way)', scene: { lights: [light({ position: [0, 0, 1.0001], attenuation: [0, 0, 1] })] }, expect: 'image' },
-  { name: 'light very far (d = 1e4)', hazard: 'd^2 = 1e8: past mediump\'s range', guard: 'highp where available; see docs/stability.md for mediump', scene: { lights: [light({ position: [0, 0, 1e4], attenuation: [0, 0, 1e-8] })] }, expect: 'image' },
+  { name: 'light very far (d = 1e4)', hazard: 'd^2 = 1e8: past mediump\'s range (in length() and in the attenuation)', guard: 'the distance is taken in a space scaled by the largest component, the attenuation in Horner form a + d (b + c d)', scene: { lights: [light({ position: [0, 0, 1e4], attenuation: [0, 0, 1e-8] })] }, expect: 'image', mediump: 'fine' },
   { name: 'attenuation [0, 0, 0]', hazard: '1 / 0 everywhere', guard: 'rejected by the scene reader', scene: { lights: [light({ attenuation: [0, 0, 0] })] }, expect: { error: /lights\[0\]\.attenuation: \[0, 0, 0\] divides by zero/ } },
   { name: 'spot exponent 0', hazard: 'cos^0 = 1 inside: a hard-edged cone; pow(0, 0) at its rim', guard: 'no pow where cos <= 0', scene: { lights: [spot({ exponent: 0 })] }, expect: 'image' },
   { name: 'spot exponent 1e4', hazard: 'cos^1e4 underflows to 0 off the axis', guard: 'underflow to 0 is the right answer', scene: { lights: [spot({ exponent: 1e4 })] }, expect: 'image', dark: true },

@@ -11,6 +11,7 @@ import { lookAt, normalMatrix } from '../../src/camera.js';
 import { modelMatrix } from '../../src/transform.js';
 import { lighting } from '../../src/lighting.js';
 import { CASES } from './cases.js';
+import { mediumpVerdict } from './mediump.js';
 
 let gl;
 beforeAll(() => { gl = createHeadlessContext(64, 64); });
@@ -45,6 +46,12 @@ describe('numerical extremes', () => {
         const R = lighting([], scene.lights.filter((L) => !(L.position && L.position.every((x, k) => x === p[k]))), scene.material, p, n, [0, 0, 1]);
         expect(finite(R), `light terms at vertex ${v}`).toBe(true);
       }
+      // What a phone's mediump would do (emulated): recorded for every case, asserted where the
+      // case is about it.
+      const mp = mediumpVerdict(scene, mesh, vn);
+      expect(mp.mediump.count).toBeGreaterThan(0);
+      if (c.mediump === 'fine') expect(mp.mediump.verdict).toBe('fine');
+      if (c.mediump === 'breaks') expect(mp.mediump.verdict).not.toBe('fine');
       // GPU: every mode, with NaN marking on.
       const [w, h] = c.size ?? [64, 64];
       resizeHeadless(gl, w, h);
