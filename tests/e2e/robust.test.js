@@ -241,3 +241,30 @@ describe('a browser without WebGL', () => {
     }
   });
 });
+
+describe('the production build', () => {
+  it('runs from `vite build` under its Content-Security-Policy with no console error', async () => {
+    const { build, preview } = await import('vite');
+    const { ROOT } = await import('../helpers/app-page.js');
+    const outDir = mkdtempSync(path.join(tmpdir(), 'shading-lab-dist-'));
+    await build({ root: ROOT, configFile: path.join(ROOT, 'vite.config.js'), logLevel: 'error', build: { outDir, emptyOutDir: true } });
+    const server = await preview({ root: ROOT, configFile: path.join(ROOT, 'vite.config.js'), logLevel: 'error', build: { outDir }, preview: { port: 0, host: '127.0.0.1', strictPort: false } });
+    const p = await app.browser.newPage();
+    const errors = [];
+    p.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    p.on('pageerror', (e) => errors.push(e.message));
+    try {
+      const html = await (await fetch(server.resolvedUrls.local[0])).text();
+      expect(html).toMatch(/Content-Security-Policy/);
+      expect(html).not.toMatch(/<script(?![^>]*\bsrc=)[^>]*>/); // no inline script
+      await openApp(p, server.resolvedUrls.local[0]);
+      const lit = await p.evaluate(() => { const s = window.lab.snapshot(); let n = 0; for (let i = 0; i < s.data.length; i += 4) if (s.data[i] > 30) n++; return n; });
+      expect(lit).toBeGreaterThan(1000);
+      expect(errors).toEqual([]);
+    } finally {
+      await p.close();
+      await new Promise((r) => server.httpServer.close(r));
+      rmSync(outDir, { recursive: true, force: true });
+    }
+  });
+});
