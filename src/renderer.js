@@ -46,7 +46,9 @@ function lightLocations(gl, program) {
 }
 
 const set3 = (gl, location, a) => gl.uniform3f(location, a[0], a[1], a[2]);
-const set3s = (gl, location, s, a) => gl.uniform3f(location, s * a[0], s * a[1], s * a[2]);
+// What the generic program reads for the fields a light type does not have.
+const ZERO3 = Object.freeze([0, 0, 0]);
+const NO_FALLOFF = Object.freeze([1, 0, 0]);
 
 export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) {
   if (!gl) throw new Error('createRenderer: no WebGL context');
@@ -112,18 +114,20 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
   /**
    * Upload a mesh once. Smooth modes (Gouraud, Phong) use the indexed, welded mesh with vertex
    * normals (mesh.normals if given, else the lecture's average); flat shading's unshared
-   * vertices are built the first time flat is drawn.
+   * vertices are built the first time flat is drawn. gpu.faceNormals() computes the face
+   * normals once, when first asked for (flat shading, the pixel probe).
    */
   function upload(mesh) {
-    const fn = faceNormals(mesh.positions, mesh.cells);
-    const normals = mesh.normals ?? vertexNormals(mesh.positions, mesh.cells, { faceNormals: fn });
+    let fn = null;
+    const faces = () => (fn ??= faceNormals(mesh.positions, mesh.cells));
+    const normals = mesh.normals ?? vertexNormals(mesh.positions, mesh.cells, { faceNormals: faces() });
     const index = indexFor(mesh);
     const gpu = {
       vertexCount: mesh.positions.length / 3,
       triangleCount: mesh.cells.length / 3,
       // A closed mesh never shows its back faces: cull them (see draw).
       closed: mesh.closed ?? isClosed(mesh),
-      smooth: null, flat: null, mesh,
+      smooth: null, flat: null, mesh, normals, faceNormals: faces,
     };
     if (index) {
       gpu.smooth = {
@@ -134,7 +138,7 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
         count: mesh.cells.length,
       };
     } else {
-      const flat = flatAttributes(mesh.positions, mesh.cells, fn);
+      const flat = flatAttributes(mesh.positions, mesh.cells, faces());
       const unrolledNormals = new Float32Array(flat.positions.length);
       for (let c = 0; c < mesh.cells.length; c++) unrolledNormals.set(normals.subarray(mesh.cells[c] * 3, mesh.cells[c] * 3 + 3), c * 3);
       gpu.smooth = {
@@ -144,7 +148,7 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
       };
     }
     gpu.buildFlat = () => {
-      const flat = flatAttributes(mesh.positions, mesh.cells, fn);
+      const flat = flatAttributes(mesh.positions, mesh.cells, faces());
       gpu.flat = {
         position: makeBuffer(gl, gl.ARRAY_BUFFER, flat.positions),
         normal: makeBuffer(gl, gl.ARRAY_BUFFER, flat.normals),
@@ -192,10 +196,10 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
         if (L.direction) set3(gl, u[2], dirToEye(L.direction));
         gl.uniform1f(u[3], L.exponent ?? 0);
         gl.uniform1f(u[4], L.cutoff === undefined ? -1 : Math.cos((L.cutoff * Math.PI) / 180));
-        set3(gl, u[5], L.Ia ?? s.ambient.fill(0));
-        if (L.Id) set3(gl, u[6], L.Id);
-        if (L.Is) set3(gl, u[7], L.Is);
-        set3(gl, u[8], L.attenuation ?? [1, 0, 0]);
+        set3(gl, u[5], L.Ia ?? ZERO3);
+        set3(gl, u[6], L.Id ?? ZERO3);
+        set3(gl, u[7], L.Is ?? ZERO3);
+        set3(gl, u[8], L.attenuation ?? NO_FALLOFF);
       }
       return;
     }
@@ -238,7 +242,7 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
         directional++;
       }
     }
-    if (U.ambient) set3s(gl, U.ambient, 1, s.ambient);
+    if (U.ambient) set3(gl, U.ambient, s.ambient);
   }
 
   /**

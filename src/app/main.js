@@ -17,14 +17,12 @@ import { referenceImage } from '../reference/reference.js';
 import { chooseCheapest } from './auto.js';
 import { probe } from '../probe.js';
 import { pixelRay } from '../rays.js';
-import { faceNormals, vertexNormals } from '../normals.js';
-import { NO_PITFALLS } from '../shaders.js';
+import { NO_PITFALLS, SHADER_FILES } from '../shaders.js';
 import { fitCanvas } from './canvas.js';
 import { MODE_CAPTIONS } from './captions.js';
 import { plotAttenuation, plotSpot } from './plots.js';
 import { readImage } from '../image.js';
 import { sceneToHash, sceneFromHash } from './url-state.js';
-import { SHADER_FILES } from '../shaders.js';
 import { bindShortcuts, SHORTCUTS } from './shortcuts.js';
 
 // OBJ files under models/ are bundled as text (no network request at run time).
@@ -72,10 +70,12 @@ function start() {
     layout: 'single', difference: 'off', markers: true, glsl: false, plots: true, selectedLight: 0, normalLines: 'none',
     pitfalls: { ...NO_PITFALLS }, budget: 2,
   };
-  const state = { size: { width: 1, height: 1 }, gpu: null, mesh: null, raw: null, meshNote: '', normalsKey: '', meshSpec: scene.mesh, fixedSize: null, pending: false, lastFrameMs: 0, shownProgram: null, lost: false, urlTimer: 0, lastPush: 0 };
+  const state = { size: { width: 1, height: 1 }, gpu: null, mesh: null, raw: null, meshNote: '', normalsKey: '', normalsMesh: null, shaderError: false, meshSpec: scene.mesh, fixedSize: null, pending: false, lastFrameMs: 0, shownProgram: null, lost: false, urlTimer: 0, lastPush: 0 };
 
-  function updateLightViews() {
-    overlay.setMarkers(lightMarkers(scene.lights));
+  // The light markers (rebuilt only when a light changes) and the falloff plots of the selected
+  // light (they also follow the camera's `at`, the distance they mark).
+  function updateLightViews({ markers = true } = {}) {
+    if (markers) overlay.setMarkers(lightMarkers(scene.lights));
     const L = scene.lights[view.selectedLight] ?? scene.lights.find((l) => l.attenuation);
     const show = view.plots && L && (L.attenuation || L.type === 'spot');
     $('plots').hidden = !show;
@@ -90,7 +90,7 @@ function start() {
   function showProgram() {
     $('program').hidden = !view.glsl;
     if (!view.glsl) return;
-    const current = renderer.programFor(scene.shading, scene);
+    const current = renderer.programFor(scene.shading, scene, { pitfalls: view.pitfalls });
     const all = renderer.programs();
     $('program-summary').textContent = `Generated program: ${scene.shading}, ${all.length} program${all.length === 1 ? '' : 's'} compiled so far`;
     if (state.shownProgram === current.key && $('program-list').childElementCount === all.length) return;
@@ -178,7 +178,6 @@ function start() {
     }
     const table = result.rows.map((r) => `${r.mode.padEnd(8)}${r.segments ? String(r.segments).padStart(4) : '   -'}  ${r.ms.toFixed(2).padStart(7)} ms  p99 ${String(r.p99).padStart(3)}  max ${String(r.max).padStart(3)}`);
     $('auto-result').textContent = `Auto: ${result.reason}\n\nmode   segs     frame   error (/255, at 160²)\n${table.join('\n')}`;
-    state.auto = result;
     requestRender();
     return result;
   }
@@ -200,15 +199,15 @@ function start() {
       $('heat-legend').hidden = !diffOn;
       const labels = diffOn ? [] : kinds.length > 1 ? kinds.map((k) => subview(k).label) : [];
       $('split-note').hidden = diffOn || view.layout !== 'Phong | Blinn-Phong (4α)';
-      $('split-note').textContent = 'h bisects i and v, so the angle between n and h is about half the angle between r and v: (n·h)^4α falls off like (r·v)^α near the peak (docs/lighting.md).';
       $('split-labels').hidden = labels.length === 0;
       $('split-labels').replaceChildren(...labels.map((text) => { const el = document.createElement('span'); el.textContent = text; return el; }));
       showProgram();
     } catch (err) {
-      showMessage(err.name === 'ShaderError' ? 'A shader did not compile (the last good program is still drawing)' : 'Cannot draw this scene', err);
+      state.shaderError = err.name === 'ShaderError';
+      showMessage(state.shaderError ? 'A shader did not compile (the last good program is still drawing)' : 'Cannot draw this scene', err);
       return;
     }
-    if ($('message-title').textContent.startsWith('A shader did not compile')) hideMessage();
+    if (state.shaderError) { state.shaderError = false; hideMessage(); }
     const cap = MODE_CAPTIONS[scene.shading];
     $('mode-name').textContent = `${cap.name}:`;
     $('formula').textContent = cap.formula;
@@ -225,10 +224,8 @@ function start() {
     const v = n > 1 ? subview(kinds[k]) : { scene, mode: scene.shading };
     const w = rect.width / n;
     const ray = pixelRay(v.scene, w, rect.height, clientX - rect.left - k * w, clientY - rect.top);
-    const mesh = state.gpu.mesh;
-    state.probeNormals ??= vertexNormals(mesh.positions, mesh.cells);
-    state.probeFaces ??= faceNormals(mesh.positions, mesh.cells);
-    const r = probe(v.scene, mesh, mesh.normals ?? state.probeNormals, state.probeFaces, ray, v.mode);
+    const gpu = state.gpu;
+    const r = probe(v.scene, gpu.mesh, gpu.normals, gpu.faceNormals(), ray, v.mode);
     showProbe(r);
     return r;
   }
@@ -302,7 +299,6 @@ function start() {
       renderer.release(state.gpu);
       state.gpu = gpu;
       state.mesh = mesh;
-      state.probeNormals = null; state.probeFaces = null;
       state.meshNote = describeMesh(mesh, state.meshSpec);
       updateNormalLines();
     } catch (err) {
@@ -313,9 +309,11 @@ function start() {
 
   function updateNormalLines() {
     if (!state.mesh || view.normalLines === 'none') return;
-    const key = `${view.normalLines}|${JSON.stringify(scene.transform)}|${state.mesh.positions.length}|${scene.normals.weighting}|${scene.normals.creaseAngle}`;
-    if (key === state.normalsKey) return;
+    // New normals make a new mesh object: the lines follow the mesh, the choice and the transform.
+    const key = `${view.normalLines}|${JSON.stringify(scene.transform)}`;
+    if (key === state.normalsKey && state.normalsMesh === state.mesh) return;
     state.normalsKey = key;
+    state.normalsMesh = state.mesh;
     normalsOverlay.setMarkers(normalLines(state.mesh, scene.transform, view.normalLines));
   }
 
@@ -328,11 +326,8 @@ function start() {
       state.raw = raw;
       state.mesh = mesh;
       state.meshNote = describeMesh(mesh, spec);
-      state.normalsKey = '';
       if (state.gpu) renderer.release(state.gpu);
       state.gpu = gpu;
-      state.probeNormals = null;
-      state.probeFaces = null;
       state.meshSpec = spec;
       scene.mesh = spec;
       updateNormalLines();
@@ -360,7 +355,7 @@ function start() {
     onAuto: () => runAuto(),
     onHelp: () => { $('help').hidden = !$('help').hidden; },
     meshChoices: ['sphere', 'ellipsoid', 'torus', 'cube', 'teapot', 'teapot (Bézier patches)', 'bunny', ...objChoices, ...userFiles.keys()],
-    onChange: () => { updateLightViews(); updateNormalLines(); requestRender(); },
+    onChange: () => { updateLightViews({ markers: false }); updateNormalLines(); requestRender(); },
     onMeshChange: setMesh,
     onNormalsChange: refreshNormals,
     onOpenFile: () => $('file').click(),

@@ -34,7 +34,6 @@ function vectorControls(folder, vec, label, min, max, onChange) {
 export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, onNormalsChange, onOpenFile, onLightsChange, onResetCamera, onSelectLight, onScreenshot, onHelp, onAuto }) {
   const gui = new GUI({ title: 'Shading lab' });
   const changed = () => onChange();
-  // (lil-gui's dropdown takes an object's keys as the labels)
 
   const meshName = (spec) => (spec.obj ?? (spec.shape === 'teapot' && spec.tessellation ? 'teapot (Bézier patches)' : spec.shape));
   const meshState = {
@@ -169,7 +168,6 @@ export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, o
 
   return {
     gui,
-    get lightFolders() { return lightFolders; },
     /** Put the mesh selector back (after a mesh failed to load). */
     setMesh(spec) {
       meshState.mesh = meshName(spec);
