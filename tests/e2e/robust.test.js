@@ -138,8 +138,6 @@ describe('robustness in Chromium', () => {
   it('does not draw while the tab is hidden', async () => {
     const drawn = await page.evaluate(async () => {
       Object.defineProperty(document, 'hidden', { configurable: true, get: () => true });
-      const before = window.lab.lastFrameMs;
-      const t0 = performance.now();
       let frames = 0;
       const orig = window.lab.renderer.draw;
       window.lab.renderer.draw = (...a) => { frames++; return orig(...a); };
@@ -148,7 +146,7 @@ describe('robustness in Chromium', () => {
       await new Promise((r) => setTimeout(r, 200));
       window.lab.renderer.draw = orig;
       delete document.hidden;
-      return { frames, before, t0 };
+      return { frames };
     });
     expect(drawn.frames).toBe(0);
   });

@@ -71,12 +71,12 @@ describe('numerical extremes', () => {
 });
 
 describe('the NaN marker itself', () => {
-  it('marks pixels when the lighting does go NaN (the pitfall-free equation cannot, so force one)', async () => {
-    // attenuation [1e-45, 0, 0] underflows to a denormal/zero in float32: 1 / 0 = inf, times Ia = 0 is NaN
-    // in the uncapped form. The cap keeps it finite, so to see the marker work, use a NaN normal:
-    // a zero normal attribute normalizes to NaN on this driver or to 0; feed NaN positions instead.
+  it('marks pixels when the lighting does go NaN (the guarded equation will not, so force one)', async () => {
+    // The marker must be shown to work, or every "no NaN" above could pass with a dead marker:
+    // a triangle whose vertex normals are NaN (given directly, bypassing the normals code) must
+    // come out marked.
     const scene = readScene({});
-    const mesh = { positions: new Float32Array([0, 0, 0, NaN, 0, 0, 0, 1, 0, -1, -1, 0, 1, -1, 0, 0, 1, 0.5]), cells: new Uint32Array([3, 4, 5]), normals: new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1, NaN, NaN, NaN, NaN, NaN, NaN, NaN, NaN, NaN]) };
+    const mesh = { positions: new Float32Array([-1, -1, 0, 1, -1, 0, 0, 1, 0.5]), cells: new Uint32Array([0, 1, 2]), normals: new Float32Array(9).fill(NaN) };
     resizeHeadless(gl, 32, 32);
     const img = await renderScene(scene, { width: 32, height: 32, mode: 'phong', gl, mesh, pitfalls: { debugNaN: true } });
     let marked = 0;
