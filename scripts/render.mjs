@@ -45,7 +45,8 @@ if (args['print-glsl']) {
   // The generated program needs no GPU: print both stages and stop.
   register('./raw-hooks.mjs', import.meta.url);
   const { readSceneFile } = await import('../src/node/render.js');
-  const { programSource, sceneDefines } = await import('../src/shaders.js');
+  const { programSource } = await import('../src/shaders.js');
+  const { sceneDefines } = await import('../src/program-features.js');
   try {
     const scene = await readSceneFile(args.scene);
     const mode = args.mode ?? scene.shading;

@@ -15,10 +15,11 @@ import { modelMatrix } from './transform.js';
 import { projectionMatrix } from './projection.js';
 import { faceNormals, vertexNormals, flatAttributes } from './normals.js';
 import { isClosed } from './mesh/closed.js';
-import { SHADER_FILES, programSource, sceneFeatures, programSignature, programDefines, NO_PITFALLS } from './shaders.js';
+import { SHADER_FILES, programSource } from './shaders.js';
+import { sceneFeatures, programSignature, programDefines, NO_PITFALLS, MAX_LIGHTS } from './program-features.js';
 import { compileProgram, ATTRIBUTES } from './program.js';
 
-const MAX_LIGHTS = 8;
+
 const GENERIC_TYPE = { ambient: 0, point: 1, spot: 2, directional: 3 };
 
 function makeBuffer(gl, target, data) {
@@ -68,7 +69,7 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
 
   /** The cached program for a mode and scene, generated, compiled and linked on first use. */
   function programFor(mode, scene, { generic = false, pitfalls = NO_PITFALLS } = {}) {
-    const f = sceneFeatures(s.features, scene);
+    const f = sceneFeatures(scene, s.features);
     const signature = programSignature(f, mode, generic, pitfalls);
     let p = programs.get(signature);
     if (!p) {

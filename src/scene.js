@@ -6,6 +6,11 @@
 // out in DEFAULT_SCENE below and in docs/scene-format.md.
 
 import { jsonErrorPosition } from './json-error.js';
+import { SHADING_MODES, MAX_LIGHTS } from './program-features.js';
+import { WEIGHTINGS } from './normals.js';
+import { ELLIPSOID_RADII } from './mesh/ellipsoid.js';
+
+export { SHADING_MODES, WEIGHTINGS };
 
 export class SceneError extends Error {
   constructor(message, { field = null, source = null, line = null } = {}) {
@@ -19,9 +24,7 @@ export class SceneError extends Error {
   }
 }
 
-export const SHADING_MODES = Object.freeze(['flat', 'gouraud', 'phong']);
 export const SHAPES = Object.freeze(['sphere', 'cube', 'torus', 'ellipsoid', 'teapot', 'bunny']);
-export const WEIGHTINGS = Object.freeze(['unweighted', 'area', 'angle', 'max']);
 const MODEL_SHAPES = new Set(['teapot', 'bunny']);
 
 // The lecture's lab: a teapot lit by one point light at p0 = (0, 0, .6) with 1/d^2 falloff,
@@ -141,7 +144,7 @@ function readMesh(c, mesh) {
     c.keys(m, 'mesh', ['shape', 'radii', 'segments', 'rings', 'fit']);
     return {
       shape,
-      radii: m.radii === undefined ? [1, 0.75, 0.5] : c.vec3(m.radii, 'mesh.radii', { min: 0, exclusiveMin: true }),
+      radii: m.radii === undefined ? [...ELLIPSOID_RADII] : c.vec3(m.radii, 'mesh.radii', { min: 0, exclusiveMin: true }),
       segments: m.segments === undefined ? 32 : c.number(m.segments, 'mesh.segments', { min: 3, max: 4096, integer: true }),
       rings: m.rings === undefined ? 16 : c.number(m.rings, 'mesh.rings', { min: 2, max: 4096, integer: true }),
       fit: readFit(c, m.fit, false),
@@ -288,7 +291,7 @@ function readLight(c, l, k) {
 function readLights(c, lights) {
   if (lights === undefined) return structuredClone(DEFAULT_LIGHTS);
   if (!Array.isArray(lights)) c.fail('lights', `expected an array of lights, got ${describe(lights)}`);
-  if (lights.length > 8) c.fail('lights', `at most 8 lights are supported, got ${lights.length}`);
+  if (lights.length > MAX_LIGHTS) c.fail('lights', `at most ${MAX_LIGHTS} lights are supported, got ${lights.length}`);
   return lights.map((l, k) => readLight(c, l, k));
 }
 

@@ -7,8 +7,8 @@ import { readImage } from '../image.js';
 import { errorMeasures } from '../reference/errors.js';
 import { referenceImage } from '../reference/reference.js';
 import { sphere } from '../mesh/sphere.js';
+import { SHADING_MODES } from '../program-features.js';
 
-const MODES = ['flat', 'gouraud', 'phong'];
 const SPHERE_LEVELS = [8, 16, 32, 64, 128];
 
 function medianMs(fn, runs) {
@@ -34,7 +34,7 @@ export function chooseCheapest({ gl, renderer, scene, current, budget = 2, size 
   const rows = [];
   for (const segments of levels) {
     const gpu = segments ? renderer.upload(sphere({ segments, rings: segments / 2, radius: scene.mesh.radius })) : current;
-    for (const mode of MODES) {
+    for (const mode of SHADING_MODES) {
       const frame = () => {
         renderer.draw(gpu, scene, { width: size, height: size, mode });
         gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);

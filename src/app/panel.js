@@ -3,8 +3,9 @@
 // lil-gui writes colour arrays [r, g, b] in place. View options live in `view`.
 import GUI from 'lil-gui';
 import { SHADING_MODES, LIGHT_TYPES, SPECULAR_MODELS, WEIGHTINGS } from '../scene.js';
+import { MAX_LIGHTS } from '../program-features.js';
+import { ELLIPSOID_RADII } from '../mesh/ellipsoid.js';
 
-const MAX_LIGHTS = 8;
 
 // What the canvas shows: one view, or several side by side with one shared camera.
 export const VIEW_LAYOUTS = Object.freeze({
@@ -56,7 +57,7 @@ export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, o
   const meshSpec = () => {
     const m = meshState.mesh;
     if (m === 'sphere') return { shape: 'sphere', segments: meshState.segments, rings: meshState.rings, radius: 1, fit: false };
-    if (m === 'ellipsoid') return { shape: 'ellipsoid', radii: [1, 0.75, 0.5], segments: meshState.segments, rings: meshState.rings, fit: false };
+    if (m === 'ellipsoid') return { shape: 'ellipsoid', radii: [...ELLIPSOID_RADII], segments: meshState.segments, rings: meshState.rings, fit: false };
     if (m === 'torus') return { shape: 'torus', radius: 1, tube: 0.25, segments: meshState.segments, sides: Math.max(3, Math.round(meshState.segments / 2)), fit: false };
     if (m === 'teapot (Bézier patches)') return { shape: 'teapot', tessellation: meshState.tessellation, fit: true };
     if (m.endsWith('.obj')) return { obj: m, fit: true };

@@ -3,7 +3,7 @@
 // The function has the gl-matrix shape normalAt(out, x, y, z) -> out, so a caller can run it
 // over a mesh without allocating.
 import { torusNormal } from './torus.js';
-import { ellipsoidNormal } from './ellipsoid.js';
+import { ellipsoidNormal, ELLIPSOID_RADII } from './ellipsoid.js';
 
 /** The unit sphere's (any radius, centred at the origin) normal: p / |p|. */
 export function sphereNormal(out, x, y, z) {
@@ -25,7 +25,7 @@ export function analyticNormal(spec) {
       return (out, x, y, z) => torusNormal(out, x, y, z, radius);
     }
     case 'ellipsoid': {
-      const radii = spec.radii ?? [1, 0.75, 0.5];
+      const radii = spec.radii ?? ELLIPSOID_RADII;
       return (out, x, y, z) => ellipsoidNormal(out, x, y, z, radii);
     }
     default: return null;

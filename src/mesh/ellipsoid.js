@@ -7,7 +7,10 @@
 // weightings cope with triangles that are stretched, which a sphere never has.
 import { sphere } from './sphere.js';
 
-export function ellipsoid({ radii = [1, 0.75, 0.5], segments = 32, rings = 16 } = {}) {
+/** The default radii (x, y, z): the lab's squashed sphere. */
+export const ELLIPSOID_RADII = Object.freeze([1, 0.75, 0.5]);
+
+export function ellipsoid({ radii = ELLIPSOID_RADII, segments = 32, rings = 16 } = {}) {
   if (!Array.isArray(radii) || radii.length !== 3 || !radii.every((r) => r > 0 && Number.isFinite(r))) {
     throw new RangeError(`ellipsoid: radii must be three positive numbers, got ${JSON.stringify(radii)}`);
   }

@@ -11,6 +11,7 @@
 // their back faces, so where the near plane cuts into a shape the GPU shows background, and so
 // does this.
 import { vec3 } from 'gl-matrix';
+import { ELLIPSOID_RADII } from '../mesh/ellipsoid.js';
 import { sceneTransforms, eyeLights } from './space.js';
 import { shaderStage, shade } from './shade.js';
 import { precisionStages } from './precision.js';
@@ -24,7 +25,7 @@ export const ANALYTIC_SHAPES = {
   // src/mesh/ellipsoid.js and torus.js, with their parameter names and defaults: radii
   // (x, y, z); a torus about the y axis, `radius` to the tube's centre circle, `tube` its radius.
   ellipsoid: (spec) => {
-    const r = spec.radii ?? [1, 0.75, 0.5];
+    const r = spec.radii ?? ELLIPSOID_RADII;
     const s = spec.fit ? 1 / Math.max(...r) : 1;
     return ellipsoidShape(r.map((x) => x * s));
   },

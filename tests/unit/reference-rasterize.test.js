@@ -8,7 +8,7 @@ import { readScene } from '../../src/scene.js';
 import { cube } from '../../src/mesh/cube.js';
 import { lighting, clamp01 } from '../../src/lighting.js';
 import { rasterize, usesHalfwayVaryings } from '../../src/reference/index.js';
-import { sceneDefines } from '../../src/shaders.js';
+import { sceneDefines } from '../../src/program-features.js';
 import { pixelRay } from '../../src/rays.js';
 
 const M = () => new Float64Array(16);

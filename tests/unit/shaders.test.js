@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
-import { SHADER_FILES, MODE_SHADERS, preprocess, programSource, sceneDefines } from '../../src/shaders.js';
+import { SHADER_FILES, preprocess, programSource } from '../../src/shaders.js';
+import { MODE_SHADERS, sceneDefines } from '../../src/program-features.js';
 import { readScene } from '../../src/scene.js';
 
 const DEFINES = sceneDefines(readScene({})); // one point light, Phong specular
