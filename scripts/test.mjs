@@ -8,7 +8,7 @@
 //     an install without the X headers skipped it: build it now that they are there).
 //  3. vitest, under xvfb-run -a when there is no display. Extra arguments go to vitest.
 import { spawnSync } from 'node:child_process';
-import { existsSync, readFileSync, mkdtempSync, statSync } from 'node:fs';
+import { existsSync, readFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -46,13 +46,19 @@ function glWorks() {
   return spawnSync(process.execPath, ['-e', "require('gl')"], { cwd: root, stdio: 'ignore' }).status === 0;
 }
 
-function ensureNodeModules() {
-  const lock = path.join(root, 'package-lock.json');
+// node_modules is what package-lock.json says when npm's own record of the install
+// (node_modules/.package-lock.json) lists every locked package at its locked version. (File
+// times would not do: `npm install x` may write the lockfile after that record.)
+function nodeModulesStale() {
   const installed = path.join(root, 'node_modules', '.package-lock.json');
-  // npm writes node_modules/.package-lock.json on every install: missing, or older than the
-  // lockfile, means node_modules is not what package-lock.json says.
-  const stale = !existsSync(installed) || (existsSync(lock) && statSync(lock).mtimeMs > statSync(installed).mtimeMs);
-  if (stale) {
+  if (!existsSync(installed)) return true;
+  const want = JSON.parse(readFileSync(path.join(root, 'package-lock.json'), 'utf8')).packages ?? {};
+  const have = JSON.parse(readFileSync(installed, 'utf8')).packages ?? {};
+  return Object.entries(want).some(([where, p]) => where !== '' && !p.optional && have[where]?.version !== p.version);
+}
+
+function ensureNodeModules() {
+  if (nodeModulesStale()) {
     say('installing node modules (npm ci)');
     if (run('npm', ['ci', '--no-audit', '--no-fund']).status !== 0) process.exit(1);
   }
