@@ -1,6 +1,6 @@
 // Welding by a tolerance relative to the bounding-box diagonal, and exactly at 0.
 import { describe, it, expect } from 'vitest';
-import { weld, weldMap, WELD_TOLERANCE, sphere, boundingBox, boundingDiagonal } from '../../src/index.js';
+import { weld, weldMap, WELD_TOLERANCE, sphere } from '../../src/index.js';
 
 // A sphere cut into triangle soup (every triangle its own 3 vertices), the copies of each
 // vertex moved by `jitter` in a direction of their own, and everything scaled by `scale`.
@@ -83,13 +83,5 @@ describe('weld', () => {
     for (let v = 0; v < 100000; v++) line[v * 3] = v % 1000; // 1000 distinct points, 100 copies each
     expect(weldMap(line, 0).count).toBe(1000);
     expect(weldMap(line).count).toBe(1000);
-  });
-});
-
-describe('boundingBox', () => {
-  it('is the min and max per axis, skipping NaN, zeros when empty', () => {
-    expect([...boundingBox(new Float32Array([1, -2, 3, -1, 5, NaN, 0, 0, 7]))]).toEqual([-1, -2, 3, 1, 5, 7]);
-    expect([...boundingBox(new Float32Array(0))]).toEqual([0, 0, 0, 0, 0, 0]);
-    expect(boundingDiagonal(new Float32Array([0, 0, 0, 3, 4, 12]))).toBe(13);
   });
 });

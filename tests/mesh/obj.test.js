@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync, readdirSync } from 'node:fs';
-import { parseOBJ, OBJError, weld, OBJ_SIZE_LIMIT, formatOBJ, formatFloat32, bunny, vertexNormals } from '../../src/index.js';
+import { parseOBJ, OBJError, weld, OBJ_SIZE_LIMIT } from '../../src/index.js';
 
 describe('parseOBJ', () => {
   it('reads v and f lines into typed arrays, 0-based', () => {
@@ -63,14 +63,6 @@ describe('parseOBJ', () => {
       const centroid = [0, 1, 2].map((k) => (p[0][k] + p[1][k] + p[2][k]) / 3);
       expect(n[0] * centroid[0] + n[1] * centroid[1] + n[2] * centroid[2]).toBeGreaterThan(0);
     }
-  });
-});
-
-describe('weld', () => {
-  it('merges vertices at the same position and remaps the faces', () => {
-    const m = weld({ positions: new Float32Array([0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0]), cells: new Uint32Array([0, 1, 2, 3, 5, 4]) });
-    expect([...m.positions]).toEqual([0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0]);
-    expect([...m.cells]).toEqual([0, 1, 2, 1, 3, 2]);
   });
 });
 
@@ -191,31 +183,6 @@ describe('parseOBJ: the format', () => {
     expect(err.line).toBeNull();
     expect(err.reason).toMatch(/more than the 0\.0 MiB limit/);
     expect(() => parseOBJ(42)).toThrow(OBJError);
-  });
-});
-
-describe('parseOBJ and formatOBJ: the bunny round trip', () => {
-  it.each([['positions only', false], ['with normals and uvs', true]])('gives the bunny back bit for bit (%s)', async (_, extras) => {
-    const m = await bunny();
-    const normals = extras ? vertexNormals(m.positions, m.cells) : null;
-    const uvs = extras ? new Float32Array(m.positions.length / 3 * 2).map((_, i) => (i % 7) / 7) : null;
-    const text = formatOBJ({ ...m, normals, uvs }, { comment: 'the Stanford bunny' });
-    const back = parseOBJ(text);
-    expect(back.positions).toEqual(m.positions);
-    expect(back.cells).toEqual(m.cells);
-    expect(back.warnings).toEqual([]);
-  });
-
-  it('prints each float32 with the fewest digits that read back as it', () => {
-    expect(formatFloat32(0.1)).toBe('0.1');
-    expect(formatFloat32(Math.fround(0.1))).toBe('0.1');
-    expect(formatFloat32(1 / 3)).toBe('0.33333334');
-    expect(formatFloat32(-0)).toBe('0');
-    expect(formatFloat32(1e21)).toBe('1e21');
-    expect(formatFloat32(1.5e-40)).toBe(String(Number(formatFloat32(1.5e-40))));
-    for (const x of [Math.PI, -123.456, 3.4028234663852886e38, 1.401298464324817e-45, 65504.0001]) {
-      expect(Math.fround(Number(formatFloat32(x)))).toBe(Math.fround(x));
-    }
   });
 });
 

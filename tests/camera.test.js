@@ -1,7 +1,7 @@
 import { describe, it, expect } from 'vitest';
 import { mat4, mat3, vec3 } from 'gl-matrix';
-import { lookAt, lookAtInverse, lookAtInverseTranspose, normalMatrix, modelMatrix } from '../../src/index.js';
-import { rng } from '../helpers/rng.js';
+import { lookAt, lookAtInverse, lookAtInverseTranspose, normalMatrix, modelMatrix } from '../src/index.js';
+import { rng } from './helpers/rng.js';
 
 const rand3 = (r, s = 10) => [(r() * 2 - 1) * s, (r() * 2 - 1) * s, (r() * 2 - 1) * s];
 

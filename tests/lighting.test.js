@@ -1,6 +1,6 @@
 // The JS twin of the GLSL equation against values worked out by hand from the lecture.
 import { describe, it, expect } from 'vitest';
-import { attenuation, halfway, phongReflection, pointLightReflection, lighting, incidence } from '../../src/index.js';
+import { attenuation, halfway, phongReflection, pointLightReflection, lighting, incidence } from '../src/index.js';
 
 const m = { ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10, specular: 'phong' };
 const NO_H = [0, 0, 1]; // h is read by Blinn-Phong only

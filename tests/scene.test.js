@@ -1,5 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { readScene, SceneError, DEFAULT_SCENE, defaultScene } from '../../src/index.js';
+import { readScene, SceneError, DEFAULT_SCENE, defaultScene } from '../src/index.js';
 
 const errorOf = (input, opts) => {
   try { readScene(input, opts); } catch (e) { return e; }

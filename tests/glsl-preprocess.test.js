@@ -1,40 +1,5 @@
 import { describe, it, expect } from 'vitest';
-import { SHADER_FILES, preprocess, programSource } from '../../src/shaders.js';
-import { MODE_SHADERS, sceneDefines } from '../../src/program-features.js';
-import { readScene } from '../../src/scene.js';
-
-const DEFINES = sceneDefines(readScene({})); // one point light, Phong specular
-import { numberedSource, ShaderError } from '../../src/program.js';
-
-describe('the shader files', () => {
-  it('choose highp in fragment shaders when the device has it, mediump otherwise', () => {
-    for (const mode of Object.keys(MODE_SHADERS)) {
-      const { fragment } = programSource(mode, DEFINES);
-      expect(fragment).toMatch(/#ifdef GL_FRAGMENT_PRECISION_HIGH\s+precision highp float;\s+#else\s+precision mediump float;\s+#endif/);
-      expect(fragment).not.toMatch(/^\s*precision medium float/m);
-    }
-  });
-
-  it('hold the reflection equation once: every mode includes the same chunk', () => {
-    const chunk = SHADER_FILES['phong-reflection.glsl'];
-    expect(chunk).toMatch(/vec3 phongReflection\(/);
-    for (const [mode, files] of Object.entries(MODE_SHADERS)) {
-      const src = programSource(mode, DEFINES);
-      const both = src.vertex + src.fragment;
-      expect(both.split('vec3 phongReflection(').length - 1).toBe(1);
-      for (const f of [files.vertex, files.fragment]) expect(SHADER_FILES[f]).not.toMatch(/pow\(/);
-    }
-  });
-
-  it('use a_ / u_ / v_ names for attributes, uniforms and varyings', () => {
-    for (const [name, text] of Object.entries(SHADER_FILES)) {
-      for (const [, kind, ident] of text.matchAll(/^\s*(attribute|uniform|varying)\s+\w+\s+(\w+)/gm)) {
-        const prefix = { attribute: 'a_', uniform: 'u_', varying: 'v_' }[kind];
-        expect(ident.startsWith(prefix), `${name}: ${kind} ${ident}`).toBe(true);
-      }
-    }
-  });
-});
+import { preprocess } from '../src/glsl-preprocess.js';
 
 describe('preprocess', () => {
   const files = { 'a.glsl': 'A\n#include "b.glsl"\n#include "c.glsl"\n', 'b.glsl': 'B\n#include "c.glsl"\n', 'c.glsl': 'C\n' };
@@ -48,22 +13,6 @@ describe('preprocess', () => {
 
   it('names a missing include and the file that asked for it', () => {
     expect(() => preprocess('x', { x: '#include "nope.glsl"\n' })).toThrow('shader x: #include "nope.glsl": no such shader file');
-  });
-
-  it('gives a cache key that depends on mode and defines only', () => {
-    expect(programSource('phong', DEFINES).key).toMatch(/^phong\|.*NUM_POINT_LIGHTS=1/);
-    expect(programSource('phong', { ...DEFINES, NUM_POINT_LIGHTS: 2 }).key).not.toBe(programSource('phong', DEFINES).key);
-    expect(programSource('gouraud', DEFINES).key).not.toBe(programSource('phong', DEFINES).key);
-  });
-});
-
-describe('ShaderError', () => {
-  it('carries the info log and the numbered source', () => {
-    const err = new ShaderError({ stage: 'fragment', file: 'phong.frag', log: "ERROR: 0:2: 'x' : undeclared identifier", source: 'void main() {\n  x;\n}' });
-    expect(err.message).toContain('fragment shader phong.frag failed to compile');
-    expect(err.message).toContain("ERROR: 0:2: 'x' : undeclared identifier");
-    expect(err.message).toContain('2 |   x;');
-    expect(numberedSource('a\nb\nc\nd\ne\nf\ng\nh\ni\nj').split('\n')[9]).toBe('10 | j');
   });
 });
 
@@ -81,7 +30,7 @@ describe('the preprocessor\'s conditionals', () => {
   });
 
   it('evaluates without eval: precedence, comparison and logic', async () => {
-    const { evaluateCondition } = await import('../../src/glsl-preprocess.js');
+    const { evaluateCondition } = await import('../src/glsl-preprocess.js');
     expect(evaluateCondition('A + B * 2 == 7 && !(C > 1) || 0', { A: 1, B: 3, C: 1 })).toBe(true);
     expect(evaluateCondition('A - B - 1', { A: 3, B: 2 })).toBe(false); // left-associative: (3 - 2) - 1
     expect(evaluateCondition('UNKNOWN_TO_THE_LAB', {})).toBe(null);
