@@ -8,7 +8,7 @@
 //     an install without the X headers skipped it: build it now that they are there).
 //  3. vitest, under xvfb-run -a when there is no display. Extra arguments go to vitest.
 import { spawnSync } from 'node:child_process';
-import { existsSync, readFileSync, mkdtempSync } from 'node:fs';
+import { existsSync, readFileSync, mkdtempSync, mkdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -57,7 +57,28 @@ function nodeModulesStale() {
   return Object.entries(want).some(([where, p]) => where !== '' && !p.optional && have[where]?.version !== p.version);
 }
 
+// One install at a time on a machine: a second `npm test` started while one installs waits for
+// it (two `npm ci` in one folder delete each other's files).
+function withInstallLock(fn) {
+  const lock = path.join(tmpdir(), `shading-lab-install-${Buffer.from(root).toString('hex').slice(-32)}.lock`);
+  for (let waited = 0; ; waited++) {
+    try {
+      mkdirSync(lock);
+      break;
+    } catch {
+      if (waited === 0) say('another install is running here: waiting for it');
+      if (waited > 1200) { process.stderr.write(`[test] gave up waiting for ${lock}; remove it if no install is running\n`); process.exit(1); }
+      Atomics.wait(new Int32Array(new SharedArrayBuffer(4)), 0, 0, 1000);
+    }
+  }
+  try { return fn(); } finally { rmSync(lock, { recursive: true, force: true }); }
+}
+
 function ensureNodeModules() {
+  withInstallLock(install);
+}
+
+function install() {
   if (nodeModulesStale()) {
     say('installing node modules (npm ci)');
     if (run('npm', ['ci', '--no-audit', '--no-fund']).status !== 0) process.exit(1);
