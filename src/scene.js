@@ -3,12 +3,17 @@
 // readScene(input, { source }) checks every field, fills in the documented defaults and
 // returns a new, complete scene object (plain data). A bad field throws a SceneError that
 // names it (`lights[0].attenuation`) and says what was expected. The defaults are written
-// out in DEFAULT_SCENE below and in docs/scene-format.md.
+// out below and in docs/scene.schema.json, from which docs/scene-format.md is generated
+// (npm run docs:scene; tests/scene-schema.test.js holds the three to agreeing).
 
 import { jsonErrorPosition } from './json-error.js';
-import { SHADING_MODES, MAX_LIGHTS } from './program-features.js';
+import { SHADING_MODES, MAX_LIGHTS, PITFALL_NAMES } from './program-features.js';
 import { WEIGHTINGS } from './normals.js';
 import { ELLIPSOID_RADII } from './mesh/ellipsoid.js';
+import { TETRASPHERE_MAX_SUBDIVISIONS } from './mesh/tetrasphere.js';
+import { analyticNormal } from './mesh/analytic.js';
+import { WINDINGS } from './mesh/winding.js';
+import { NORMAL_SOURCES } from './mesh/prepare.js';
 
 export { SHADING_MODES, WEIGHTINGS };
 
@@ -24,7 +29,7 @@ export class SceneError extends Error {
   }
 }
 
-export const SHAPES = Object.freeze(['sphere', 'cube', 'torus', 'ellipsoid', 'teapot', 'bunny']);
+export const SHAPES = Object.freeze(['sphere', 'cube', 'torus', 'ellipsoid', 'teapot', 'bunny', 'tetrasphere']);
 const MODEL_SHAPES = new Set(['teapot', 'bunny']);
 
 // The lecture's lab: a teapot lit by one point light at p0 = (0, 0, .6) with 1/d^2 falloff,
@@ -68,9 +73,29 @@ function describe(v) {
   return typeof v === 'number' ? String(v) : typeof v;
 }
 
+// The allowed key a typo most likely meant: the same but for case, else the nearest by edit
+// distance (insertions, deletions, substitutions, case-blind) within a third of its length.
 function closest(key, allowed) {
   const k = key.toLowerCase();
-  return allowed.find((a) => a.toLowerCase() === k) ?? null;
+  const same = allowed.find((a) => a.toLowerCase() === k);
+  if (same) return same;
+  if (k.length > 64) return null;
+  let best = null, bestD = Infinity;
+  for (const a of allowed) {
+    const d = editDistance(k, a.toLowerCase());
+    if (d < bestD && d <= Math.max(1, Math.floor(a.length / 3))) { best = a; bestD = d; }
+  }
+  return best;
+}
+
+function editDistance(a, b) {
+  let prev = Array.from({ length: b.length + 1 }, (_, j) => j);
+  for (let i = 1; i <= a.length; i++) {
+    const row = [i];
+    for (let j = 1; j <= b.length; j++) row[j] = Math.min(prev[j] + 1, row[j - 1] + 1, prev[j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1));
+    prev = row;
+  }
+  return prev[b.length];
 }
 
 // A small checker bound to one source name, so every error says where it came from.
@@ -103,7 +128,11 @@ function checker(source) {
     if (!allowed.includes(v)) fail(field, `expected one of ${allowed.map((a) => `"${a}"`).join(', ')}, got ${describe(v)}`);
     return v;
   };
-  return { fail, object, keys, number, vec3, oneOf };
+  const boolean = (v, field) => {
+    if (typeof v !== 'boolean') fail(field, `expected true or false, got ${describe(v)}`);
+    return v;
+  };
+  return { fail, object, keys, number, vec3, oneOf, boolean };
 }
 
 function readMesh(c, mesh) {
@@ -111,9 +140,14 @@ function readMesh(c, mesh) {
   if (m === undefined) m = DEFAULT_MESH;
   c.object(m, 'mesh');
   if ('obj' in m) {
-    c.keys(m, 'mesh', ['obj', 'fit']);
+    c.keys(m, 'mesh', ['obj', 'fit', 'winding']);
     if (typeof m.obj !== 'string' || m.obj.trim() === '') c.fail('mesh.obj', `expected a path to an OBJ file, got ${describe(m.obj)}`);
-    return { obj: m.obj, fit: readFit(c, m.fit, true) };
+    return {
+      obj: m.obj,
+      fit: readFit(c, m.fit, true),
+      // "auto": a closed mesh wound clockwise (negative signed volume) is flipped, with a warning.
+      winding: m.winding === undefined ? 'auto' : c.oneOf(m.winding, 'mesh.winding', WINDINGS),
+    };
   }
   if (!('shape' in m)) c.fail('mesh', `expected "shape" (one of ${SHAPES.join(', ')}) or "obj" (a path)`);
   const shape = c.oneOf(m.shape, 'mesh.shape', SHAPES);
@@ -150,6 +184,14 @@ function readMesh(c, mesh) {
       fit: readFit(c, m.fit, false),
     };
   }
+  if (shape === 'tetrasphere') {
+    c.keys(m, 'mesh', ['shape', 'subdivisions', 'fit']);
+    return {
+      shape,
+      subdivisions: m.subdivisions === undefined ? 3 : c.number(m.subdivisions, 'mesh.subdivisions', { min: 0, max: TETRASPHERE_MAX_SUBDIVISIONS, integer: true }),
+      fit: readFit(c, m.fit, false),
+    };
+  }
   if (shape === 'teapot') {
     // Without a tessellation: the npm package's 992-triangle teapot; with one: Newell's patches.
     c.keys(m, 'mesh', ['shape', 'tessellation', 'fit']);
@@ -162,19 +204,32 @@ function readMesh(c, mesh) {
 }
 
 function readFit(c, v, dflt) {
-  if (v === undefined) return dflt;
-  if (typeof v !== 'boolean') c.fail('mesh.fit', `expected true or false, got ${describe(v)}`);
-  return v;
+  return v === undefined ? dflt : c.boolean(v, 'mesh.fit');
 }
 
-function readNormals(c, n) {
-  if (n === undefined) return { weighting: 'unweighted', creaseAngle: null };
+// The normals' defaults depend on the mesh. An OBJ file: its own `vn` when every face vertex
+// has one, else what a modelling tool does with a file without normals (Blender's "smooth by
+// angle": faces more than 30 degrees apart keep a hard edge, vertex normals weighted by the
+// corner angle). A built-in shape: the lecture's plain average, no creases (the cube is the
+// lesson in what that does to hard edges).
+export const OBJ_NORMALS = Object.freeze({ source: 'file', weighting: 'angle', creaseAngle: 30 });
+export const SHAPE_NORMALS = Object.freeze({ source: 'computed', weighting: 'unweighted', creaseAngle: null });
+
+function readNormals(c, n, mesh) {
+  const dflt = mesh.obj !== undefined ? OBJ_NORMALS : SHAPE_NORMALS;
+  if (n === undefined) return { ...dflt };
   c.object(n, 'normals');
-  c.keys(n, 'normals', ['weighting', 'creaseAngle']);
+  c.keys(n, 'normals', ['source', 'weighting', 'creaseAngle']);
+  const source = n.source === undefined ? dflt.source : c.oneOf(n.source, 'normals.source', NORMAL_SOURCES);
+  if (source === 'file' && mesh.obj === undefined) c.fail('normals.source', `"file" needs an OBJ file (mesh.obj); the built-in ${mesh.shape} has no file normals: use "computed"${analyticNormal(mesh) ? ' or "analytic"' : ''}`);
+  if (source === 'analytic' && (mesh.obj !== undefined || !analyticNormal(mesh))) {
+    c.fail('normals.source', `"analytic" needs a shape with a closed-form normal (sphere, torus, ellipsoid, tetrasphere), not ${mesh.obj !== undefined ? 'an OBJ file' : `the ${mesh.shape}`}: use "computed"${mesh.obj !== undefined ? ' or "file"' : ''}`);
+  }
   return {
-    weighting: n.weighting === undefined ? 'unweighted' : c.oneOf(n.weighting, 'normals.weighting', WEIGHTINGS),
+    source,
+    weighting: n.weighting === undefined ? dflt.weighting : c.oneOf(n.weighting, 'normals.weighting', WEIGHTINGS),
     // Faces meeting at more than creaseAngle degrees keep separate vertices (a hard edge); null: none.
-    creaseAngle: n.creaseAngle === undefined || n.creaseAngle === null ? null : c.number(n.creaseAngle, 'normals.creaseAngle', { min: 0, max: 180 }),
+    creaseAngle: n.creaseAngle === undefined ? dflt.creaseAngle : n.creaseAngle === null ? null : c.number(n.creaseAngle, 'normals.creaseAngle', { min: 0, max: 180 }),
   };
 }
 
@@ -232,25 +287,31 @@ function readCamera(c, cam) {
 }
 
 function readMaterial(c, m) {
-  if (m === undefined) return structuredClone(DEFAULT_MATERIAL);
+  if (m === undefined) return { ...structuredClone(DEFAULT_MATERIAL), twoSided: false };
   c.object(m, 'material');
-  c.keys(m, 'material', ['ka', 'kd', 'ks', 'alpha', 'specular']);
+  c.keys(m, 'material', ['ka', 'kd', 'ks', 'alpha', 'specular', 'twoSided']);
   const out = {};
   for (const k of ['ka', 'kd', 'ks']) out[k] = m[k] === undefined ? [...DEFAULT_MATERIAL[k]] : c.vec3(m[k], `material.${k}`, { min: 0 });
   out.alpha = m.alpha === undefined ? DEFAULT_MATERIAL.alpha : c.number(m.alpha, 'material.alpha', { min: 0 });
   out.specular = m.specular === undefined ? 'phong' : c.oneOf(m.specular, 'material.specular', SPECULAR_MODELS);
+  // Two-sided: a back face is lit as a front face (n turned toward the viewer), for open meshes.
+  out.twoSided = m.twoSided === undefined ? false : c.boolean(m.twoSided, 'material.twoSided');
   return out;
 }
 
 export const LIGHT_TYPES = Object.freeze(['ambient', 'point', 'spot', 'directional']);
 export const SPECULAR_MODELS = Object.freeze(['phong', 'blinn-phong']);
+/** Where a light's position and direction are given: the world, or the camera's eye space. */
+export const LIGHT_SPACES = Object.freeze(['world', 'eye']);
 
-// What each light type accepts, and its defaults. Positions and directions are world space.
+// What each light type accepts, and its defaults. Positions and directions are in `space`:
+// world space (default), or eye space, fixed to the camera (as the textbook's demos and a
+// miner's lamp are).
 const LIGHT_KEYS = {
   ambient: ['type', 'Ia'],
-  point: ['type', 'position', 'Ia', 'Id', 'Is', 'attenuation'],
-  spot: ['type', 'position', 'direction', 'exponent', 'cutoff', 'Ia', 'Id', 'Is', 'attenuation'],
-  directional: ['type', 'direction', 'Id', 'Is'],
+  point: ['type', 'space', 'position', 'Ia', 'Id', 'Is', 'attenuation'],
+  spot: ['type', 'space', 'position', 'direction', 'exponent', 'cutoff', 'Ia', 'Id', 'Is', 'attenuation'],
+  directional: ['type', 'space', 'direction', 'Id', 'Is'],
 };
 const LIGHT_DEFAULTS = { Ia: [0, 0, 0], Id: [1, 1, 1], Is: [1, 1, 1], attenuation: [1, 0, 0] };
 
@@ -265,12 +326,13 @@ function readLight(c, l, k) {
     out.Ia = l.Ia === undefined ? [0.1, 0.1, 0.1] : c.vec3(l.Ia, `${f}.Ia`, { min: 0 });
     return out;
   }
+  const space = out.space = l.space === undefined ? 'world' : c.oneOf(l.space, `${f}.space`, LIGHT_SPACES);
   if (type === 'point' || type === 'spot') {
-    if (l.position === undefined) c.fail(`${f}.position`, `a ${type} light needs a position (world space)`);
+    if (l.position === undefined) c.fail(`${f}.position`, `a ${type} light needs a position (${space} space)`);
     out.position = c.vec3(l.position, `${f}.position`);
   }
   if (type === 'spot' || type === 'directional') {
-    if (l.direction === undefined) c.fail(`${f}.direction`, `a ${type} light needs a direction (world space${type === 'directional' ? ', the way the light travels' : ', the spot\'s axis'})`);
+    if (l.direction === undefined) c.fail(`${f}.direction`, `a ${type} light needs a direction (${space} space${type === 'directional' ? ', the way the light travels' : ', the spot\'s axis'})`);
     out.direction = c.vec3(l.direction, `${f}.direction`);
     if (Math.hypot(...out.direction) === 0) c.fail(`${f}.direction`, 'the zero vector has no direction');
   }
@@ -289,7 +351,7 @@ function readLight(c, l, k) {
 }
 
 function readLights(c, lights) {
-  if (lights === undefined) return structuredClone(DEFAULT_LIGHTS);
+  if (lights === undefined) return DEFAULT_LIGHTS.map((l, k) => readLight(c, l, k));
   if (!Array.isArray(lights)) c.fail('lights', `expected an array of lights, got ${describe(lights)}`);
   if (lights.length > MAX_LIGHTS) c.fail('lights', `at most ${MAX_LIGHTS} lights are supported, got ${lights.length}`);
   return lights.map((l, k) => readLight(c, l, k));
@@ -314,17 +376,46 @@ export function readScene(input, { source = null } = {}) {
   const raw = typeof input === 'string' ? parseJSON(input, source) : input;
   const c = checker(source);
   c.object(raw, 'scene');
-  c.keys(raw, '', ['mesh', 'normals', 'transform', 'camera', 'material', 'lights', 'shading', 'background']);
+  c.keys(raw, '', SCENE_KEYS);
+  // `$schema` tells an editor where docs/scene.schema.json is; the scene does not use it.
+  if (raw.$schema !== undefined && typeof raw.$schema !== 'string') c.fail('$schema', `expected the address of the scene schema (a string), got ${describe(raw.$schema)}`);
+  const mesh = readMesh(c, raw.mesh);
   return {
-    mesh: readMesh(c, raw.mesh),
-    normals: readNormals(c, raw.normals),
+    mesh,
+    normals: readNormals(c, raw.normals, mesh),
     transform: readTransform(c, raw.transform),
     camera: readCamera(c, raw.camera),
     material: readMaterial(c, raw.material),
     lights: readLights(c, raw.lights),
     shading: raw.shading === undefined ? 'phong' : c.oneOf(raw.shading, 'shading', SHADING_MODES),
     background: raw.background === undefined ? [0, 0, 0] : c.vec3(raw.background, 'background', { min: 0, max: 1 }),
+    pitfalls: readPitfalls(c, raw.pitfalls),
+    gouraud: readGouraud(c, raw.gouraud),
   };
+}
+
+/** The keys a scene file may have at its top level. */
+export const SCENE_KEYS = Object.freeze(['$schema', 'mesh', 'normals', 'transform', 'camera', 'material', 'lights', 'shading', 'background', 'pitfalls', 'gouraud']);
+
+// The lecture's mistakes, drawn on purpose (src/program-features.js PITFALL_NAMES): all off.
+function readPitfalls(c, p) {
+  const out = {};
+  for (const k of PITFALL_NAMES) out[k] = false;
+  if (p === undefined) return out;
+  c.object(p, 'pitfalls');
+  c.keys(p, 'pitfalls', PITFALL_NAMES);
+  for (const k of PITFALL_NAMES) if (p[k] !== undefined) out[k] = c.boolean(p[k], `pitfalls.${k}`);
+  return out;
+}
+
+// Gouraud shading's vertex colour: clamped to [0, 1] at each vertex before it is interpolated
+// (the lab's default), or interpolated as computed and clamped per fragment (the textbook's
+// demos, whose vertex shaders write the sum to a varying unclamped).
+function readGouraud(c, g) {
+  if (g === undefined) return { clampVertexColor: true };
+  c.object(g, 'gouraud');
+  c.keys(g, 'gouraud', ['clampVertexColor']);
+  return { clampVertexColor: g.clampVertexColor === undefined ? true : c.boolean(g.clampVertexColor, 'gouraud.clampVertexColor') };
 }
 
 /** The default scene, as readScene returns it (a fresh copy each call). */

@@ -12,10 +12,14 @@ describe('readScene', () => {
     expect(s.mesh).toEqual({ shape: 'sphere', segments: 32, rings: 16, radius: 1, fit: false });
     expect(s.transform).toEqual({ scale: [1, 1, 1], rotate: [0, 0, 0], translate: [0, 0, 0] });
     expect(s.camera).toEqual({ eye: [0, 0, 3], at: [0, 0, 0], up: [0, 1, 0], projection: { type: 'perspective', fovy: 45, near: 0.1, far: 100 } });
-    expect(s.material).toEqual({ ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10, specular: 'phong' });
+    expect(s.material).toEqual({ ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10, specular: 'phong', twoSided: false });
     expect(s.lights).toHaveLength(1);
+    expect(s.lights[0].space).toBe('world');
     expect(s.shading).toBe('phong');
     expect(s.background).toEqual([0, 0, 0]);
+    expect(s.normals).toEqual({ source: 'computed', weighting: 'unweighted', creaseAngle: null });
+    expect(s.pitfalls).toEqual({ noRenormalize: false, modelMatrixNormals: false, noMax: false, noSpecularGuard: false });
+    expect(s.gouraud).toEqual({ clampVertexColor: true });
   });
 
   it('fits models by default and keeps built-in shapes in world units', () => {
@@ -28,16 +32,16 @@ describe('readScene', () => {
   it('keeps the lecture\'s values in the default scene', () => {
     const s = defaultScene();
     expect(s.mesh.shape).toBe('teapot');
-    expect(s.material).toEqual({ ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10, specular: 'phong' });
-    expect(s.lights).toEqual([{ type: 'point', position: [0, 0, 0.6], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [0, 0, 1] }]);
+    expect(s.material).toEqual({ ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10, specular: 'phong', twoSided: false });
+    expect(s.lights).toEqual([{ type: 'point', space: 'world', position: [0, 0, 0.6], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [0, 0, 1] }]);
   });
 
   it('reads the analytic shapes, the teapot\'s tessellation and the normals entry', () => {
     expect(readScene({ mesh: { shape: 'torus' } }).mesh).toEqual({ shape: 'torus', radius: 1, tube: 0.25, segments: 48, sides: 24, fit: false });
     expect(readScene({ mesh: { shape: 'ellipsoid' } }).mesh).toEqual({ shape: 'ellipsoid', radii: [1, 0.75, 0.5], segments: 32, rings: 16, fit: false });
     expect(readScene({ mesh: { shape: 'teapot', tessellation: 6 } }).mesh).toEqual({ shape: 'teapot', tessellation: 6, fit: true });
-    expect(readScene({}).normals).toEqual({ weighting: 'unweighted', creaseAngle: null });
-    expect(readScene({ normals: { weighting: 'angle', creaseAngle: 30 } }).normals).toEqual({ weighting: 'angle', creaseAngle: 30 });
+    expect(readScene({}).normals).toEqual({ source: 'computed', weighting: 'unweighted', creaseAngle: null });
+    expect(readScene({ normals: { weighting: 'angle', creaseAngle: 30 } }).normals).toEqual({ source: 'computed', weighting: 'angle', creaseAngle: 30 });
   });
 
   it('reads every light type with its defaults', () => {
@@ -49,9 +53,9 @@ describe('readScene', () => {
     ] });
     expect(s.lights).toEqual([
       { type: 'ambient', Ia: [0.1, 0.1, 0.1] },
-      { type: 'point', position: [1, 2, 3], Ia: [0, 0, 0], Id: [1, 1, 1], Is: [1, 1, 1], attenuation: [1, 0, 0] },
-      { type: 'spot', position: [0, 2, 0], direction: [0, -1, 0], exponent: 1, cutoff: 180, Ia: [0, 0, 0], Id: [1, 1, 1], Is: [1, 1, 1], attenuation: [1, 0, 0] },
-      { type: 'directional', direction: [0, -1, 0], Id: [1, 1, 1], Is: [1, 1, 1] },
+      { type: 'point', space: 'world', position: [1, 2, 3], Ia: [0, 0, 0], Id: [1, 1, 1], Is: [1, 1, 1], attenuation: [1, 0, 0] },
+      { type: 'spot', space: 'world', position: [0, 2, 0], direction: [0, -1, 0], exponent: 1, cutoff: 180, Ia: [0, 0, 0], Id: [1, 1, 1], Is: [1, 1, 1], attenuation: [1, 0, 0] },
+      { type: 'directional', space: 'world', direction: [0, -1, 0], Id: [1, 1, 1], Is: [1, 1, 1] },
     ]);
   });
 
@@ -109,6 +113,24 @@ describe('readScene', () => {
     [{ shading: 'toon' }, 'shading', /"flat", "gouraud", "phong"/],
     [{ background: [2, 0, 0] }, 'background[0]', /<= 1/],
     [{ meshes: {} }, 'meshes', /unknown key/],
+    [{ mesh: { shape: 'sphere' }, normals: { source: 'file' } }, 'normals.source', /"file" needs an OBJ file/],
+    [{ mesh: { shape: 'teapot' }, normals: { source: 'analytic' } }, 'normals.source', /closed-form normal .* not the teapot/],
+    [{ mesh: { obj: 'a.obj' }, normals: { source: 'analytic' } }, 'normals.source', /not an OBJ file: use "computed" or "file"/],
+    [{ normals: { source: 'vn' } }, 'normals.source', /"file", "computed", "analytic"/],
+    [{ normals: { Source: 'file' } }, 'normals.Source', /did you mean "source"/],
+    [{ material: { twoSided: 'yes' } }, 'material.twoSided', /true or false, got "yes"/],
+    [{ material: { twosided: true } }, 'material.twosided', /did you mean "twoSided"/],
+    [{ lights: [{ type: 'point', position: [0, 0, 1], space: 'camera' }] }, 'lights[0].space', /"world", "eye"/],
+    [{ lights: [{ type: 'ambient', space: 'eye' }] }, 'lights[0].space', /unknown key/],
+    [{ lights: [{ type: 'point', space: 'eye' }] }, 'lights[0].position', /needs a position \(eye space\)/],
+    [{ pitfalls: { noMax: 1 } }, 'pitfalls.noMax', /true or false, got 1/],
+    [{ pitfalls: { noRenormalise: true } }, 'pitfalls.noRenormalise', /did you mean "noRenormalize"/],
+    [{ pitfalls: { debugNaN: true } }, 'pitfalls.debugNaN', /unknown key; allowed: noRenormalize, modelMatrixNormals, noMax, noSpecularGuard/],
+    [{ pitfalls: [] }, 'pitfalls', /expected an object/],
+    [{ gouraud: { clampVertexColour: false } }, 'gouraud.clampVertexColour', /did you mean "clampVertexColor"/],
+    [{ gouraud: { clampVertexColor: 'no' } }, 'gouraud.clampVertexColor', /true or false/],
+    [{ $schema: 42 }, '$schema', /a string/],
+    [{ shadng: 'flat' }, 'shadng', /did you mean "shading"/],
   ])('names the bad field in %j', (input, field, reason) => {
     const err = errorOf(input, { source: 'scene.json' });
     expect(err).toBeInstanceOf(SceneError);
@@ -122,6 +144,34 @@ describe('readScene', () => {
     expect(err).toBeInstanceOf(SceneError);
     expect(err.line).toBe(3);
     expect(err.message).toMatch(/^broken\.json: line 3: not valid JSON/);
+  });
+
+  it('reads the switches of issue 13: normals.source, mesh.winding, twoSided, light spaces, pitfalls, gouraud', () => {
+    // An OBJ file: its own normals, else smooth by angle with a 30-degree crease (a modeller's default).
+    expect(readScene({ mesh: { obj: 'a.obj' } }).normals).toEqual({ source: 'file', weighting: 'angle', creaseAngle: 30 });
+    // The lecture's plain average is one key away from it.
+    expect(readScene({ mesh: { obj: 'a.obj' }, normals: { source: 'computed', weighting: 'unweighted', creaseAngle: null } }).normals)
+      .toEqual({ source: 'computed', weighting: 'unweighted', creaseAngle: null });
+    expect(readScene({ mesh: { shape: 'torus' }, normals: { source: 'analytic' } }).normals.source).toBe('analytic');
+    expect(readScene({ material: { twoSided: true } }).material.twoSided).toBe(true);
+    const eye = readScene({ lights: [{ type: 'directional', space: 'eye', direction: [0, 0, -1] }, { type: 'spot', space: 'eye', position: [0, 0, 0], direction: [0, 0, -1] }] });
+    expect(eye.lights.map((l) => l.space)).toEqual(['eye', 'eye']);
+    expect(readScene({ pitfalls: { noMax: true } }).pitfalls).toEqual({ noRenormalize: false, modelMatrixNormals: false, noMax: true, noSpecularGuard: false });
+    expect(readScene({ gouraud: { clampVertexColor: false } }).gouraud).toEqual({ clampVertexColor: false });
+    expect(readScene({ gouraud: {} }).gouraud).toEqual({ clampVertexColor: true });
+  });
+
+  it('accepts a $schema address for editors and leaves it out of the scene', () => {
+    const s = readScene({ $schema: '../docs/scene.schema.json', shading: 'flat' });
+    expect(s.shading).toBe('flat');
+    expect('$schema' in s).toBe(false);
+  });
+
+  it('reads its own output back unchanged', () => {
+    for (const input of [{}, DEFAULT_SCENE, { mesh: { obj: 'a.obj', winding: 'cw' }, lights: [{ type: 'spot', space: 'eye', position: [0, 0, 0], direction: [0, 0, -1] }], pitfalls: { noMax: true } }]) {
+      const s = readScene(input);
+      expect(readScene(s)).toEqual(s);
+    }
   });
 
   it('rejects a scene that is not an object', () => {

@@ -15,11 +15,12 @@ export function sphereNormal(out, x, y, z) {
 /**
  * normalAt(out, x, y, z) for a shape spec with the generators' parameter names, or null for
  * a shape with no closed-form normal (cube edges, teapot, bunny, OBJ files):
- * { shape: 'sphere' }, { shape: 'torus', radius }, { shape: 'ellipsoid', radii }.
+ * { shape: 'sphere' } (and 'tetrasphere', the textbook's subdivided tetrahedron on the unit
+ * sphere), { shape: 'torus', radius }, { shape: 'ellipsoid', radii }.
  */
 export function analyticNormal(spec) {
   switch (spec?.shape) {
-    case 'sphere': return sphereNormal;
+    case 'sphere': case 'tetrasphere': return sphereNormal;
     case 'torus': {
       const radius = spec.radius ?? 1;
       return (out, x, y, z) => torusNormal(out, x, y, z, radius);

@@ -3,20 +3,28 @@
 // or a warning (the file is odd but readable).
 //
 // Read: `v x y z [w | r g b]` (extra numbers ignored), `f` with every index form (v, v/vt,
-// v//vn, v/vt/vn; only the position index makes the mesh), negative indices (counting back
-// from the last element read so far), polygons (fan-triangulated: v0 v1 v2, v0 v2 v3, ...,
-// which is exact for planar convex polygons; a warning names each non-planar or concave one),
-// `vt` and `vn` (checked and counted, so their indices can be checked), `#` comments, blank
-// lines, `\` at the end of a line (continues the statement on the next line; a comment runs to
-// the end of the continued statement too), LF, CRLF and lone CR line ends. `g`, `o`, `s`,
+// v//vn, v/vt/vn), negative indices (counting back from the last element read so far),
+// polygons (fan-triangulated: v0 v1 v2, v0 v2 v3, ..., which is exact for planar convex
+// polygons; one warning counts the strongly non-planar ones and names the worst, a warning
+// names each concave one that the fan folds), `vt` (checked and counted, so their indices can
+// be checked), `vn` (kept: `fileNormals` below), `#` comments, blank lines, `\` at the end of a
+// line (continues the statement on the next line; a comment runs to the end of the continued
+// statement too), LF, CRLF and lone CR line ends. `g`, `o`, `s`,
 // `usemtl`, `mtllib` (and the other grouping and display statements) are accepted and ignored.
 // `l`, `p`, free-form geometry and unknown statements are ignored with one warning per keyword.
 //
 // Welded: faces index positions, not (position, uv, normal) triples, so vertices are shared
-// across uv seams and normal creases (vertex normals are recomputed; crease splitting is
-// src/mesh/creases.js), and `v` lines that repeat a position exactly are merged
+// across uv seams and normal creases, and `v` lines that repeat a position exactly are merged
 // (`welded` counts them; opts.weld: false keeps the file's list, opts.tolerance welds closer
-// vertices, relative to the bounding-box diagonal as in weld.js).
+// vertices, relative to the bounding-box diagonal as in weld.js). The file's normals ride
+// beside the cells, one per corner: fileNormals = { values (3 floats per `vn` line, as
+// written), corners (for each entry of `cells`, the 0-based `vn` it names) }, present only when
+// every face vertex names a normal. src/mesh/prepare.js splits the vertices whose corners name
+// different normals (a cube with one `vn` per face stays hard); computed normals ignore them.
+// A face vertex that names a `vn` the file never defines (tinyobjloader's
+// catmark_torus_creases0.obj: `f 1//1` and no `vn` at all) does not stop the reading: the file
+// has no usable normals, `normalsIssue` names the first such line (one warning, when the scene
+// asks for the file's normals), and normals are computed.
 //
 // Speed and safety: one left-to-right scan of the string with charCodeAt, no split, no regular
 // expression, numbers parsed in place (Clinger's fast path: a mantissa of at most 15 digits and
@@ -30,6 +38,19 @@ import { weld as weldMesh, weldMap } from './weld.js';
 export const OBJ_SIZE_LIMIT = 64 * 1024 * 1024;
 /** Warnings kept in `warnings`; `warningCount` counts them all. */
 export const OBJ_MAX_WARNINGS = 100;
+/**
+ * A polygon is called non-planar when a vertex is farther than this fraction of its radius
+ * (the farthest vertex from its centroid) off its Newell plane: how thick it is for how wide.
+ * Modelling tools' ordinary quads are far from flat: in Blender's Suzanne (the Meshlab export in
+ * alecjacobson/common-3d-test-models, 468 quads) the median quad is 0.022 of its radius off its
+ * plane, one in ten more than 0.098, the worst 0.27 (its fan folds it by 60 degrees). A warning
+ * for each of those is noise (the old threshold, 1e-3, raised 442). Past a third of the radius
+ * (a square whose corners are alternately a quarter of its side above and below: folded by
+ * 70 degrees along either diagonal) the polygon is two faces rather than one, and which two
+ * depends on the diagonal the reader picks.
+ */
+export const OBJ_NONPLANAR_RATIO = 1 / 3;
+const NO_NORMAL = 0xffffffff; // a corner whose face vertex names no `vn`
 
 export class OBJError extends Error {
   constructor(reason, { line = null, source = null } = {}) {
@@ -237,20 +258,36 @@ function readFace(s, i, ctx) {
       const t = vt > 0 ? vt - 1 : ctx.vtCount + vt;
       if (t < 0 || t >= ctx.vtCount) fail(ctx, `face vertex ${count} refers to texture coordinate ${vt}, but only ${ctx.vtCount} are defined so far`);
     }
+    let n = NO_NORMAL;
     if (vn !== 0) {
       const t = vn > 0 ? vn - 1 : ctx.vnCount + vn;
-      if (t < 0 || t >= ctx.vnCount) fail(ctx, `face vertex ${count} refers to normal ${vn}, but only ${ctx.vnCount} are defined so far`);
+      if (t >= 0 && t < ctx.vnCount) {
+        n = t;
+        ctx.withNormal++;
+      } else if (ctx.missingNormal++ === 0) {
+        // Not an error: the normals are dropped (all of them) and computed instead.
+        ctx.missingLine = lineOf(ctx, ctx.stmt);
+        ctx.missingReason = `face vertex ${count} refers to normal ${vn === INDEX_CAP || vn === -INDEX_CAP ? tokenAt(s, t0).split('/')[2] : vn}, but only ${ctx.vnCount} are defined so far`;
+      }
+    } else if (ctx.withoutNormal++ === 0) {
+      ctx.withoutLine = lineOf(ctx, ctx.stmt);
     }
-    if (count > face.length) { const g = new Uint32Array(face.length * 2); g.set(face); face = ctx.face = g; }
+    if (count > face.length) {
+      const g = new Uint32Array(face.length * 2); g.set(face); face = ctx.face = g;
+      const h = new Uint32Array(face.length); h.set(ctx.faceNormal); ctx.faceNormal = h;
+    }
     face[count - 1] = v;
+    ctx.faceNormal[count - 1] = n;
   }
   COUNT = count;
   return i;
 }
 
 /**
- * Parse OBJ text into { positions: Float32Array, cells: Uint32Array, warnings, warningCount,
- * welded }.
+ * Parse OBJ text into { positions: Float32Array, cells: Uint32Array, fileNormals (null, or
+ * { values: Float32Array, corners: Uint32Array } as above), normalsIssue (null, or { line,
+ * reason }: why the file's normals cannot be used), warnings, warningCount, welded,
+ * normalCount (the `vn` lines) }.
  * opts.source: a name for messages. opts.limit: the largest text read, in characters
  * (OBJ_SIZE_LIMIT). opts.weld: merge repeated positions (default true). opts.tolerance:
  * welding distance relative to the bounding-box diagonal (default 0: equal positions only).
@@ -269,10 +306,19 @@ export function parseOBJ(text, { source = null, limit = OBJ_SIZE_LIMIT, weld = t
   // The reader's state that the statement readers and the messages share, in one object of
   // one shape (closures made per call would change identity on every call and throw the
   // optimized code away each time).
+  let N = new Float32Array(3 * 1024); // the `vn` values
+  let CN = new Uint32Array(3 * 2048); // the `vn` of each corner, parallel to C
   const ctx = {
     s, source, stmt: 0, countedTo: 0, countedLine: 1,
-    vCount: 0, vtCount: 0, vnCount: 0, face: new Uint32Array(64),
+    vCount: 0, vtCount: 0, vnCount: 0, face: new Uint32Array(64), faceNormal: new Uint32Array(64),
     warnings: [], warningCount: 0, warned: new Set(),
+    // Face vertices with a normal, without one, and naming one never defined (the first line of
+    // each kind, for the one warning each gets); `vn` lines of zero length (the first's line).
+    withNormal: 0, withoutNormal: 0, withoutLine: 0, missingNormal: 0, missingLine: 0, missingReason: '',
+    zeroNormals: 0, zeroLine: 0,
+    // Polygons off their plane by more than OBJ_NONPLANAR_RATIO: how many, the worst, and the
+    // slot in `warnings` their one warning takes (where the first of them is).
+    nonPlanar: 0, worstRatio: 0, worstLine: 0, worstCount: 0, nonPlanarSlot: -1,
   };
 
   let i = s.charCodeAt(0) === 0xfeff ? 1 : 0; // a UTF-8 byte-order mark, decoded
@@ -311,10 +357,15 @@ export function parseOBJ(text, { source = null, limit = OBJ_SIZE_LIMIT, weld = t
         let size = C.length * 2;
         while (size < need) size *= 2;
         const g = new Uint32Array(size); g.set(C); C = g;
+        const h = new Uint32Array(size); h.set(CN); CN = h;
       }
-      const face = ctx.face;
-      const v0 = face[0];
-      for (let k = 1; k + 1 < count; k++) { C[cLen++] = v0; C[cLen++] = face[k]; C[cLen++] = face[k + 1]; }
+      const face = ctx.face, fn = ctx.faceNormal;
+      const v0 = face[0], n0 = fn[0];
+      for (let k = 1; k + 1 < count; k++) {
+        CN[cLen] = n0; C[cLen++] = v0;
+        CN[cLen] = fn[k]; C[cLen++] = face[k];
+        CN[cLen] = fn[k + 1]; C[cLen++] = face[k + 1];
+      }
       if (count > 3) checkPolygon(P, face, count, ctx);
     } else if (c === 118 && (c1 === 110 || c1 === 116) && atSeparator(s, i + 2)) { // vn x y z, vt u [v [w]]
       const normal = c1 === 110;
@@ -324,7 +375,16 @@ export function parseOBJ(text, { source = null, limit = OBJ_SIZE_LIMIT, weld = t
       for (let k = 0; k < COUNT; k++) {
         if (!Number.isFinite(Math.fround(NUMBERS[k]))) fail(ctx, `${what} coordinate ${k + 1} is out of float32 range: ${NUMBERS[k]}`);
       }
-      if (normal) ctx.vnCount++; else ctx.vtCount++;
+      if (normal) {
+        const nc = ctx.vnCount;
+        if (N.length < (nc + 1) * 3) { const g = new Float32Array(N.length * 2); g.set(N); N = g; }
+        const x = Math.fround(NUMBERS[0]), y = Math.fround(NUMBERS[1]), z = Math.fround(NUMBERS[2]);
+        N[nc * 3] = x; N[nc * 3 + 1] = y; N[nc * 3 + 2] = z;
+        if (x === 0 && y === 0 && z === 0 && ctx.zeroNormals++ === 0) ctx.zeroLine = lineOf(ctx, ctx.stmt);
+        ctx.vnCount = nc + 1;
+      } else {
+        ctx.vtCount++;
+      }
       if (!atStatementEnd(s, i)) i = toLineEnd(s, i, n);
     } else if (c === 35) { // a comment
       i = toLineEnd(s, i, n);
@@ -345,6 +405,14 @@ export function parseOBJ(text, { source = null, limit = OBJ_SIZE_LIMIT, weld = t
   }
 
   if (cLen === 0) throw new OBJError('no faces: the file has no "f" lines', { source });
+  if (ctx.nonPlanar > 0 && ctx.nonPlanarSlot >= 0) {
+    const k = ctx.nonPlanar;
+    ctx.warnings[ctx.nonPlanarSlot] = {
+      line: ctx.worstLine,
+      reason: `non-planar ${ctx.worstCount}-gon (a vertex is ${ctx.worstRatio.toPrecision(2)} of its radius off its plane), the worst of ${k} polygon${k === 1 ? '' : 's'} more than ${OBJ_NONPLANAR_RATIO.toPrecision(2)} of their radius off their plane: fan-triangulated anyway, so their shape depends on the diagonal`,
+    };
+  }
+  const { fileNormals, normalsIssue } = readNormals(ctx, N, CN, cLen);
   let positions = P.slice(0, ctx.vCount * 3);
   let cells = C.slice(0, cLen);
   let welded = 0;
@@ -357,15 +425,39 @@ export function parseOBJ(text, { source = null, limit = OBJ_SIZE_LIMIT, weld = t
       positions = w.positions; cells = w.cells; welded = w.welded;
     }
   }
-  return { positions, cells, warnings: ctx.warnings, warningCount: ctx.warningCount, welded };
+  return { positions, cells, fileNormals, normalsIssue, warnings: ctx.warnings, warningCount: ctx.warningCount, welded, normalCount: ctx.vnCount };
 }
 
-// A polygon of 4 or more vertices, fan-triangulated above: warn when the fan is not exact.
-// Its plane is Newell's (the normal sum over edges of (yi - yj)(zi + zj), ... : robust for any
-// simple polygon, and twice the area vector for a planar one). Non-planar: a vertex is farther
-// from that plane than 1e-3 of the polygon's radius (a fold of about 0.1 degree, well above
-// the rounding of printed coordinates). Concave: a corner turns against the normal, by more
-// than rounding (1e-6 of the two edges' lengths and the normal's).
+// The file's normals, when every corner has a usable one. Otherwise null, and when the file
+// meant to give normals but they cannot be used, `normalsIssue` { line, reason } says why: a
+// warning for whoever asks for the file's normals (src/mesh/prepare.js), not for a scene that
+// computes its own. A file with no `vn` references at all has no issue: it gives no normals.
+function readNormals(ctx, N, CN, cLen) {
+  const { withNormal, withoutNormal, missingNormal } = ctx;
+  const issue = (line, reason) => ({ fileNormals: null, normalsIssue: { line, reason: `${reason}: the file's normals are not used; normals are computed` } });
+  if (missingNormal > 0) {
+    return issue(ctx.missingLine, `${ctx.missingReason}${missingNormal > 1 ? ` (${missingNormal} face vertices name undefined normals, this is the first)` : ''}`);
+  }
+  if (withNormal === 0) return { fileNormals: null, normalsIssue: null };
+  if (withoutNormal > 0) return issue(ctx.withoutLine, `${withoutNormal} face vertices (the first here) name no normal, while ${withNormal} do`);
+  if (ctx.zeroNormals > 0) {
+    for (let c = 0; c < cLen; c++) {
+      const o = CN[c] * 3;
+      if (N[o] === 0 && N[o + 1] === 0 && N[o + 2] === 0) {
+        return issue(ctx.zeroLine, `a face uses a normal of zero length, which has no direction (${ctx.zeroNormals} such \`vn\` line${ctx.zeroNormals === 1 ? '' : 's'}, the first here)`);
+      }
+    }
+  }
+  return { fileNormals: { values: N.slice(0, ctx.vnCount * 3), corners: CN.slice(0, cLen) }, normalsIssue: null };
+}
+
+// A polygon of 4 or more vertices, fan-triangulated above: warn when the fan may not be what
+// the file meant. Its plane is Newell's (the normal sum over edges of (yi - yj)(zi + zj), ... :
+// robust for any simple polygon, and twice the area vector for a planar one). Non-planar: a
+// vertex is farther from that plane than OBJ_NONPLANAR_RATIO of the polygon's radius (counted,
+// one warning per file). Concave: a corner turns against the normal seen along it (the turn
+// (u x v) . n is that of the edges projected onto the plane), by more than rounding (1e-6 of
+// the two edges' lengths and the normal's), and the fan folds there (fanFold).
 function checkPolygon(P, face, count, ctx) {
   let nx = 0, ny = 0, nz = 0, cx = 0, cy = 0, cz = 0;
   for (let k = 0; k < count; k++) {
@@ -389,8 +481,14 @@ function checkPolygon(P, face, count, ctx) {
     const a = face[k] * 3;
     off = Math.max(off, Math.abs((P[a] - cx) * nx + (P[a + 1] - cy) * ny + (P[a + 2] - cz) * nz));
   }
-  if (off > 1e-3 * radius) {
-    warn(ctx, `non-planar ${count}-gon (a vertex is ${(off / radius).toPrecision(2)} of its radius off its plane): fan-triangulated anyway`);
+  if (off > OBJ_NONPLANAR_RATIO * radius) {
+    // One warning for them all, in the place of the first, naming the worst (filled in at the end).
+    const ratio = off / radius;
+    if (ctx.nonPlanar++ === 0) {
+      ctx.warningCount++;
+      if (ctx.warnings.length < OBJ_MAX_WARNINGS) ctx.nonPlanarSlot = ctx.warnings.push(null) - 1;
+    }
+    if (ratio > ctx.worstRatio) { ctx.worstRatio = ratio; ctx.worstLine = lineOf(ctx, ctx.stmt); ctx.worstCount = count; }
     return;
   }
   for (let k = 0; k < count; k++) {
@@ -399,8 +497,24 @@ function checkPolygon(P, face, count, ctx) {
     const vx = P[d] - P[b], vy = P[d + 1] - P[b + 1], vz = P[d + 2] - P[b + 2];
     const turn = (uy * vz - uz * vy) * nx + (uz * vx - ux * vz) * ny + (ux * vy - uy * vx) * nz;
     if (turn < -1e-6 * Math.hypot(ux, uy, uz) * Math.hypot(vx, vy, vz)) {
-      warn(ctx, `concave ${count}-gon (at its vertex ${k + 1}): fan-triangulated anyway, which may fold it`);
+      const fold = fanFold(P, face, count, nx, ny, nz);
+      if (fold > 0) warn(ctx, `concave ${count}-gon (at its vertex ${k + 1}): the fan from its vertex 1 folds it (triangle ${fold} faces backwards)`);
       return;
     }
   }
+}
+
+// The first triangle (1-based) of the fan v0 v1 v2, v0 v2 v3, ... that turns against the
+// polygon's normal n, or 0 when none does: a concave polygon whose reflex corners the fan's
+// diagonals all reach (a quad dented at v0 or v2) is cut into triangles exactly all the same.
+function fanFold(P, face, count, nx, ny, nz) {
+  const o = face[0] * 3;
+  for (let k = 1; k + 1 < count; k++) {
+    const b = face[k] * 3, d = face[k + 1] * 3;
+    const ux = P[b] - P[o], uy = P[b + 1] - P[o + 1], uz = P[b + 2] - P[o + 2];
+    const vx = P[d] - P[o], vy = P[d + 1] - P[o + 1], vz = P[d + 2] - P[o + 2];
+    const turn = (uy * vz - uz * vy) * nx + (uz * vx - ux * vz) * ny + (ux * vy - uy * vx) * nz;
+    if (turn < 1e-6 * Math.hypot(ux, uy, uz) * Math.hypot(vx, vy, vz)) return k;
+  }
+  return 0;
 }

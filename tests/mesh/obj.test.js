@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync, readdirSync } from 'node:fs';
-import { parseOBJ, OBJError, weld, OBJ_SIZE_LIMIT } from '../../src/index.js';
+import { parseOBJ, OBJError, weld, OBJ_SIZE_LIMIT, OBJ_NONPLANAR_RATIO } from '../../src/index.js';
 
 describe('parseOBJ', () => {
   it('reads v and f lines into typed arrays, 0-based', () => {
@@ -132,10 +132,10 @@ describe('parseOBJ: the format', () => {
 
   it('warns, with the line, on non-planar and concave polygons and on what it ignores', () => {
     const m = parseOBJ(fixture('warnings.obj'));
-    expect(m.warnings.map((w) => w.line)).toEqual([9, 11, 12, 13, 14, 17]);
+    expect(m.warnings.map((w) => w.line)).toEqual([12, 14, 15, 16, 17, 20]);
     const reasons = m.warnings.map((w) => w.reason);
-    expect(reasons[0]).toMatch(/^non-planar 4-gon/);
-    expect(reasons[1]).toMatch(/^concave 5-gon \(at its vertex 2\)/);
+    expect(reasons[0]).toMatch(/^non-planar 4-gon \(a vertex is 0\.58 of its radius off its plane\), the worst of 1 polygon/);
+    expect(reasons[1]).toMatch(/^concave 5-gon \(at its vertex 2\): the fan from its vertex 1 folds it \(triangle 1 faces backwards\)/);
     expect(reasons[2]).toMatch(/"l" \(line\) elements are not drawn/);
     expect(reasons[3]).toMatch(/free-form geometry \("cstype"\)/);
     expect(reasons[4]).toMatch(/free-form geometry \("curv"\)/);
@@ -144,17 +144,46 @@ describe('parseOBJ: the format', () => {
     expect(m.cells.length / 3).toBe(2 + 3 + 1);
   });
 
-  it('calls a quad non-planar from a fold of about a tenth of a degree, not from rounding', () => {
-    // Newell's plane of (0,0,0) (1,0,0) (1,1,0) (0,1,h): each vertex is h/4 off it, against a
-    // radius of 0.707. h = 0.01 (0.35% of the radius) warns; h = 1e-5, the rounding of
-    // coordinates printed with 5 decimals, does not.
-    const quad = (h) => parseOBJ(`v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 ${h}\nf 1 2 3 4\n`).warnings;
-    expect(quad(0.01)).toEqual([{ line: 5, reason: expect.stringMatching(/^non-planar 4-gon \(a vertex is 0\.0035 of its radius off its plane\)/) }]);
-    expect(quad(1e-5)).toEqual([]);
+  // A saddle: the unit square's corners alternately e below and e above its plane z = 0. Its
+  // Newell plane is z = 0, its radius sqrt(1/2 + e^2); its fan folds it by 2 atan(2 sqrt 2 e).
+  const saddle = (e, first = 1) => ({
+    v: [[0, 0, -e], [1, 0, e], [1, 1, -e], [0, 1, e]].map((p) => `v ${p.join(' ')}`).join('\n'),
+    f: `f ${first} ${first + 1} ${first + 2} ${first + 3}`,
+  });
+  const oneQuad = (e) => { const q = saddle(e); return parseOBJ(`${q.v}\n${q.f}\n`).warnings; };
+
+  it(`calls a polygon non-planar past ${OBJ_NONPLANAR_RATIO.toFixed(3)} of its radius off its plane, not a modeller's bent quad`, () => {
+    expect(OBJ_NONPLANAR_RATIO).toBeCloseTo(1 / 3, 12);
+    expect(oneQuad(0.2)).toEqual([]); // 0.27 of its radius, as Suzanne's worst quad (folded 59 degrees)
+    expect(oneQuad(1e-5)).toEqual([]); // rounding
+    expect(oneQuad(0.3)).toEqual([{ line: 5, reason: expect.stringMatching(/^non-planar 4-gon \(a vertex is 0\.39 of its radius off its plane\), the worst of 1 polygon more than 0\.33 of their radius off their plane: fan-triangulated anyway/) }]);
+    // Suzanne's line 1311 (f 333 327 329 339): 0.27 of its radius off its plane, no word.
+    const suzanne = 'v -2.744062 0.751686 4.494517\nv -2.728437 0.900123 4.510142\nv -2.673750 0.837623 4.361705\nv -2.619062 0.712623 4.463267\nf 1 2 3 4\n';
+    expect(parseOBJ(suzanne).warnings).toEqual([]);
+  });
+
+  it('counts the non-planar polygons in one warning, where the first is, naming the worst', () => {
+    const q = [saddle(0.3, 1), saddle(1, 5), saddle(0.5, 9)]; // 0.39, 0.82, 0.58 of their radius
+    const text = `${q.map((x) => x.v).join('\n')}\nthing\n${`${q.map((x) => x.f).join('\n')}\n`.repeat(40)}other\n`;
+    const m = parseOBJ(text);
+    expect(m.warningCount).toBe(3);
+    expect(m.warnings.map((w) => w.line)).toEqual([13, 15, 134]); // "thing", the quads' (the first e = 1 quad), "other"
+    expect(m.warnings[1].reason).toMatch(/^non-planar 4-gon \(a vertex is 0\.82 .* the worst of 120 polygons/);
+  });
+
+  it('warns on a concave polygon only where the fan from its first vertex folds it', () => {
+    // A dart, counter-clockwise: A (0,0), B (2,1), C (0,2), D (0.5,1), dented at D.
+    const dart = (order) => parseOBJ(`v 0 0 0\nv 2 1 0\nv 0 2 0\nv 0.5 1 0\nf ${order}\n`).warnings;
+    // From A the diagonal A-C runs outside the dart: (A, C, D) turns backwards.
+    expect(dart('1 2 3 4')).toEqual([{ line: 5, reason: expect.stringMatching(/^concave 4-gon \(at its vertex 4\): the fan from its vertex 1 folds it \(triangle 2 faces backwards\)/) }]);
+    expect(dart('3 4 1 2')).toEqual([{ line: 5, reason: expect.stringMatching(/^concave 4-gon \(at its vertex 2\): .*triangle 1 faces backwards/) }]);
+    // From B, or from the dent itself, the fan's diagonals lie inside: exact, no word.
+    expect(dart('2 3 4 1')).toEqual([]);
+    expect(dart('4 1 2 3')).toEqual([]);
   });
 
   it('keeps the first 100 warnings and counts them all', () => {
-    const text = 'v 0 0 0\nv 1 0 0\nv 1 1 1\nv 0 1 0\n' + 'f 1 2 3 4\n'.repeat(150);
+    const text = 'v 0 0 0\nv 2 1 0\nv 0 2 0\nv 0.5 1 0\n' + 'f 1 2 3 4\n'.repeat(150); // the dart the fan folds
     const m = parseOBJ(text);
     expect(m.warnings).toHaveLength(100);
     expect(m.warningCount).toBe(150);
