@@ -10,12 +10,14 @@
 // Every function takes an optional last argument `ar`, the arithmetic: `round(x)` is applied
 // to the result of each operation (in the order the GLSL evaluates them), `length3(x, y, z)` is
 // GLSL's length() and `pow(x, y)` its pow(). The default, FLOAT64, is plain JavaScript: round is
-// the identity and length3 is Math.hypot, so without `ar` every result is what it always was.
+// the identity and length3 is sqrt(x^2 + y^2 + z^2).
 // src/reference/precision.js makes float32 and mediump (fp16) arithmetics, to see what a
 // shader's precision costs.
 
 /** JavaScript's own arithmetic (float64): what every function here uses when given none. */
-export const FLOAT64 = Object.freeze({ name: 'float64', round: (x) => x, length3: Math.hypot, pow: Math.pow });
+// length3 is GLSL's length(), sqrt(dot(a, a)): no rescaling against overflow (Math.hypot's,
+// which is also several times slower), as the shader has none; float64 overflows only past 1e154.
+export const FLOAT64 = Object.freeze({ name: 'float64', round: (x) => x, length3: (x, y, z) => Math.sqrt(x * x + y * y + z * z), pow: Math.pow });
 
 const dot = (a, b, R) => R(R(R(a[0] * b[0]) + R(a[1] * b[1])) + R(a[2] * b[2]));
 
@@ -48,11 +50,13 @@ export function halfway(out, i, v, ar = FLOAT64) {
 /**
  * vec3 phongReflection(n, i, v, h, Ia, Id, Is, m): Ra + Rd + Rs for unit n, i, v (and h, used
  * by Blinn-Phong only) and attenuated intensities. m = { ka, kd, ks, alpha, specular }.
+ * The arithmetic's pitfall switches (ar.noMax, ar.noSpecularGuard) are PITFALL_NO_MAX and
+ * PITFALL_NO_GUARD of the GLSL.
  */
 export function phongReflection(out, n, i, v, h, Ia, Id, Is, m, ar = FLOAT64) {
   const R = ar.round;
   const costheta = dot(i, n, R);
-  const diffuse = Math.max(costheta, 0);
+  const diffuse = ar.noMax ? costheta : Math.max(costheta, 0);
   let cosphi;
   if (m.specular === 'blinn-phong') {
     cosphi = dot(n, h, R);
@@ -62,7 +66,7 @@ export function phongReflection(out, n, i, v, h, Ia, Id, Is, m, ar = FLOAT64) {
     const r0 = R(R(c2 * n[0]) - i[0]), r1 = R(R(c2 * n[1]) - i[1]), r2 = R(R(c2 * n[2]) - i[2]);
     cosphi = R(R(R(r0 * v[0]) + R(r1 * v[1])) + R(r2 * v[2]));
   }
-  const costhetag0 = costheta > 0 ? 1 : 0;
+  const costhetag0 = ar.noSpecularGuard || costheta > 0 ? 1 : 0;
   const hasSpecular = m.ks[0] > 0 || m.ks[1] > 0 || m.ks[2] > 0; // SPECULAR 0: no term at all
   // No pow where r.v <= 0, as in the GLSL: pow(0, 0) is undefined there (JS would say 1).
   const shine = hasSpecular && cosphi > 0 ? ar.pow(cosphi, m.alpha) * costhetag0 : 0;
@@ -73,14 +77,20 @@ export function phongReflection(out, n, i, v, h, Ia, Id, Is, m, ar = FLOAT64) {
 }
 
 /**
- * What one light delivers at point p: { i, f } with i the unit vector towards the light and f
- * the factor on its intensities (attenuation, and the spot's cone), as in lights.glsl.
+ * What one light delivers at point p: out = { i, f } with i the unit vector towards the light
+ * and f the factor on its intensities (attenuation, and the spot's cone), as in lights.glsl.
+ * `n` is the normal (TO_LIGHT takes i = n for a light exactly at p); `iv`, when given, is the
+ * interpolated unit i of the no-renormalization pitfall (LIGHT_DIR_VARYINGS), used as is.
  */
-export function incidence(L, p, ar = FLOAT64, n = null) {
+export function incidence(L, p, ar = FLOAT64, n = null, out = { i: [0, 0, 0], f: 0 }, iv = null) {
   const R = ar.round;
+  const i = out.i;
   if (L.type === 'directional') {
+    if (iv) { i[0] = iv[0]; i[1] = iv[1]; i[2] = iv[2]; out.f = 1; return out; }
     const l = ar.length3(L.direction[0], L.direction[1], L.direction[2]);
-    return { i: [R(-L.direction[0] / l), R(-L.direction[1] / l), R(-L.direction[2] / l)], f: 1 };
+    i[0] = R(-L.direction[0] / l); i[1] = R(-L.direction[1] / l); i[2] = R(-L.direction[2] / l);
+    out.f = 1;
+    return out;
   }
   const tx = R(L.position[0] - p[0]), ty = R(L.position[1] - p[1]), tz = R(L.position[2] - p[2]);
   // DISTANCE in lights.glsl: scaled by the largest component m, so no square overflows mediump.
@@ -88,42 +98,61 @@ export function incidence(L, p, ar = FLOAT64, n = null) {
   const ux = m > 0 ? R(tx / m) : 0, uy = m > 0 ? R(ty / m) : 0, uz = m > 0 ? R(tz / m) : 0;
   const lu = ar.length3(ux, uy, uz);
   const d = R(m * lu);
-  // A light exactly at p has no direction: the GLSL's TO_LIGHT takes i = n there.
-  const i = lu > 0 ? [R(ux / lu), R(uy / lu), R(uz / lu)] : n ? [n[0], n[1], n[2]] : [0, 0, 0];
+  if (iv) {
+    i[0] = iv[0]; i[1] = iv[1]; i[2] = iv[2];
+  } else if (lu > 0) {
+    i[0] = R(ux / lu); i[1] = R(uy / lu); i[2] = R(uz / lu);
+  } else if (n) {
+    // A light exactly at p has no direction: the GLSL's TO_LIGHT takes i = n there.
+    i[0] = n[0]; i[1] = n[1]; i[2] = n[2];
+  } else {
+    i[0] = 0; i[1] = 0; i[2] = 0;
+  }
   let f = attenuation(L.attenuation, d, ar);
   if (L.type === 'spot') {
     const ul = ar.length3(L.direction[0], L.direction[1], L.direction[2]);
     // cos theta_s = u . (p - p0) / |p - p0| = u . (-i)
     const cosS = R(-R(R(R(L.direction[0] * i[0]) + R(L.direction[1] * i[1])) + R(L.direction[2] * i[2])) / ul);
-    const cosCutoff = R(Math.cos((L.cutoff * Math.PI) / 180)); // a uniform: computed on the CPU
+    // A uniform, computed on the CPU (src/frame.js); a scene light as the file gives it has
+    // only the angle.
+    const cosCutoff = R(L.cosCutoff ?? Math.cos((L.cutoff * Math.PI) / 180));
     f = R(f * (cosS >= cosCutoff && cosS > 0 ? ar.pow(cosS, L.exponent) : 0));
   }
-  return { i, f };
+  out.f = f;
+  return out;
 }
 
-// The sum over every light of lights.glsl's lighting(). `halfways` is null, or one vector per
-// light (by index in `lights`; ambient entries unused): the interpolated v_halfway varyings
-// that HALFWAY_VARYINGS reads instead of forming h from i and v.
-function sumLights(out, lights, m, p, n, v, halfways, ar) {
+// Scratch for sumLights: it runs per pixel in the reference, so it allocates nothing.
+const S_ONE = [0, 0, 0], S_H = [0, 0, 0], S_IA = [0, 0, 0], S_ID = [0, 0, 0], S_IS = [0, 0, 0];
+const S_INC = { i: [0, 0, 0], f: 0 };
+const ZERO3 = Object.freeze([0, 0, 0]);
+
+// The sum over every light of lights.glsl's lighting(). `varyings` is null or the interpolated
+// per-light vectors the program reads instead of forming them here, by index in `lights`
+// (ambient entries unused): `halfways` (HALFWAY_VARYINGS: h formed at the vertices) and
+// `lightDirs` (LIGHT_DIR_VARYINGS: the no-renormalization pitfall's interpolated unit i).
+function sumLights(out, lights, m, p, n, v, varyings, ar) {
   const R = ar.round;
-  out[0] = 0; out[1] = 0; out[2] = 0;
-  const one = [0, 0, 0];
-  const h = [0, 0, 0];
-  const zero = [0, 0, 0];
-  const scaled = (f) => (x) => R(f * x);
+  let r0 = 0, r1 = 0, r2 = 0;
+  const halfways = varyings ? varyings.halfways : null;
+  const lightDirs = varyings ? varyings.lightDirs : null;
   for (let k = 0; k < lights.length; k++) {
     const L = lights[k];
     if (L.type === 'ambient') {
-      for (let c = 0; c < 3; c++) out[c] = R(out[c] + R(m.ka[c] * L.Ia[c]));
+      r0 = R(r0 + R(m.ka[0] * L.Ia[0])); r1 = R(r1 + R(m.ka[1] * L.Ia[1])); r2 = R(r2 + R(m.ka[2] * L.Ia[2]));
       continue;
     }
-    const { i, f } = incidence(L, p, ar, n);
-    if (halfways) normalize(h, halfways[k], ar);
-    else halfway(h, i, v, ar);
-    const Ia = L.type === 'directional' ? zero : L.Ia.map(scaled(f));
-    phongReflection(one, n, i, v, h, Ia, L.Id.map(scaled(f)), L.Is.map(scaled(f)), m, ar);
-    out[0] = R(out[0] + one[0]); out[1] = R(out[1] + one[1]); out[2] = R(out[2] + one[2]);
+    const { i, f } = incidence(L, p, ar, n, S_INC, lightDirs ? lightDirs[k] : null);
+    if (halfways) normalize(S_H, halfways[k], ar);
+    else halfway(S_H, i, v, ar);
+    const Ia = L.type === 'directional' ? ZERO3 : S_IA;
+    if (L.type !== 'directional') { S_IA[0] = R(f * L.Ia[0]); S_IA[1] = R(f * L.Ia[1]); S_IA[2] = R(f * L.Ia[2]); }
+    S_ID[0] = R(f * L.Id[0]); S_ID[1] = R(f * L.Id[1]); S_ID[2] = R(f * L.Id[2]);
+    S_IS[0] = R(f * L.Is[0]); S_IS[1] = R(f * L.Is[1]); S_IS[2] = R(f * L.Is[2]);
+    phongReflection(S_ONE, n, i, v, S_H, Ia, S_ID, S_IS, m, ar);
+    r0 = R(r0 + S_ONE[0]); r1 = R(r1 + S_ONE[1]); r2 = R(r2 + S_ONE[2]);
   }
+  out[0] = r0; out[1] = r1; out[2] = r2;
   return out;
 }
 
@@ -133,13 +162,13 @@ export function lighting(out, lights, m, p, n, v, ar = FLOAT64) {
 }
 
 /**
- * lighting(p, n, v) as lights.glsl compiles it with HALFWAY_VARYINGS (Phong shading with
- * Blinn-Phong, at most six lights): light k's h is normalize(halfways[k]), the halfway vector
- * phong.vert formed at the vertices and the rasterizer interpolated, not (i + v) / |i + v| here.
- * `halfways` has one entry per light in `lights` (ambient entries are never read).
+ * lighting(p, n, v) with the program's interpolated per-light varyings (see sumLights):
+ * `varyings.halfways[k]` is light k's h as phong.vert formed it at the vertices and the
+ * rasterizer interpolated (HALFWAY_VARYINGS: Phong shading with Blinn-Phong, at most six
+ * lights), `varyings.lightDirs[k]` its interpolated unit i (the no-renormalization pitfall).
  */
-export function lightingHalfwayVaryings(out, lights, m, p, n, v, halfways, ar = FLOAT64) {
-  return sumLights(out, lights, m, p, n, v, halfways, ar);
+export function lightingVaryings(out, lights, m, p, n, v, varyings, ar = FLOAT64) {
+  return sumLights(out, lights, m, p, n, v, varyings, ar);
 }
 
 /** Shorthand for one point light: lighting(out, [L], m, p, n, v). */

@@ -13,7 +13,7 @@ const VERTEX_COLOR = [0.3, 0.9, 1];
 
 /** { positions, colors, count } of the lines for `which` ('face', 'vertex' or 'both'). */
 export function normalLines(mesh, transform, which) {
-  const M = modelMatrix(mat4.create(), transform);
+  const M = modelMatrix(transform);
   const N = mat3.normalFromMat4(mat3.create(), M);
   const length = 0.03 * boundingDiagonal(mesh.positions);
   const parts = [];

@@ -33,7 +33,7 @@ export function createOverlay(gl) {
       if (count === 0) return;
       const cam = scene.camera;
       lookAt(cam.eye, cam.at, cam.up, view);
-      projectionMatrix(proj, cam.projection, width / height);
+      projectionMatrix(cam.projection, width / height, proj);
       mat4.multiply(vp, proj, view);
       gl.viewport(x, y, width, height);
       gl.useProgram(program.program);

@@ -71,7 +71,7 @@ export function programSignature(f, mode, generic = false, pit = NO_PITFALLS) {
 export function programDefines(f, mode, generic = false, pit = NO_PITFALLS) {
   const pitfalls = { PITFALL_NO_MAX: pit.noMax ? 1 : 0, PITFALL_NO_GUARD: pit.noSpecularGuard ? 1 : 0, DEBUG_NAN: pit.debugNaN ? 1 : 0 };
   const noRenormalize = Boolean(pit.noRenormalize) && mode === 'phong';
-  if (generic) return { GENERIC_LIGHTS: 1, SPECULAR: 1, BLINN_PHONG: 0, HALFWAY_VARYINGS: 0, ATTENUATION: 1, LIGHT_DIR_VARYINGS: 0, PITFALL_NO_RENORMALIZE: 0, ...pitfalls };
+  if (generic) return { GENERIC_LIGHTS: 1, MAX_LIGHTS, SPECULAR: 1, BLINN_PHONG: 0, HALFWAY_VARYINGS: 0, ATTENUATION: 1, LIGHT_DIR_VARYINGS: 0, PITFALL_NO_RENORMALIZE: 0, ...pitfalls };
   const lit = f.point + f.spot + f.directional;
   const halfway = !noRenormalize && mode === 'phong' && f.blinnPhong && lit > 0 && lit <= MAX_HALFWAY_VARYINGS ? lit : 0;
   const lightDirs = noRenormalize && lit > 0 && lit <= MAX_LIGHT_DIR_VARYINGS ? lit : 0;

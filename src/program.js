@@ -38,7 +38,7 @@ function compileShader(gl, type, source, file) {
 
 /**
  * Compile and link { vertex, fragment } (see shaders.js: programSource). Returns
- * { program, uniforms: Map(name -> location), attributes, compileMs, linkMs, source }.
+ * { program, compileMs, linkMs, source, key } (uniform locations: the renderer looks them up).
  */
 export function compileProgram(gl, src) {
   const t0 = performance.now();
@@ -65,16 +65,5 @@ export function compileProgram(gl, src) {
     throw new ShaderError({ stage: 'link', file: src.name, log, source: `${src.vertex}\n// ======== fragment shader\n${src.fragment}` });
   }
   const t2 = performance.now();
-  const uniforms = new Map();
-  const count = gl.getProgramParameter(program, gl.ACTIVE_UNIFORMS);
-  for (let k = 0; k < count; k++) {
-    const info = gl.getActiveUniform(program, k);
-    // Arrays report "name[0]"; store every element's name so callers can look up "[k]" too.
-    const base = info.name.replace(/\[0\]$/, '');
-    uniforms.set(base, gl.getUniformLocation(program, base));
-  }
-  const attributes = new Set();
-  const acount = gl.getProgramParameter(program, gl.ACTIVE_ATTRIBUTES);
-  for (let k = 0; k < acount; k++) attributes.add(gl.getActiveAttrib(program, k).name);
-  return { program, uniforms, attributes, compileMs: t1 - t0, linkMs: t2 - t1, source: src, key: src.key };
+  return { program, compileMs: t1 - t0, linkMs: t2 - t1, source: src, key: src.key };
 }

@@ -1,24 +1,25 @@
-// Pixel -> world-space ray for a scene's camera (gl-matrix: inverse of projection * view, in
-// float64 so a hit can be checked to 1e-9). (px, py) in pixels with row 0 at the top; the ray
-// passes through the pixel's centre. Returns { origin (on the near plane), dir (unit), far }.
-import { mat4, vec3, vec4 } from 'gl-matrix';
+// A pixel's ray in eye space, through the frame's own projection (src/frame.js): what the GPU
+// rasterizes at that pixel lies on it. The reference's ray caster and the pixel probe both use
+// it, so they look through the same pixel centre the GPU samples.
 
-export function pixelRay(scene, width, height, px, py) {
-  const { eye, at, up, projection: p } = scene.camera;
-  const M = () => new Float64Array(16);
-  const view = mat4.lookAt(M(), eye, at, up);
-  const proj = p.type === 'orthographic'
-    ? mat4.ortho(M(), p.left, p.right, p.bottom, p.top, p.near, p.far)
-    : mat4.perspective(M(), (p.fovy * Math.PI) / 180, width / height, p.near, p.far);
-  const inv = mat4.invert(M(), mat4.multiply(M(), proj, view));
+/**
+ * The eye-space ray through pixel (px, py) (row 0 at the top) of a width x height viewport, at
+ * its centre, as WebGL samples it: origin on the near plane, origin + dir on the far plane (a
+ * parameter t in [0, 1] spans the depth range). `inverseProjection`: float64, column-major.
+ */
+export function pixelRay(inverseProjection, width, height, px, py, out = { origin: [0, 0, 0], dir: [0, 0, 0] }) {
   const x = ((px + 0.5) / width) * 2 - 1;
   const y = 1 - ((py + 0.5) / height) * 2;
-  const unproject = (z) => {
-    const q = vec4.transformMat4([], [x, y, z, 1], inv);
-    return [q[0] / q[3], q[1] / q[3], q[2] / q[3]];
-  };
-  const origin = unproject(-1);
-  const far = unproject(1);
-  const dir = vec3.normalize([], vec3.sub([], far, origin));
-  return { origin, dir, far };
+  const m = inverseProjection;
+  // Unproject (x, y, z) for z = -1 (near) and z = 1 (far).
+  const wn = m[3] * x + m[7] * y - m[11] + m[15];
+  const ox = (m[0] * x + m[4] * y - m[8] + m[12]) / wn;
+  const oy = (m[1] * x + m[5] * y - m[9] + m[13]) / wn;
+  const oz = (m[2] * x + m[6] * y - m[10] + m[14]) / wn;
+  const wf = m[3] * x + m[7] * y + m[11] + m[15];
+  out.origin[0] = ox; out.origin[1] = oy; out.origin[2] = oz;
+  out.dir[0] = (m[0] * x + m[4] * y + m[8] + m[12]) / wf - ox;
+  out.dir[1] = (m[1] * x + m[5] * y + m[9] + m[13]) / wf - oy;
+  out.dir[2] = (m[2] * x + m[6] * y + m[10] + m[14]) / wf - oz;
+  return out;
 }

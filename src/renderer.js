@@ -1,26 +1,24 @@
 // The renderer: one WebGLRenderingContext (a browser canvas or headless-gl), buffers uploaded
-// once per mesh, programs generated per (mode, scene features) and cached, and a draw call that
-// takes everything it draws as arguments, so the app, the CLI and the tests make the same call:
+// once per mesh, programs generated per (mode, scene features) and cached, and a draw that
+// uploads one frame (src/frame.js) and makes the draw call, so the app, the CLI and the tests
+// make the same call:
 //
 //   const renderer = createRenderer(gl);
 //   const gpuMesh = renderer.upload(mesh);          // { positions, cells } (+ normals)
 //   renderer.draw(gpuMesh, scene, { width, height });
 //
-// draw() allocates nothing: matrices go into scratch arrays made here, the program is found by
-// an integer signature of the scene's features, and uniform locations are looked up when a
+// draw() = frameOf (every value the draw needs, in pure code) -> applyFrame (uniform uploads
+// only) -> the draw call. It allocates nothing: the frame is scratch storage made here, the
+// program is found by the frame's integer signature, and uniform locations are looked up when a
 // program is linked, not per frame.
-import { mat4, mat3, vec3, vec4 } from 'gl-matrix';
-import { lookAt, normalMatrix } from './camera.js';
-import { modelMatrix } from './transform.js';
-import { projectionMatrix } from './projection.js';
 import { faceNormals, vertexNormals, flatAttributes } from './normals.js';
 import { isClosed } from './mesh/closed.js';
 import { SHADER_FILES, programSource } from './shaders.js';
-import { sceneFeatures, programSignature, programDefines, NO_PITFALLS, MAX_LIGHTS } from './program-features.js';
+import { MAX_LIGHTS, NO_PITFALLS, sceneFeatures, programOf } from './program-features.js';
+import { frameOf, createFrame } from './frame.js';
 import { compileProgram, ATTRIBUTES } from './program.js';
 
-
-const GENERIC_TYPE = { ambient: 0, point: 1, spot: 2, directional: 3 };
+const GENERIC_TYPE = Object.freeze({ ambient: 0, point: 1, spot: 2, directional: 3 });
 
 function makeBuffer(gl, target, data) {
   const buffer = gl.createBuffer();
@@ -29,11 +27,15 @@ function makeBuffer(gl, target, data) {
   return buffer;
 }
 
-// Uniform locations of one program, by light type and index (null where a uniform is absent).
-function lightLocations(gl, program) {
+// Uniform locations of one program, looked up once when it is linked (null where absent).
+function locations(gl, program) {
   const loc = (name) => gl.getUniformLocation(program, name);
-  const fields = (prefix, names) => Array.from({ length: MAX_LIGHTS }, (_, k) => names.map((f) => loc(`${prefix}[${k}].${f}`)));
+  const fields = (prefix, names) => Array.from({ length: MAX_LIGHTS }, (_, k) => Object.fromEntries(names.map((f) => [f, loc(`${prefix}[${k}].${f}`)])));
   return {
+    modelView: loc('u_modelView'),
+    projection: loc('u_projection'),
+    normalMatrix: loc('u_normalMatrix'),
+    ka: loc('u_material.ka'), kd: loc('u_material.kd'), ks: loc('u_material.ks'), alpha: loc('u_material.alpha'),
     point: fields('u_pointLights', ['position', 'Ia', 'Id', 'Is', 'attenuation']),
     spot: fields('u_spotLights', ['position', 'direction', 'exponent', 'cosCutoff', 'Ia', 'Id', 'Is', 'attenuation']),
     directional: fields('u_directionalLights', ['direction', 'Id', 'Is']),
@@ -47,9 +49,51 @@ function lightLocations(gl, program) {
 }
 
 const set3 = (gl, location, a) => gl.uniform3f(location, a[0], a[1], a[2]);
-// What the generic program reads for the fields a light type does not have.
-const ZERO3 = Object.freeze([0, 0, 0]);
-const NO_FALLOFF = Object.freeze([1, 0, 0]);
+
+// The uniforms of one light, by the names its struct has (a uniform the program lacks has a
+// null location, which WebGL ignores).
+function setLight(gl, u, L) {
+  if (u.type) gl.uniform1i(u.type, GENERIC_TYPE[L.type]);
+  if (u.position) set3(gl, u.position, L.position);
+  if (u.direction) set3(gl, u.direction, L.direction);
+  if (u.exponent) gl.uniform1f(u.exponent, L.exponent);
+  if (u.cosCutoff) gl.uniform1f(u.cosCutoff, L.cosCutoff);
+  if (u.Ia) set3(gl, u.Ia, L.Ia);
+  if (u.Id) set3(gl, u.Id, L.Id);
+  if (u.Is) set3(gl, u.Is, L.Is);
+  if (u.attenuation) set3(gl, u.attenuation, L.attenuation);
+}
+
+/**
+ * Upload a frame's values to the program `p` (in use): uniform calls only, every value read
+ * from the frame, nothing computed here.
+ */
+export function applyFrame(gl, p, frame) {
+  const U = p.u;
+  gl.uniformMatrix4fv(U.modelView, false, frame.modelView);
+  gl.uniformMatrix4fv(U.projection, false, frame.projection);
+  gl.uniformMatrix3fv(U.normalMatrix, false, frame.normalMatrix);
+  const m = frame.material;
+  set3(gl, U.ka, m.ka);
+  set3(gl, U.kd, m.kd);
+  set3(gl, U.ks, m.ks);
+  gl.uniform1f(U.alpha, m.alpha);
+  const Ls = frame.lights;
+  if (frame.program.generic) {
+    gl.uniform1i(U.lightCount, Ls.list.length);
+    gl.uniform1i(U.blinnPhong, m.specular === 'blinn-phong' ? 1 : 0);
+    for (let k = 0; k < Ls.list.length; k++) setLight(gl, U.generic[k], Ls.list[k]);
+    return;
+  }
+  if (U.ambient) set3(gl, U.ambient, Ls.ambient);
+  for (let k = 0; k < Ls.point.length; k++) setLight(gl, U.point[k], Ls.point[k]);
+  for (let k = 0; k < Ls.spot.length; k++) setLight(gl, U.spot[k], Ls.spot[k]);
+  for (let k = 0; k < Ls.directional.length; k++) setLight(gl, U.directional[k], Ls.directional[k]);
+  const d = frame.program.defines;
+  const S = Ls.sources;
+  for (let k = 0; k < d.HALFWAY_VARYINGS; k++) gl.uniform4f(U.halfway[k], S[4 * k], S[4 * k + 1], S[4 * k + 2], S[4 * k + 3]);
+  for (let k = 0; k < d.LIGHT_DIR_VARYINGS; k++) gl.uniform4f(U.lightDir[k], S[4 * k], S[4 * k + 1], S[4 * k + 2], S[4 * k + 3]);
+}
 
 export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) {
   if (!gl) throw new Error('createRenderer: no WebGL context');
@@ -60,20 +104,17 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
   // 32-bit indices: core in WebGL 2, an extension (almost always present) in WebGL 1.
   const uint32 = (typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext) || gl.getExtension('OES_element_index_uint');
   const programs = new Map(); // signature -> program
-  const s = {
-    model: mat4.create(), view: mat4.create(), modelView: mat4.create(), projection: mat4.create(),
-    normal: new Float32Array(9), viewRotation: mat3.create(),
-    p: vec4.create(), pEye: vec4.create(), d: vec3.create(), ambient: vec3.create(),
-    features: {},
-  };
+  const scratchFrame = createFrame();
 
-  /** The cached program for a mode and scene, generated, compiled and linked on first use. */
-  function programFor(mode, scene, { generic = false, pitfalls = NO_PITFALLS } = {}) {
-    const f = sceneFeatures(scene, s.features);
-    const signature = programSignature(f, mode, generic, pitfalls);
+  /**
+   * The cached program for `program` (a frame's program: programOf's output), generated,
+   * compiled and linked on first use.
+   */
+  function compiled(program) {
+    const { signature } = program;
     let p = programs.get(signature);
     if (!p) {
-      const src = programSource(mode, programDefines(f, mode, generic, pitfalls), files);
+      const src = programSource(program.mode, program.defines, files);
       try {
         p = compileProgram(gl, src);
       } catch (err) {
@@ -83,23 +124,19 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
       }
       const old = fallback.get(signature);
       if (old) { gl.deleteProgram(old.program); fallback.delete(signature); }
-      p.mode = mode;
+      p.mode = program.mode;
       p.signature = signature;
-      p.generic = generic;
-      p.defines = src.defines;
-      p.lights = lightLocations(gl, p.program);
-      p.u = {
-        modelView: gl.getUniformLocation(p.program, 'u_modelView'),
-        projection: gl.getUniformLocation(p.program, 'u_projection'),
-        normalMatrix: gl.getUniformLocation(p.program, 'u_normalMatrix'),
-        ka: gl.getUniformLocation(p.program, 'u_material.ka'),
-        kd: gl.getUniformLocation(p.program, 'u_material.kd'),
-        ks: gl.getUniformLocation(p.program, 'u_material.ks'),
-        alpha: gl.getUniformLocation(p.program, 'u_material.alpha'),
-      };
+      p.generic = program.generic;
+      p.defines = program.defines;
+      p.u = locations(gl, p.program);
       programs.set(signature, p);
     }
     return p;
+  }
+
+  /** The program a mode and scene need (compiled on first use): for tools and tests. */
+  function programFor(mode, scene, { generic = false, pitfalls = NO_PITFALLS } = {}) {
+    return compiled(programOf(sceneFeatures(scene), mode, generic, pitfalls));
   }
 
   // Index data as the context can draw it: 16-bit when the mesh has at most 65536 vertices
@@ -115,20 +152,18 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
   /**
    * Upload a mesh once. Smooth modes (Gouraud, Phong) use the indexed, welded mesh with vertex
    * normals (mesh.normals if given, else the lecture's average); flat shading's unshared
-   * vertices are built the first time flat is drawn. gpu.faceNormals() computes the face
-   * normals once, when first asked for (flat shading, the pixel probe).
+   * vertices are built the first time flat is drawn. The handle holds GPU buffers and counts
+   * only: the CPU mesh stays with whoever loaded it.
    */
   function upload(mesh) {
-    let fn = null;
-    const faces = () => (fn ??= faceNormals(mesh.positions, mesh.cells));
-    const normals = mesh.normals ?? vertexNormals(mesh.positions, mesh.cells, { faceNormals: faces() });
+    const normals = mesh.normals ?? vertexNormals(mesh.positions, mesh.cells);
     const index = indexFor(mesh);
     const gpu = {
       vertexCount: mesh.positions.length / 3,
       triangleCount: mesh.cells.length / 3,
-      // A closed mesh never shows its back faces: cull them (see draw).
+      // A closed mesh never shows its back faces: cull them (frame.cull).
       closed: mesh.closed ?? isClosed(mesh),
-      smooth: null, flat: null, mesh, normals, faceNormals: faces,
+      smooth: null, flat: null,
     };
     if (index) {
       gpu.smooth = {
@@ -139,7 +174,7 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
         count: mesh.cells.length,
       };
     } else {
-      const flat = flatAttributes(mesh.positions, mesh.cells, faces());
+      const flat = flatAttributes(mesh.positions, mesh.cells, faceNormals(mesh.positions, mesh.cells));
       const unrolledNormals = new Float32Array(flat.positions.length);
       for (let c = 0; c < mesh.cells.length; c++) unrolledNormals.set(normals.subarray(mesh.cells[c] * 3, mesh.cells[c] * 3 + 3), c * 3);
       gpu.smooth = {
@@ -148,8 +183,12 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
         index: null, indexType: 0, count: flat.count,
       };
     }
+    // Flat shading's buffers, made on its first draw: until then (and only until then) this
+    // closure keeps the mesh; the handle itself has no CPU data to read back.
+    let pending = mesh;
     gpu.buildFlat = () => {
-      const flat = flatAttributes(mesh.positions, mesh.cells, faces());
+      const flat = flatAttributes(pending.positions, pending.cells, faceNormals(pending.positions, pending.cells));
+      pending = null;
       gpu.flat = {
         position: makeBuffer(gl, gl.ARRAY_BUFFER, flat.positions),
         normal: makeBuffer(gl, gl.ARRAY_BUFFER, flat.normals),
@@ -174,89 +213,25 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
     gl.vertexAttribPointer(slot, 3, gl.FLOAT, false, 0, 0);
   }
 
-  // World-space position -> eye space (s.pEye), and world direction -> unit eye direction (s.d).
-  function toEye(position) {
-    vec4.set(s.p, position[0], position[1], position[2], 1);
-    return vec4.transformMat4(s.pEye, s.p, s.view);
-  }
-  function dirToEye(direction) {
-    vec3.transformMat3(s.d, direction, s.viewRotation);
-    return vec3.normalize(s.d, s.d);
-  }
-
-  function setLights(p, scene) {
-    const U = p.lights;
-    if (p.generic) {
-      gl.uniform1i(U.lightCount, Math.min(scene.lights.length, MAX_LIGHTS));
-      gl.uniform1i(U.blinnPhong, scene.material.specular === 'blinn-phong' ? 1 : 0);
-      for (let k = 0; k < scene.lights.length && k < MAX_LIGHTS; k++) {
-        const L = scene.lights[k];
-        const u = U.generic[k];
-        gl.uniform1i(u[0], GENERIC_TYPE[L.type]);
-        if (L.position) { const e = toEye(L.position); gl.uniform3f(u[1], e[0], e[1], e[2]); }
-        if (L.direction) set3(gl, u[2], dirToEye(L.direction));
-        gl.uniform1f(u[3], L.exponent ?? 0);
-        gl.uniform1f(u[4], L.cutoff === undefined ? -1 : Math.cos((L.cutoff * Math.PI) / 180));
-        set3(gl, u[5], L.Ia ?? ZERO3);
-        set3(gl, u[6], L.Id ?? ZERO3);
-        set3(gl, u[7], L.Is ?? ZERO3);
-        set3(gl, u[8], L.attenuation ?? NO_FALLOFF);
-      }
-      return;
-    }
-    let point = 0, spot = 0, directional = 0;
-    vec3.set(s.ambient, 0, 0, 0);
-    const f = s.features;
-    const halfwayOn = p.defines.HALFWAY_VARYINGS > 0;
-    const lightDirOn = p.defines.LIGHT_DIR_VARYINGS > 0;
-    for (let k = 0; k < scene.lights.length; k++) {
-      const L = scene.lights[k];
-      if (L.type === 'ambient') {
-        vec3.add(s.ambient, s.ambient, L.Ia);
-      } else if (L.type === 'point') {
-        const u = U.point[point];
-        const e = toEye(L.position);
-        gl.uniform3f(u[0], e[0], e[1], e[2]);
-        set3(gl, u[1], L.Ia); set3(gl, u[2], L.Id); set3(gl, u[3], L.Is); set3(gl, u[4], L.attenuation);
-        if (halfwayOn) gl.uniform4f(U.halfway[point], e[0], e[1], e[2], 1);
-        if (lightDirOn) gl.uniform4f(U.lightDir[point], e[0], e[1], e[2], 1);
-        point++;
-      } else if (L.type === 'spot') {
-        const u = U.spot[spot];
-        const e = toEye(L.position);
-        gl.uniform3f(u[0], e[0], e[1], e[2]);
-        if (halfwayOn) gl.uniform4f(U.halfway[f.point + spot], e[0], e[1], e[2], 1);
-        if (lightDirOn) gl.uniform4f(U.lightDir[f.point + spot], e[0], e[1], e[2], 1);
-        set3(gl, u[1], dirToEye(L.direction));
-        gl.uniform1f(u[2], L.exponent);
-        gl.uniform1f(u[3], Math.cos((L.cutoff * Math.PI) / 180));
-        set3(gl, u[4], L.Ia); set3(gl, u[5], L.Id); set3(gl, u[6], L.Is); set3(gl, u[7], L.attenuation);
-        spot++;
-      } else {
-        const u = U.directional[directional];
-        const d = dirToEye(L.direction);
-        set3(gl, u[0], d);
-        // The halfway pass wants the direction towards the light: -direction, w = 0.
-        if (halfwayOn) gl.uniform4f(U.halfway[f.point + f.spot + directional], -d[0], -d[1], -d[2], 0);
-        if (lightDirOn) gl.uniform4f(U.lightDir[f.point + f.spot + directional], -d[0], -d[1], -d[2], 0);
-        set3(gl, u[1], L.Id); set3(gl, u[2], L.Is);
-        directional++;
-      }
-    }
-    if (U.ambient) set3(gl, U.ambient, s.ambient);
-  }
-
   /**
    * Draw `gpu` (from upload) as `scene` describes, into the viewport width x height at (x, y)
    * (pixels from the bottom left; a split screen draws several). options.mode overrides
    * scene.shading; options.generic uses the generic light program; options.pitfalls turns on
-   * the lecture's mistakes on purpose (see shaders.js: PITFALLS).
+   * the lecture's mistakes on purpose (program-features.js: NO_PITFALLS). The frame is
+   * src/frame.js's, computed into scratch storage: drawing allocates nothing.
    */
   function draw(gpu, scene, { x = 0, y = 0, width, height, mode = scene.shading, generic = false, pitfalls = NO_PITFALLS } = {}) {
+    frameOf(scene, { width, height, mode, generic, pitfalls, closed: gpu ? gpu.closed : true }, scratchFrame);
+    drawFrame(gpu, scratchFrame, { x, y });
+  }
+
+  /** Draw `gpu` with a frame made by frameOf, its viewport at (x, y). */
+  function drawFrame(gpu, frame, { x = 0, y = 0 } = {}) {
+    const { width, height } = frame;
     let p;
     let failure = null;
     try {
-      p = programFor(mode, scene, { generic, pitfalls });
+      p = compiled(frame.program);
     } catch (err) {
       // A new shader that does not compile: draw with the last good program, then report.
       if (!err.fallback) throw err;
@@ -272,7 +247,7 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
       gl.enable(gl.SCISSOR_TEST);
       gl.scissor(x, y, width, height);
     }
-    const bg = scene.background;
+    const bg = frame.background;
     gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.clearDepth(1);
     gl.enable(gl.DEPTH_TEST);
@@ -283,46 +258,28 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     if (!gpu || !gpu.smooth) return;
 
-    const cam = scene.camera;
-    modelMatrix(s.model, scene.transform);
     // Back faces of a closed mesh are hidden behind its front faces: culling them saves their
     // vertices' rasterization and fragments. Open models (the teapot's spout, the bunny's base)
-    // show their inside, so both sides are drawn. A mirroring transform (negative determinant)
-    // turns counter-clockwise triangles clockwise on screen: the front face flips with it.
-    if (gpu.closed) {
+    // show their inside, so both sides are drawn.
+    if (frame.cull) {
       gl.enable(gl.CULL_FACE);
       gl.cullFace(gl.BACK);
-      gl.frontFace(mat4.determinant(s.model) < 0 ? gl.CW : gl.CCW);
+      gl.frontFace(frame.frontFace === 'cw' ? gl.CW : gl.CCW);
     } else {
       gl.disable(gl.CULL_FACE);
     }
-    lookAt(cam.eye, cam.at, cam.up, s.view);
-    mat3.fromMat4(s.viewRotation, s.view);
-    mat4.multiply(s.modelView, s.view, s.model);
-    // The pitfall transforms normals by M itself: right for rotations, wrong under a non-uniform scale.
-    if (pitfalls.modelMatrixNormals) mat3.fromMat4(s.normal, s.modelView);
-    else normalMatrix(s.modelView, s.normal);
-    projectionMatrix(s.projection, cam.projection, width / height);
-
     gl.useProgram(p.program);
-    gl.uniformMatrix4fv(p.u.modelView, false, s.modelView);
-    gl.uniformMatrix4fv(p.u.projection, false, s.projection);
-    gl.uniformMatrix3fv(p.u.normalMatrix, false, s.normal);
-    const m = scene.material;
-    set3(gl, p.u.ka, m.ka);
-    set3(gl, p.u.kd, m.kd);
-    set3(gl, p.u.ks, m.ks);
-    gl.uniform1f(p.u.alpha, m.alpha);
-    setLights(p, scene);
+    applyFrame(gl, p, frame);
 
     let part = gpu.smooth;
-    if (mode === 'flat') {
+    const flat = frame.mode === 'flat';
+    if (flat) {
       if (!gpu.flat) gpu.buildFlat();
       part = gpu.flat;
     }
     bindAttribute(part.position, ATTRIBUTES.a_position);
     bindAttribute(part.normal, ATTRIBUTES.a_normal);
-    if (mode === 'flat') bindAttribute(part.centroid, ATTRIBUTES.a_centroid);
+    if (flat) bindAttribute(part.centroid, ATTRIBUTES.a_centroid);
     else gl.disableVertexAttribArray(ATTRIBUTES.a_centroid);
     if (part.index) {
       gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, part.index);
@@ -358,6 +315,7 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
     upload,
     release,
     draw,
+    drawFrame,
     programFor,
     setShaderFiles,
     get files() { return files; },

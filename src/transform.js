@@ -6,7 +6,7 @@ import { mat4 } from 'gl-matrix';
 
 const DEG = Math.PI / 180;
 
-export function modelMatrix(out, { scale, rotate, translate }) {
+export function modelMatrix({ scale, rotate, translate }, out = mat4.create()) {
   mat4.fromTranslation(out, translate);
   mat4.rotateZ(out, out, rotate[2] * DEG);
   mat4.rotateY(out, out, rotate[1] * DEG);

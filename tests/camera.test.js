@@ -88,7 +88,7 @@ describe('normalMatrix: (M^-1)^T of the modelview\'s 3x3', () => {
   const modelviews = [];
   for (let k = 0; k < 40; k++) {
     const [eye, at, up] = cameras[k % cameras.length];
-    const model = modelMatrix(mat4.create(), {
+    const model = modelMatrix({
       scale: rand3(r, 3).map((s) => (Math.abs(s) < 0.2 ? 0.2 : s)), // non-uniform, some negative (mirrors)
       rotate: rand3(r, 180),
       translate: rand3(r, 5),
@@ -108,7 +108,7 @@ describe('normalMatrix: (M^-1)^T of the modelview\'s 3x3', () => {
 
   it('keeps a transformed normal perpendicular to the transformed surface, where M itself does not', () => {
     // The lecture's derivation: n . (p1 - p0) = 0 implies (M^-T n) . (M p1 - M p0) = 0.
-    const M = modelMatrix(mat4.create(), { scale: [4, 1, 0.5], rotate: [30, 40, 0], translate: [1, 2, 3] });
+    const M = modelMatrix({ scale: [4, 1, 0.5], rotate: [30, 40, 0], translate: [1, 2, 3] });
     const N = normalMatrix(M);
     const n = vec3.normalize([], [1, 1, 1]);
     const t = vec3.normalize([], [1, -1, 0]); // a tangent: t . n = 0
@@ -126,7 +126,7 @@ describe('normalMatrix: (M^-1)^T of the modelview\'s 3x3', () => {
   });
 
   it('refuses a singular modelview (a zero scale) instead of returning NaN or null', () => {
-    const M = modelMatrix(mat4.create(), { scale: [1, 0, 1], rotate: [0, 0, 0], translate: [0, 0, 0] });
+    const M = modelMatrix({ scale: [1, 0, 1], rotate: [0, 0, 0], translate: [0, 0, 0] });
     expect(() => normalMatrix(M)).toThrow(/singular/);
   });
 });

@@ -11,9 +11,11 @@ export function blankImage(width, height, background = [0, 0, 0]) {
   const data = new Uint8Array(n * 4);
   const color = new Float64Array(n * 3);
   const bg = background.map((x) => Math.round(Math.min(Math.max(x, 0), 1) * 255));
-  for (let k = 0; k < n; k++) {
-    data[k * 4] = bg[0]; data[k * 4 + 1] = bg[1]; data[k * 4 + 2] = bg[2]; data[k * 4 + 3] = 255;
-    color[k * 3] = background[0]; color[k * 3 + 1] = background[1]; color[k * 3 + 2] = background[2];
+  // One RGBA pixel, repeated: a 32-bit fill in the platform's byte order.
+  const pixel = new Uint8Array([bg[0], bg[1], bg[2], 255]);
+  new Uint32Array(data.buffer).fill(new Uint32Array(pixel.buffer)[0]);
+  if (background[0] !== 0 || background[1] !== 0 || background[2] !== 0) {
+    for (let k = 0; k < n; k++) { color[k * 3] = background[0]; color[k * 3 + 1] = background[1]; color[k * 3 + 2] = background[2]; }
   }
   return { width, height, data, color, coverage: new Uint8Array(n), background: bg };
 }

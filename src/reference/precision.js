@@ -81,11 +81,13 @@ export const FP16 = arithmetic('fp16', roundHalf);
 // A precision setting for a whole program: the vertex stage always runs at highp (GLSL ES 1.00
 // gives vertex shaders highp float by default, and shaders/*.vert never lower it); the fragment
 // stage runs at what shaders/precision.glsl gets (highp where the device has it, else mediump).
+// `uniforms`: how the frame's matrices and lights are stored (src/frame.js createFrame): as
+// the GPU gets them (float32), except in the exact float64 image.
 export const PRECISIONS = Object.freeze({
-  float64: Object.freeze({ name: 'float64', vertex: FLOAT64, fragment: FLOAT64 }),
-  float32: Object.freeze({ name: 'float32', vertex: FLOAT32, fragment: FLOAT32 }),
-  mediump: Object.freeze({ name: 'mediump', vertex: FLOAT32, fragment: MEDIUMP }),
-  fp16: Object.freeze({ name: 'fp16', vertex: FLOAT32, fragment: FP16 }),
+  float64: Object.freeze({ name: 'float64', vertex: FLOAT64, fragment: FLOAT64, uniforms: Float64Array }),
+  float32: Object.freeze({ name: 'float32', vertex: FLOAT32, fragment: FLOAT32, uniforms: Float32Array }),
+  mediump: Object.freeze({ name: 'mediump', vertex: FLOAT32, fragment: MEDIUMP, uniforms: Float32Array }),
+  fp16: Object.freeze({ name: 'fp16', vertex: FLOAT32, fragment: FP16, uniforms: Float32Array }),
 });
 
 /** The stages' arithmetics for a precision name ('float64', 'float32', 'mediump', 'fp16'). */

@@ -23,21 +23,11 @@
 import { faceNormals, vertexNormals } from '../normals.js';
 import { isClosed } from '../mesh/closed.js';
 import { halfway, normalize } from '../lighting.js';
-import { sceneTransforms, eyeLights } from './space.js';
+import { frameOf, createFrame } from '../frame.js';
+import { NO_PITFALLS, SHADING_MODES } from '../program-features.js';
 import { shaderStage, shade } from './shade.js';
 import { precisionStages } from './precision.js';
 import { blankImage, putPixel } from './image.js';
-
-// shaders.js: MAX_HALFWAY_VARYINGS (not imported: that module reads the shader files).
-const MAX_HALFWAY_VARYINGS = 6;
-
-/** Does the GPU's Phong program interpolate Blinn-Phong's h for this scene (shaders.js)? */
-export function usesHalfwayVaryings(scene, mode) {
-  const ks = scene.material.ks;
-  const specular = ks[0] > 0 || ks[1] > 0 || ks[2] > 0;
-  const lit = scene.lights.filter((L) => L.type !== 'ambient').length;
-  return mode === 'phong' && specular && scene.material.specular === 'blinn-phong' && lit > 0 && lit <= MAX_HALFWAY_VARYINGS;
-}
 
 // A growable store of clip-space vertices: 4 clip coordinates then K varyings each.
 function vertexStore(count, K) {
@@ -77,35 +67,45 @@ const farDist = (D, o) => D[o + 3] - D[o + 2];  // z <= w
 
 /**
  * Rasterize `mesh` ({ positions, cells }, optional normals and closed) as `scene` describes, at
- * width x height, in `mode` ('flat', 'gouraud' or 'phong'). Options:
+ * width x height, in `mode` ('flat', 'gouraud' or 'phong'), with `pitfalls` on: the frame is
+ * src/frame.js's, the very values the GPU draws with, and the program's defines decide what is
+ * interpolated. Options:
  *   precision     'float64' (default), 'float32', 'mediump' or 'fp16' (precision.js)
- *   halfway       'varyings' (default): Blinn-Phong in Phong mode interpolates h as phong.vert
- *                 does; 'fragment': h from i and v per fragment (the exact evaluation)
+ *   halfway       'varyings' (default): h interpolated where the GPU's program does it
+ *                 (HALFWAY_VARYINGS); 'fragment': h from i and v per fragment (the exact evaluation)
  *   subpixelBits  the snapping of vertices for coverage (default 8; Infinity: none)
  * Returns an image (image.js) with row 0 at the top, and image.fragmentAt(px, py): what the
  * fragment stage got there (null on the background): { face, color } in flat; { face, weights,
  * color } in Gouraud; { face, weights, p, n, halfways } in Phong (eye space, n not normalized,
- * as phong.frag receives them; halfways per lit light, or null).
+ * as phong.frag receives them; halfways by scene light index, or null).
  */
-export function rasterize(scene, mesh, { width, height, mode = scene.shading, precision = 'float64', halfway: halfwayMode = 'varyings', subpixelBits = 8 } = {}) {
-  if (!['flat', 'gouraud', 'phong'].includes(mode)) throw new RangeError(`rasterize: unknown mode "${mode}"`);
-  const T = sceneTransforms(scene, width, height);
+export function rasterize(scene, mesh, { width, height, mode = scene.shading, precision = 'float64', halfway: halfwayMode = 'varyings', subpixelBits = 8, pitfalls = NO_PITFALLS } = {}) {
+  if (!SHADING_MODES.includes(mode)) throw new RangeError(`rasterize: unknown mode "${mode}"`);
+  const closed = mesh.closed ?? isClosed(mesh);
   const stages = precisionStages(precision);
-  const lightsEye = eyeLights(scene, T);
-  const vs = shaderStage(lightsEye, scene.material, stages.vertex);
-  const fs = shaderStage(lightsEye, scene.material, stages.fragment);
+  const frame = frameOf(scene, { width, height, mode, pitfalls, closed }, createFrame(stages.uniforms));
+  const vs = shaderStage(frame, stages.vertex);
+  const fs = shaderStage(frame, stages.fragment);
   const Rv = stages.vertex.round, Rf = stages.fragment.round;
+  const defines = frame.program.defines;
 
   const P = mesh.positions, cells = mesh.cells;
   const V = P.length / 3, F = cells.length / 3;
   const fn = faceNormals(P, cells);
-  const closed = mesh.closed ?? isClosed(mesh);
-  const MV = T.modelView, PR = T.projection, N = T.normal;
-  const halfways = halfwayMode === 'varyings' && usesHalfwayVaryings(scene, mode);
-  const litIndex = scene.lights.map((L, k) => (L.type === 'ambient' ? -1 : k)).filter((k) => k >= 0);
+  const MV = frame.modelView, PR = frame.projection, N = frame.normalMatrix;
+  // The lit lights in the program's order (point, spot, directional): source j of
+  // frame.lights.sources is light srcLights[j], scene index srcLights[j].index.
+  const Ls = frame.lights;
+  const srcLights = [...Ls.point, ...Ls.spot, ...Ls.directional];
+  const S4 = Ls.sources;
+  const Hv = mode === 'phong' && halfwayMode === 'varyings' ? defines.HALFWAY_VARYINGS : 0;
+  const noRenormalize = defines.PITFALL_NO_RENORMALIZE === 1;
+  const Ld = defines.LIGHT_DIR_VARYINGS;
 
-  // Varyings per vertex: Gouraud's colour; Phong's eye position, eye normal (and h per light).
-  const K = mode === 'gouraud' ? 3 : mode === 'phong' ? 6 + (halfways ? 3 * litIndex.length : 0) : 0;
+  // Varyings per vertex: Gouraud's colour; Phong's eye position, eye normal, then h per light
+  // (HALFWAY_VARYINGS), then the pitfall's unit v and unit i per light (LIGHT_DIR_VARYINGS).
+  const viewAt = 6 + 3 * Hv, dirsAt = viewAt + 3;
+  const K = mode === 'gouraud' ? 3 : mode === 'phong' ? 6 + 3 * Hv + (noRenormalize ? 3 + 3 * Ld : 0) : 0;
   const store = vertexStore(mode === 'flat' ? 3 * F : V, K);
   const S = store.S;
   const p = [0, 0, 0], n = [0, 0, 0], c = [0, 0, 0], iv = [0, 0, 0], v = [0, 0, 0], h = [0, 0, 0], mp = [0, 0, 0];
@@ -124,15 +124,21 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
     out[2] = Rv(N[2] * A[a] + N[5] * A[a + 1] + N[8] * A[a + 2]);
     return out;
   }
+  // phong.vert's unit vector from p towards source j: normalize(xyz - w p).
+  function toSource(out, j) {
+    const o = 4 * j, w = S4[o + 3];
+    out[0] = Rv(S4[o] - Rv(w * p[0])); out[1] = Rv(S4[o + 1] - Rv(w * p[1])); out[2] = Rv(S4[o + 2] - Rv(w * p[2]));
+    return normalize(out, out, stages.vertex);
+  }
 
   // The vertex stage.
   const faceColor = mode === 'flat' ? new Float64Array(F * 3) : null;
   if (mode === 'flat') {
     // flat.vert: every triangle has its own three vertices, lit once at its float32 centroid.
+    const cp = [0, 0, 0];
     for (let f = 0; f < F; f++) {
       const a = cells[f * 3] * 3, b = cells[f * 3 + 1] * 3, d = cells[f * 3 + 2] * 3;
       const cx = Math.fround((P[a] + P[b] + P[d]) / 3), cy = Math.fround((P[a + 1] + P[b + 1] + P[d + 1]) / 3), cz = Math.fround((P[a + 2] + P[b + 2] + P[d + 2]) / 3);
-      const cp = [0, 0, 0];
       cp[0] = Rv(MV[0] * cx + MV[4] * cy + MV[8] * cz + MV[12]);
       cp[1] = Rv(MV[1] * cx + MV[5] * cy + MV[9] * cz + MV[13]);
       cp[2] = Rv(MV[2] * cx + MV[6] * cy + MV[10] * cz + MV[14]);
@@ -153,20 +159,24 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
       if (mode === 'gouraud') {
         shade(c, vs, p, n);
         D[o + 4] = c[0]; D[o + 5] = c[1]; D[o + 6] = c[2];
-      } else {
-        // phong.vert: v_position, v_normal (not normalized here), and h per light.
-        D[o + 4] = p[0]; D[o + 5] = p[1]; D[o + 6] = p[2];
-        D[o + 7] = n[0]; D[o + 8] = n[1]; D[o + 9] = n[2];
-        if (halfways) {
-          mp[0] = -p[0]; mp[1] = -p[1]; mp[2] = -p[2];
-          normalize(v, mp, stages.vertex);
-          litIndex.forEach((k, j) => {
-            const L = vs.lights[k];
-            if (L.type === 'directional') { iv[0] = -L.direction[0]; iv[1] = -L.direction[1]; iv[2] = -L.direction[2]; } else { iv[0] = Rv(L.position[0] - p[0]); iv[1] = Rv(L.position[1] - p[1]); iv[2] = Rv(L.position[2] - p[2]); }
-            normalize(iv, iv, stages.vertex);
-            halfway(h, iv, v, stages.vertex);
-            D[o + 10 + 3 * j] = h[0]; D[o + 11 + 3 * j] = h[1]; D[o + 12 + 3 * j] = h[2];
-          });
+        continue;
+      }
+      // phong.vert: v_position, v_normal (not normalized here), h per light, the pitfall's v and i.
+      D[o + 4] = p[0]; D[o + 5] = p[1]; D[o + 6] = p[2];
+      D[o + 7] = n[0]; D[o + 8] = n[1]; D[o + 9] = n[2];
+      if (Hv || noRenormalize) {
+        mp[0] = -p[0]; mp[1] = -p[1]; mp[2] = -p[2];
+        normalize(v, mp, stages.vertex);
+      }
+      for (let j = 0; j < Hv; j++) {
+        halfway(h, toSource(iv, j), v, stages.vertex);
+        D[o + 10 + 3 * j] = h[0]; D[o + 11 + 3 * j] = h[1]; D[o + 12 + 3 * j] = h[2];
+      }
+      if (noRenormalize) {
+        D[o + 4 + viewAt] = v[0]; D[o + 5 + viewAt] = v[1]; D[o + 6 + viewAt] = v[2];
+        for (let j = 0; j < Ld; j++) {
+          toSource(iv, j);
+          D[o + 4 + dirsAt + 3 * j] = iv[0]; D[o + 5 + dirsAt + 3 * j] = iv[1]; D[o + 6 + dirsAt + 3 * j] = iv[2];
         }
       }
     }
@@ -175,14 +185,34 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
   // Rasterization into a visibility buffer: per pixel, the raster triangle that won the depth
   // test and its perspective-correct weights.
   const W = width, H = height;
-  const depth = new Float64Array(W * H).fill(1);
-  const winner = new Int32Array(W * H).fill(-1);
-  const weights = new Float64Array(W * H * 2);
+  // The visibility buffers cover only the screen box the mesh can reach: the window
+  // coordinates of its vertices, a pixel more on each side for the snapping, when every vertex
+  // lies between the near and far planes (else a clipped triangle may reach anywhere: the
+  // whole viewport). Box pixel (i, j), j up, is local index (BY1 - j) BW + (i - BX0).
+  let BX0 = 0, BY0 = 0, BX1 = W - 1, BY1 = H - 1;
+  {
+    const Dv = store.data;
+    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity, inside = store.count > 0;
+    for (let q = 0; q < store.count && inside; q++) {
+      const o = q * S, w = Dv[o + 3];
+      if (!(w > 0 && Dv[o + 2] >= -w && Dv[o + 2] <= w)) { inside = false; break; }
+      const x = ((Dv[o] / w + 1) * W) / 2, y = ((Dv[o + 1] / w + 1) * H) / 2;
+      if (x < minX) minX = x; if (x > maxX) maxX = x; if (y < minY) minY = y; if (y > maxY) maxY = y;
+    }
+    if (inside) {
+      BX0 = Math.max(0, Math.floor(minX) - 1); BX1 = Math.min(W - 1, Math.ceil(maxX) + 1);
+      BY0 = Math.max(0, Math.floor(minY) - 1); BY1 = Math.min(H - 1, Math.ceil(maxY) + 1);
+    }
+  }
+  const BW = Math.max(0, BX1 - BX0 + 1), BH = Math.max(0, BY1 - BY0 + 1);
+  const depth = new Float64Array(BW * BH).fill(1);
+  const winner = new Int32Array(BW * BH).fill(-1);
+  const weights = new Float64Array(BW * BH * 2);
   const rasterTris = []; // [v0, v1, v2, face] per raster triangle
   const snap = Number.isFinite(subpixelBits) ? 2 ** subpixelBits : 0;
   const snapped = (x) => (snap ? Math.round(x * snap) / snap : x);
   const sx = [0, 0, 0], sy = [0, 0, 0], wx = [0, 0, 0], wy = [0, 0, 0], wz = [0, 0, 0], iw = [0, 0, 0];
-  const frontCCW = !T.frontCW;
+  const frontCCW = frame.frontFace === 'ccw';
 
   function drawTriangle(i0, i1, i2, face) {
     const D = store.data;
@@ -198,7 +228,7 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
     }
     const area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sy[1] - sy[0]) * (sx[2] - sx[0]);
     if (area === 0) return;
-    if (closed && (area > 0) !== frontCCW) return; // a back face of a closed mesh
+    if (frame.cull && (area > 0) !== frontCCW) return; // a back face of a closed mesh
     // Make the triangle counter-clockwise, so one inside test and one tie rule serve both sides.
     let A = 0, B = 1, C = 2;
     if (area < 0) { B = 2; C = 1; }
@@ -213,36 +243,47 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
       return dy < 0 || (dy === 0 && dx > 0);
     });
     const uarea = (ux[1] - ux[0]) * (uy[2] - uy[0]) - (uy[1] - uy[0]) * (ux[2] - ux[0]);
-    const x0 = Math.max(0, Math.floor(Math.min(...ex) - 0.5)), x1 = Math.min(W - 1, Math.ceil(Math.max(...ex) - 0.5));
-    const y0 = Math.max(0, Math.floor(Math.min(...ey) - 0.5)), y1 = Math.min(H - 1, Math.ceil(Math.max(...ey) - 0.5));
+    const x0 = Math.max(BX0, Math.floor(Math.min(...ex) - 0.5)), x1 = Math.min(BX1, Math.ceil(Math.max(...ex) - 0.5));
+    const y0 = Math.max(BY0, Math.floor(Math.min(...ey) - 0.5)), y1 = Math.min(BY1, Math.ceil(Math.max(...ey) - 0.5));
     if (x0 > x1 || y0 > y1) return;
     const record = rasterTris.length / 4;
     let used = false;
+    // The loop below is the reference's hot path: the same expressions as written out above
+    // (edge k: (ex[k1] - ex[k]) (py - ey[k]) - (ey[k1] - ey[k]) (px - ex[k])), with the
+    // differences that do not change across pixels computed once, so every bit is the same.
+    const dx0 = ex[1] - ex[0], dy0 = ey[1] - ey[0], dx1 = ex[2] - ex[1], dy1 = ey[2] - ey[1], dx2 = ex[0] - ex[2], dy2 = ey[0] - ey[2];
+    const own0 = owns[0], own1 = owns[1], own2 = owns[2];
+    const ex0 = ex[0], ex1 = ex[1], ex2 = ex[2], ey0 = ey[0], ey1 = ey[1], ey2 = ey[2];
+    const bx0 = ux[2] - ux[1], by0 = uy[2] - uy[1], bx1 = ux[0] - ux[2], by1 = uy[0] - uy[2];
+    const ux1 = ux[1], ux2 = ux[2], uy1 = uy[1], uy2 = uy[2];
+    const z0 = zs[0], z1 = zs[1], z2 = zs[2], w0 = ws[0], w1 = ws[1], w2 = ws[2];
     for (let j = y0; j <= y1; j++) {
       const py = j + 0.5;
+      const r0 = dx0 * (py - ey0), r1 = dx1 * (py - ey1), r2 = dx2 * (py - ey2);
+      const c0 = bx0 * (py - uy1), c1 = bx1 * (py - uy2);
+      const row = (BY1 - j) * BW - BX0; // the box's row 0 at its top
       for (let i = x0; i <= x1; i++) {
         const px = i + 0.5;
-        let inside = true;
-        for (let k = 0; k < 3 && inside; k++) {
-          const k1 = (k + 1) % 3;
-          const e = (ex[k1] - ex[k]) * (py - ey[k]) - (ey[k1] - ey[k]) * (px - ex[k]);
-          inside = e > 0 || (e === 0 && owns[k]);
-        }
-        if (!inside) continue;
+        const e0 = r0 - dy0 * (px - ex0);
+        if (!(e0 > 0 || (e0 === 0 && own0))) continue;
+        const e1 = r1 - dy1 * (px - ex1);
+        if (!(e1 > 0 || (e1 === 0 && own1))) continue;
+        const e2 = r2 - dy2 * (px - ex2);
+        if (!(e2 > 0 || (e2 === 0 && own2))) continue;
         // Screen-space barycentrics from the unsnapped vertices: b_k is the weight of vertex k,
         // the area of the sub-triangle opposite it.
-        const b0 = ((ux[2] - ux[1]) * (py - uy[1]) - (uy[2] - uy[1]) * (px - ux[1])) / uarea;
-        const b1 = ((ux[0] - ux[2]) * (py - uy[2]) - (uy[0] - uy[2]) * (px - ux[2])) / uarea;
+        const b0 = (c0 - by0 * (px - ux1)) / uarea;
+        const b1 = (c1 - by1 * (px - ux2)) / uarea;
         const b2 = 1 - b0 - b1;
-        const z = b0 * zs[0] + b1 * zs[1] + b2 * zs[2];
-        const pix = (H - 1 - j) * W + i; // row 0 at the top
+        const z = b0 * z0 + b1 * z1 + b2 * z2;
+        const pix = row + i;
         if (!(z < depth[pix])) continue;
         depth[pix] = z;
         winner[pix] = record;
-        const q0 = b0 * ws[0], q1 = b1 * ws[1], q2 = b2 * ws[2];
-        const s = q0 + q1 + q2;
-        weights[pix * 2] = q1 / s;
-        weights[pix * 2 + 1] = q2 / s;
+        const q0 = b0 * w0, q1 = b1 * w1, q2 = b2 * w2;
+        const sum = q0 + q1 + q2;
+        weights[pix * 2] = q1 / sum;
+        weights[pix * 2 + 1] = q2 / sum;
         used = true;
       }
     }
@@ -260,14 +301,22 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
     for (let k = 1; k + 1 < poly.length; k++) drawTriangle(poly[0], poly[k], poly[k + 1], f);
   }
 
-  // The fragment stage, once per visible pixel.
+  // The fragment stage, once per visible pixel. The per-light varyings, by scene light index
+  // (what lighting.js's lightingVaryings reads), are views into one scratch buffer.
+  const varyings = Hv || noRenormalize ? { halfways: null, lightDirs: null, view: null } : null;
+  const slots = new Float64Array(3 * (2 * srcLights.length + 1));
+  const vec = (k) => slots.subarray(3 * k, 3 * k + 3);
+  if (Hv) { varyings.halfways = scene.lights.map(() => null); for (let j = 0; j < Hv; j++) varyings.halfways[srcLights[j].index] = vec(j); }
+  if (noRenormalize) {
+    varyings.view = vec(2 * srcLights.length);
+    if (Ld) { varyings.lightDirs = scene.lights.map(() => null); for (let j = 0; j < Ld; j++) varyings.lightDirs[srcLights[j].index] = vec(srcLights.length + j); }
+  }
   const image = blankImage(W, H, scene.background);
-  const hv = halfways ? scene.lights.map(() => null) : null;
-  if (hv) litIndex.forEach((k) => { hv[k] = [0, 0, 0]; });
   const D = store.data;
-  for (let pix = 0; pix < W * H; pix++) {
-    const r = winner[pix];
+  for (let local = 0; local < BW * BH; local++) {
+    const r = winner[local];
     if (r < 0) continue;
+    const pix = (H - 1 - BY1 + Math.floor(local / BW)) * W + BX0 + (local % BW); // in the image
     const t = r * 4;
     if (mode === 'flat') {
       const f = rasterTris[t + 3];
@@ -275,33 +324,46 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
       putPixel(image, pix, c);
       continue;
     }
-    const l1 = weights[pix * 2], l2 = weights[pix * 2 + 1], l0 = 1 - l1 - l2;
+    const l1 = weights[local * 2], l2 = weights[local * 2 + 1], l0 = 1 - l1 - l2;
     const o0 = rasterTris[t] * S + 4, o1 = rasterTris[t + 1] * S + 4, o2 = rasterTris[t + 2] * S + 4;
-    const at = (j) => Rf(l0 * D[o0 + j] + l1 * D[o1 + j] + l2 * D[o2 + j]);
     if (mode === 'gouraud') {
-      c[0] = at(0); c[1] = at(1); c[2] = at(2);
+      c[0] = Rf(l0 * D[o0] + l1 * D[o1] + l2 * D[o2]);
+      c[1] = Rf(l0 * D[o0 + 1] + l1 * D[o1 + 1] + l2 * D[o2 + 1]);
+      c[2] = Rf(l0 * D[o0 + 2] + l1 * D[o1 + 2] + l2 * D[o2 + 2]);
     } else {
-      p[0] = at(0); p[1] = at(1); p[2] = at(2);
-      n[0] = at(3); n[1] = at(4); n[2] = at(5);
-      if (hv) litIndex.forEach((k, j) => { hv[k][0] = at(6 + 3 * j); hv[k][1] = at(7 + 3 * j); hv[k][2] = at(8 + 3 * j); });
-      shade(c, fs, p, n, hv);
+      for (let j = 0; j < 3; j++) {
+        p[j] = Rf(l0 * D[o0 + j] + l1 * D[o1 + j] + l2 * D[o2 + j]);
+        n[j] = Rf(l0 * D[o0 + 3 + j] + l1 * D[o1 + 3 + j] + l2 * D[o2 + 3 + j]);
+      }
+      // h per light, then v and i per light: read in the order they were stored.
+      const extra = K - 6;
+      for (let e = 0; e < extra; e++) {
+        const val = Rf(l0 * D[o0 + 6 + e] + l1 * D[o1 + 6 + e] + l2 * D[o2 + 6 + e]);
+        const j = Math.floor(e / 3), comp = e % 3;
+        if (j < Hv) slots[3 * j + comp] = val;
+        else if (j === Hv) slots[3 * 2 * srcLights.length + comp] = val;
+        else slots[3 * (srcLights.length + j - Hv - 1) + comp] = val;
+      }
+      shade(c, fs, p, n, varyings);
     }
     putPixel(image, pix, c);
   }
   // For a pixel probe: what the fragment stage received at pixel (px, py), row 0 at the top.
   image.fragmentAt = (px, py) => {
-    const pix = py * W + px;
+    const bx = px - BX0, by = py - (H - 1 - BY1);
+    if (bx < 0 || by < 0 || bx >= BW || by >= BH) return null;
+    const pix = by * BW + bx;
     const r = winner[pix];
-    if (r < 0 || px < 0 || py < 0 || px >= W || py >= H) return null;
+    if (r < 0) return null;
     const t = r * 4;
     const face = rasterTris[t + 3];
     if (mode === 'flat') return { face, color: Array.from(faceColor.subarray(face * 3, face * 3 + 3)) };
     const l1 = weights[pix * 2], l2 = weights[pix * 2 + 1], l0 = 1 - l1 - l2;
     const o = [rasterTris[t] * S + 4, rasterTris[t + 1] * S + 4, rasterTris[t + 2] * S + 4];
-    const varyings = Array.from({ length: K }, (_, j) => l0 * D[o[0] + j] + l1 * D[o[1] + j] + l2 * D[o[2] + j]);
+    const all = Array.from({ length: K }, (_, j) => l0 * D[o[0] + j] + l1 * D[o[1] + j] + l2 * D[o[2] + j]);
     return mode === 'gouraud'
-      ? { face, weights: [l0, l1, l2], color: varyings }
-      : { face, weights: [l0, l1, l2], p: varyings.slice(0, 3), n: varyings.slice(3, 6), halfways: halfways ? litIndex.map((k, j) => varyings.slice(6 + 3 * j, 9 + 3 * j)) : null };
+      ? { face, weights: [l0, l1, l2], color: all }
+      : { face, weights: [l0, l1, l2], p: all.slice(0, 3), n: all.slice(3, 6), halfways: Hv ? scene.lights.map((L, k) => { const j = srcLights.findIndex((X) => X.index === k); return j >= 0 && j < Hv ? all.slice(6 + 3 * j, 9 + 3 * j) : null; }) : null };
   };
   return image;
 }

@@ -12,7 +12,10 @@
 // does this.
 import { vec3 } from 'gl-matrix';
 import { ELLIPSOID_RADII } from '../mesh/ellipsoid.js';
-import { sceneTransforms, eyeLights } from './space.js';
+import { frameOf, createFrame } from '../frame.js';
+import { NO_PITFALLS } from '../program-features.js';
+import { pixelRay } from '../rays.js';
+import { frameInverses } from './space.js';
 import { shaderStage, shade } from './shade.js';
 import { precisionStages } from './precision.js';
 import { blankImage, putPixel } from './image.js';
@@ -64,8 +67,13 @@ export function sphereShape(radius) {
 export function ellipsoidShape(radii) {
   const unit = sphereShape(1);
   const [a, b, c] = radii;
+  const os = [0, 0, 0], ds = [0, 0, 0]; // the ray in the unit sphere's space (scratch)
   return {
-    intersect(o, d) { return unit.intersect([o[0] / a, o[1] / b, o[2] / c], [d[0] / a, d[1] / b, d[2] / c]); },
+    intersect(o, d) {
+      os[0] = o[0] / a; os[1] = o[1] / b; os[2] = o[2] / c;
+      ds[0] = d[0] / a; ds[1] = d[1] / b; ds[2] = d[2] / c;
+      return unit.intersect(os, ds);
+    },
     // The gradient of x^2/a^2 + y^2/b^2 + z^2/c^2.
     normal(out, p) { return vec3.set(out, p[0] / (a * a), p[1] / (b * b), p[2] / (c * c)); },
   };
@@ -117,50 +125,35 @@ export function torusShape(major, minor) {
 }
 
 /**
- * The eye-space ray through pixel (px, py) (row 0 at the top) of a width x height viewport: its
- * centre, as WebGL samples it. origin is on the near plane, origin + dir on the far plane.
+ * What casting rays through `frame` (src/frame.js) needs: the frame and its float64 inverses.
  */
-export function pixelRay(T, width, height, px, py, out = { origin: [0, 0, 0], dir: [0, 0, 0] }) {
-  const x = ((px + 0.5) / width) * 2 - 1;
-  const y = 1 - ((py + 0.5) / height) * 2;
-  const m = T.inverseProjection;
-  const un = (z, o) => {
-    const w = m[3] * x + m[7] * y + m[11] * z + m[15];
-    o[0] = (m[0] * x + m[4] * y + m[8] * z + m[12]) / w;
-    o[1] = (m[1] * x + m[5] * y + m[9] * z + m[13]) / w;
-    o[2] = (m[2] * x + m[6] * y + m[10] * z + m[14]) / w;
-    return o;
-  };
-  un(-1, out.origin);
-  const far = un(1, [0, 0, 0]);
-  vec3.sub(out.dir, far, out.origin);
-  return out;
+export function rayCaster(frame) {
+  return { frame, ...frameInverses(frame), o: [0, 0, 0], d: [0, 0, 0], q: [0, 0, 0], no: [0, 0, 0], ray: { origin: [0, 0, 0], dir: [0, 0, 0] } };
 }
 
 /**
- * The surface seen at pixel (px, py): { t, p, n } with p the eye-space point and n the
- * eye-space normal (not unit length), or null where the ray misses or the hit is clipped.
- * T: sceneTransforms(scene, width, height); shape: from analyticShape.
+ * The surface seen at pixel (px, py) (row 0 at the top): { t, p, n } with p the eye-space point
+ * and n the eye-space normal (not unit length: the object normal by the frame's normal matrix,
+ * so the "normals by M" pitfall is honoured), or null where the ray misses or the hit is
+ * clipped. caster: rayCaster(frame); shape: from analyticShape.
  */
-export function surfaceAt(T, shape, width, height, px, py, out = { t: 0, p: [0, 0, 0], n: [0, 0, 0] }, ray = pixelRay(T, width, height, px, py)) {
-  const Mi = T.inverseModelView, N = T.normal;
+export function surfaceAt(caster, shape, px, py, out = { t: 0, p: [0, 0, 0], n: [0, 0, 0] }) {
+  const { frame, o, d, q, no } = caster;
+  const ray = pixelRay(caster.inverseProjection, frame.width, frame.height, px, py, caster.ray);
+  const Mi = caster.inverseModelView, N = frame.normalMatrix;
   const e = ray.origin, r = ray.dir;
   // To object space: the origin is a point (w = 1), the direction a vector (w = 0).
-  const o = [
-    Mi[0] * e[0] + Mi[4] * e[1] + Mi[8] * e[2] + Mi[12],
-    Mi[1] * e[0] + Mi[5] * e[1] + Mi[9] * e[2] + Mi[13],
-    Mi[2] * e[0] + Mi[6] * e[1] + Mi[10] * e[2] + Mi[14],
-  ];
-  const d = [
-    Mi[0] * r[0] + Mi[4] * r[1] + Mi[8] * r[2],
-    Mi[1] * r[0] + Mi[5] * r[1] + Mi[9] * r[2],
-    Mi[2] * r[0] + Mi[6] * r[1] + Mi[10] * r[2],
-  ];
+  o[0] = Mi[0] * e[0] + Mi[4] * e[1] + Mi[8] * e[2] + Mi[12];
+  o[1] = Mi[1] * e[0] + Mi[5] * e[1] + Mi[9] * e[2] + Mi[13];
+  o[2] = Mi[2] * e[0] + Mi[6] * e[1] + Mi[10] * e[2] + Mi[14];
+  d[0] = Mi[0] * r[0] + Mi[4] * r[1] + Mi[8] * r[2];
+  d[1] = Mi[1] * r[0] + Mi[5] * r[1] + Mi[9] * r[2];
+  d[2] = Mi[2] * r[0] + Mi[6] * r[1] + Mi[10] * r[2];
   const t = shape.intersect(o, d);
   if (!(t >= 0 && t <= 1)) return null;
-  const q = [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]];
-  const no = shape.normal([0, 0, 0], q);
-  // Eye space: the point along the eye ray, the normal by M^-T (column-major 3x3).
+  q[0] = o[0] + t * d[0]; q[1] = o[1] + t * d[1]; q[2] = o[2] + t * d[2];
+  shape.normal(no, q);
+  // Eye space: the point along the eye ray, the normal by the normal matrix (column-major 3x3).
   out.t = t;
   out.p[0] = e[0] + t * r[0]; out.p[1] = e[1] + t * r[1]; out.p[2] = e[2] + t * r[2];
   out.n[0] = N[0] * no[0] + N[3] * no[1] + N[6] * no[2];
@@ -171,19 +164,22 @@ export function surfaceAt(T, shape, width, height, px, py, out = { t: 0, p: [0, 
 
 /**
  * Ray-cast `scene`'s analytic shape at width x height: the exact image of the surface, lit in
- * the fragment stage's arithmetic of `precision` (precision.js). Returns an image (image.js).
+ * the fragment stage's arithmetic of `precision` (precision.js), with `pitfalls` honoured as
+ * the frame and the program have them (no max, no guard, normals by M; no renormalization has
+ * nothing to act on: the exact normal is unit). Returns an image (image.js).
  */
-export function raycast(scene, { width, height, precision = 'float64', shape = analyticShape(scene.mesh) } = {}) {
+export function raycast(scene, { width, height, precision = 'float64', shape = analyticShape(scene.mesh), pitfalls = NO_PITFALLS } = {}) {
   if (!shape) throw new Error(`raycast: the mesh ${JSON.stringify(scene.mesh)} has no analytic surface`);
-  const T = sceneTransforms(scene, width, height);
-  const stage = shaderStage(eyeLights(scene, T), scene.material, precisionStages(precision).fragment);
+  const stages = precisionStages(precision);
+  const frame = frameOf(scene, { width, height, mode: 'phong', pitfalls: { ...pitfalls, noRenormalize: false } }, createFrame(stages.uniforms));
+  const caster = rayCaster(frame);
+  const stage = shaderStage(frame, stages.fragment);
   const image = blankImage(width, height, scene.background);
-  const ray = { origin: [0, 0, 0], dir: [0, 0, 0] };
   const hit = { t: 0, p: [0, 0, 0], n: [0, 0, 0] };
   const c = [0, 0, 0];
   for (let py = 0; py < height; py++) {
     for (let px = 0; px < width; px++) {
-      if (!surfaceAt(T, shape, width, height, px, py, hit, pixelRay(T, width, height, px, py, ray))) continue;
+      if (!surfaceAt(caster, shape, px, py, hit)) continue;
       shade(c, stage, hit.p, hit.n);
       putPixel(image, py * width + px, c);
     }

@@ -18,6 +18,7 @@ import { torus } from '../mesh/torus.js';
 import { fitUnitSphere } from '../mesh/fit.js';
 import { analyticShape, raycast } from './raycast.js';
 import { rasterize } from './rasterize.js';
+import { NO_PITFALLS } from '../program-features.js';
 
 export const REFERENCE_MODES = Object.freeze(['exact', 'flat', 'gouraud', 'phong', 'blinn-phong']);
 
@@ -39,16 +40,16 @@ function meshOf(spec) {
  * The reference image of `scene` at width x height (see above), with `mesh` the scene's mesh
  * ({ positions, cells }, as loadMesh gives it; may be null for an analytic shape). Returns an
  * image { width, height, data, color, coverage } (image.js) and `method`: 'raycast' or
- * 'rasterize'.
+ * 'rasterize'. `pitfalls` (program-features.js) are honoured as the GPU's program has them.
  */
-export function referenceImage(scene, mesh, { width, height, mode = 'exact', precision = 'float64', subpixelBits } = {}) {
+export function referenceImage(scene, mesh, { width, height, mode = 'exact', precision = 'float64', subpixelBits, pitfalls = NO_PITFALLS } = {}) {
   if (!REFERENCE_MODES.includes(mode)) throw new RangeError(`referenceImage: mode must be one of ${REFERENCE_MODES.join(', ')}, got "${mode}"`);
   if (!(width > 0 && height > 0)) throw new RangeError('referenceImage: width and height are required');
   if (mode === 'exact') {
     const shape = analyticShape(scene.mesh);
-    if (shape) return { ...raycast(scene, { width, height, precision, shape }), method: 'raycast' };
+    if (shape) return { ...raycast(scene, { width, height, precision, shape, pitfalls }), method: 'raycast' };
     if (!mesh) throw new Error('referenceImage: a mesh without an analytic surface must be passed in');
-    return { ...rasterize(scene, mesh, { width, height, mode: 'phong', precision, halfway: 'fragment', subpixelBits }), method: 'rasterize' };
+    return { ...rasterize(scene, mesh, { width, height, mode: 'phong', precision, halfway: 'fragment', subpixelBits, pitfalls }), method: 'rasterize' };
   }
   let s = scene;
   let m = mode;
@@ -56,5 +57,5 @@ export function referenceImage(scene, mesh, { width, height, mode = 'exact', pre
     s = { ...scene, material: { ...scene.material, specular: 'blinn-phong' } };
     m = 'phong';
   }
-  return { ...rasterize(s, mesh ?? meshOf(scene.mesh), { width, height, mode: m, precision, subpixelBits }), method: 'rasterize' };
+  return { ...rasterize(s, mesh ?? meshOf(scene.mesh), { width, height, mode: m, precision, subpixelBits, pitfalls }), method: 'rasterize' };
 }

@@ -1,9 +1,32 @@
-// Rays for the render tests: they locate surface points with gl-matrix geometry, independently
-// of the renderer's own matrices and shaders.
-import { vec3 } from 'gl-matrix';
+// Rays for the tests: they locate surface points with gl-matrix geometry (its own lookAt,
+// perspective and ortho, inverted in float64), independently of the lab's own matrices
+// (src/camera.js, src/frame.js) and shaders.
+import { mat4, vec3, vec4 } from 'gl-matrix';
 
-// Pixel -> world ray (gl-matrix only): shared with the app's pixel probe.
-export { pixelRay } from '../../src/rays.js';
+/**
+ * Pixel -> world-space ray for a scene's camera, from gl-matrix alone. (px, py) in pixels with
+ * row 0 at the top; the ray passes through the pixel's centre. { origin (on the near plane),
+ * dir (unit), far }.
+ */
+export function pixelRay(scene, width, height, px, py) {
+  const { eye, at, up, projection: p } = scene.camera;
+  const M = () => new Float64Array(16);
+  const view = mat4.lookAt(M(), eye, at, up);
+  const proj = p.type === 'orthographic'
+    ? mat4.ortho(M(), p.left, p.right, p.bottom, p.top, p.near, p.far)
+    : mat4.perspective(M(), (p.fovy * Math.PI) / 180, width / height, p.near, p.far);
+  const inv = mat4.invert(M(), mat4.multiply(M(), proj, view));
+  const x = ((px + 0.5) / width) * 2 - 1;
+  const y = 1 - ((py + 0.5) / height) * 2;
+  const unproject = (z) => {
+    const q = vec4.transformMat4([], [x, y, z, 1], inv);
+    return [q[0] / q[3], q[1] / q[3], q[2] / q[3]];
+  };
+  const origin = unproject(-1);
+  const far = unproject(1);
+  const dir = vec3.normalize([], vec3.sub([], far, origin));
+  return { origin, dir, far };
+}
 
 /** The nearest hit of a ray with the sphere |p - c| = r, or null. */
 export function hitSphere({ origin, dir }, c, r) {

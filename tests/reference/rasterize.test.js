@@ -6,10 +6,11 @@ import { describe, it, expect } from 'vitest';
 import { mat4, vec3, vec4 } from 'gl-matrix';
 import { readScene } from '../../src/scene.js';
 import { cube } from '../../src/mesh/cube.js';
+import { sphere } from '../../src/mesh/sphere.js';
 import { lighting, clamp01 } from '../../src/lighting.js';
-import { rasterize, usesHalfwayVaryings } from '../../src/reference/index.js';
+import { rasterize } from '../../src/reference/index.js';
 import { sceneDefines } from '../../src/program-features.js';
-import { pixelRay } from '../../src/rays.js';
+import { pixelRay } from '../helpers/rays.js';
 
 const M = () => new Float64Array(16);
 
@@ -185,8 +186,12 @@ describe('culling and clipping', () => {
 });
 
 describe('the halfway switch', () => {
-  it('interpolates h exactly when the generated Phong program has HALFWAY_VARYINGS', () => {
+  it('interpolates h exactly where the generated Phong program has HALFWAY_VARYINGS', () => {
+    // The rule lives in one place (program-features.js); what is checked here is that the
+    // rasterizer acts on it: its 'varyings' image (h interpolated where the program does) differs
+    // from its 'fragment' image (h per fragment) exactly when the program interpolates h.
     const point = { type: 'point', position: [1, 1, 1] };
+    const coarse = sphere({ segments: 8, rings: 4 });
     const cases = [
       [{ specular: 'blinn-phong' }, [point]],
       [{ specular: 'phong' }, [point]],
@@ -196,11 +201,19 @@ describe('the halfway switch', () => {
       [{ specular: 'blinn-phong' }, Array(7).fill(point)],
       [{ specular: 'blinn-phong' }, [point, { type: 'directional', direction: [0, 0, -1] }, { type: 'ambient' }]],
     ];
+    let interpolating = 0;
     for (const [material, lights] of cases) {
-      const scene = readScene({ material, lights });
+      const scene = readScene({ material: { alpha: 40, ...material }, lights });
       for (const mode of ['flat', 'gouraud', 'phong']) {
-        expect(usesHalfwayVaryings(scene, mode), `${mode} ${JSON.stringify(material)} ${lights.length} lights`).toBe(sceneDefines(scene, mode).HALFWAY_VARYINGS > 0);
+        const size = { width: 40, height: 40, mode };
+        const a = rasterize(scene, coarse, { ...size, halfway: 'varyings' }).color;
+        const b = rasterize(scene, coarse, { ...size, halfway: 'fragment' }).color;
+        const differs = a.some((x, k) => Math.abs(x - b[k]) > 1e-9);
+        const interpolates = sceneDefines(scene, mode).HALFWAY_VARYINGS > 0;
+        expect(differs, `${mode} ${JSON.stringify(material)} ${lights.length} lights`).toBe(interpolates);
+        if (interpolates) interpolating++;
       }
     }
+    expect(interpolating).toBe(3); // one light, six lights, point + directional (+ ambient)
   });
 });

@@ -4,16 +4,18 @@
 import { describe, it, expect } from 'vitest';
 import { mat4, vec3, vec4 } from 'gl-matrix';
 import { readScene } from '../../src/scene.js';
-import { sceneTransforms, surfaceAt, analyticShape, sphereShape, ellipsoidShape, torusShape, raycast, referenceImage, errorMeasures } from '../../src/reference/index.js';
+import { rayCaster, surfaceAt, analyticShape, sphereShape, ellipsoidShape, torusShape, raycast, referenceImage, errorMeasures } from '../../src/reference/index.js';
 import { ellipsoidNormal } from '../../src/mesh/ellipsoid.js';
 import { torusNormal } from '../../src/mesh/torus.js';
-import { hitSphere } from '../helpers/rays.js';
-import { pixelRay } from '../../src/rays.js';
+import { hitSphere, pixelRay } from '../helpers/rays.js';
+import { frameOf, createFrame } from '../../src/frame.js';
 
 const SIZE = 64;
 const M = () => new Float64Array(16);
 
-// The float64 world ray through a pixel's centre (src/rays.js, gl-matrix alone).
+// The float64 world ray through a pixel's centre (tests/helpers/rays.js, gl-matrix alone).
+// The ray caster reads a float64 frame (src/frame.js createFrame(Float64Array)), as the exact
+// reference does.
 const worldRay = pixelRay;
 // World-space point and direction of eye-space ones (the view matrix's inverse, float64).
 function toWorld(scene, p, w = 1) {
@@ -29,7 +31,7 @@ describe('a sphere under a uniform scale and a translation, seen in perspective'
     transform: { scale: [1.5, 1.5, 1.5], rotate: [10, 20, 30], translate: [0.3, -0.2, -0.5] },
     camera: { eye: [0.5, 1, 4], at: [0, 0, 0], up: [0, 1, 0] },
   });
-  const T = sceneTransforms(scene, SIZE, SIZE);
+  const T = rayCaster(frameOf(scene, { width: SIZE, height: SIZE }, createFrame(Float64Array)));
   const shape = analyticShape(scene.mesh);
   const centre = [0.3, -0.2, -0.5], radius = 0.8 * 1.5;
 
@@ -38,7 +40,7 @@ describe('a sphere under a uniform scale and a translation, seen in perspective'
     for (let py = 0; py < SIZE; py += 3) {
       for (let px = 0; px < SIZE; px += 3) {
         const want = hitSphere(worldRay(scene, SIZE, SIZE, px, py), centre, radius);
-        const got = surfaceAt(T, shape, SIZE, SIZE, px, py);
+        const got = surfaceAt(T, shape, px, py);
         expect(!!got, `pixel ${px}, ${py}`).toBe(!!want);
         if (!got) continue;
         hits++;
@@ -61,15 +63,15 @@ describe('a sphere under a non-uniform scale (an ellipsoid in world space)', () 
       transform: { scale: [1.6, 0.5, 1], rotate: [0, 0, 25], translate: [0, 0, 0] },
       camera: { eye: [0, 0, 4], at: [0, 0, 0], up: [0, 1, 0] },
     });
-    const T = sceneTransforms(scene, SIZE, SIZE);
+    const T = rayCaster(frameOf(scene, { width: SIZE, height: SIZE }, createFrame(Float64Array)));
     const shape = analyticShape(scene.mesh);
     // The world-space surface: F(x) = |S^-1 R^-1 x|^2 - 1 = 0; its gradient is the normal.
-    const model = mat4.invert(M(), T.model);
+    const model = mat4.invert(M(), T.frame.model);
     const F = (x) => { const q = vec4.transformMat4([], [...x, 1], model); return q[0] ** 2 + q[1] ** 2 + q[2] ** 2 - 1; };
     let checked = 0;
     for (let py = 4; py < SIZE; py += 7) {
       for (let px = 4; px < SIZE; px += 7) {
-        const got = surfaceAt(T, shape, SIZE, SIZE, px, py);
+        const got = surfaceAt(T, shape, px, py);
         if (!got) continue;
         const p = toWorld(scene, got.p);
         expect(Math.abs(F(p))).toBeLessThan(1e-9); // on the surface
@@ -161,16 +163,16 @@ describe('the ellipsoid and the torus of src/mesh, seen through a camera', () =>
   for (const [name, { spec, normal }] of Object.entries(shapes)) {
     it(`${name}: the ray caster's normals are the generator's analytic ones`, () => {
       const scene = { ...base, mesh: spec };
-      const T = sceneTransforms(scene, SIZE, SIZE);
+      const T = rayCaster(frameOf(scene, { width: SIZE, height: SIZE }, createFrame(Float64Array)));
       const shape = analyticShape(spec);
       let checked = 0;
       for (let py = 0; py < SIZE; py += 3) {
         for (let px = 0; px < SIZE; px += 3) {
-          const hit = surfaceAt(T, shape, SIZE, SIZE, px, py);
+          const hit = surfaceAt(T, shape, px, py);
           if (!hit) continue;
           // Back to object space: the eye point by M^-1, the eye normal by M^T (the inverse of M^-T).
           const q = vec4.transformMat4([], [...hit.p, 1], T.inverseModelView);
-          const mv = T.modelView;
+          const mv = T.frame.modelView;
           const n = [0, 1, 2].map((r) => mv[r * 4] * hit.n[0] + mv[r * 4 + 1] * hit.n[1] + mv[r * 4 + 2] * hit.n[2]);
           expect(vec3.distance(vec3.normalize([], n), normal([], q))).toBeLessThan(1e-9);
           checked++;

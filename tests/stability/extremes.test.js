@@ -37,7 +37,7 @@ describe('numerical extremes', () => {
       const vn = vertexNormals(mesh.positions, mesh.cells, { faceNormals: fn });
       expect(finite(fn) && finite(vn)).toBe(true);
       const view = lookAt(scene.camera.eye, scene.camera.at, scene.camera.up);
-      const mv = mat4.multiply(mat4.create(), view, modelMatrix(mat4.create(), scene.transform));
+      const mv = mat4.multiply(mat4.create(), view, modelMatrix(scene.transform));
       expect(finite(view) && finite(mv) && finite(normalMatrix(mv))).toBe(true);
       for (let v = 0; v < mesh.positions.length / 3; v += Math.max(1, Math.floor(mesh.positions.length / 3 / 200))) {
         const p = [...mesh.positions.subarray(v * 3, v * 3 + 3)];

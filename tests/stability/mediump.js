@@ -21,7 +21,7 @@ function eyeLights(scene, view) {
 /** { verdict: 'fine' | 'off by k/255' | 'NaN or Infinity', worst } per arithmetic, over up to 300 vertices. */
 export function mediumpVerdict(scene, mesh, normals) {
   const view = lookAt(scene.camera.eye, scene.camera.at, scene.camera.up, new Float64Array(16));
-  const mv = mat4.multiply(new Float64Array(16), view, modelMatrix(new Float64Array(16), scene.transform));
+  const mv = mat4.multiply(new Float64Array(16), view, modelMatrix(scene.transform, new Float64Array(16)));
   const N = mat3.normalFromMat4(new Float64Array(9), mv);
   const lights = eyeLights(scene, view);
   const out = {};
