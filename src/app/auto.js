@@ -22,19 +22,25 @@ function medianMs(fn, runs) {
   return t[Math.floor(t.length / 2)];
 }
 
+// Between candidates the page gets the main thread back (a frame, input), so measuring all
+// fifteen never freezes it.
+const yieldToPage = () => new Promise((r) => setTimeout(r, 0));
+
 /**
- * Measure every candidate and choose. `current` is the uploaded mesh for scenes that are not a
- * sphere (then only the mode varies). Returns { choice, rows, budget, reason }.
+ * Measure every candidate and choose. `current` is the uploaded mesh and `mesh` its CPU copy,
+ * for scenes that are not a sphere (then only the mode varies). Resolves to { choice, rows,
+ * budget, reason }.
  */
-export function chooseCheapest({ gl, renderer, scene, current, budget = 2, size = 160, runs = 5 }) {
+export async function chooseCheapest({ gl, renderer, scene, current, mesh, budget = 2, size = 160, runs = 5 }) {
   const px = new Uint8Array(4);
   const isSphere = scene.mesh.shape === 'sphere';
-  const reference = isSphere ? referenceImage(scene, null, { width: size, height: size }) : referenceImage(scene, current.mesh, { width: size, height: size });
+  const reference = referenceImage(scene, isSphere ? null : mesh, { width: size, height: size });
   const levels = isSphere ? SPHERE_LEVELS : [null];
   const rows = [];
   for (const segments of levels) {
     const gpu = segments ? renderer.upload(sphere({ segments, rings: segments / 2, radius: scene.mesh.radius })) : current;
     for (const mode of SHADING_MODES) {
+      await yieldToPage();
       const frame = () => {
         renderer.draw(gpu, scene, { width: size, height: size, mode });
         gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);

@@ -9,7 +9,7 @@ export function fitCanvas(out, canvas, fixed) {
     canvas.style.width = `${fixed.width}px`;
     canvas.style.height = `${fixed.height}px`;
   } else {
-    // Back to the stylesheet's size (100vw x 100vh) after a fixed size.
+    // Back to the stylesheet's size (the picture area) after a fixed size.
     canvas.style.width = '';
     canvas.style.height = '';
     const dpr = window.devicePixelRatio || 1;

@@ -1,30 +1,27 @@
-// The browser app: a canvas, the shared renderer, a lil-gui panel and a mouse-driven look-at
-// camera. Frames are drawn on demand (after any change), not continuously.
-import { createRenderer } from '../renderer.js';
-import { createOverlay } from '../overlay.js';
-import { lightMarkers } from '../markers.js';
+// The browser app, put together: one store (store.js) holding the scene and the view, and the
+// views derived from it — the picture (picture.js), the captions under it, the URL, the lil-gui
+// panel, the probe, the generated GLSL, the plots, the status line — plus the input that turns
+// pointers and keys into commits (input.js, shortcuts.js) and the actions that load meshes,
+// presets, files and links (actions.js). The WebGL context and what lives in it (context.js)
+// may be lost and restored at any time; the state is not in it.
 import { readScene, DEFAULT_SCENE } from '../scene.js';
-import { loadMesh } from '../mesh/load.js';
-import { withNormals } from '../mesh/prepare.js';
-import { OBJ_SIZE_LIMIT } from '../mesh/obj.js';
-import { analyticNormal } from '../mesh/analytic.js';
-import { normalError } from '../mesh/normal-error.js';
-import { normalLines } from '../normal-overlay.js';
-import { orbit, zoom } from '../orbit.js';
-import { buildPanel, VIEW_LAYOUTS } from './panel.js';
-import { differenceHeatmap } from './heatmap.js';
-import { referenceImage } from '../reference/reference.js';
-import { chooseCheapest } from './auto.js';
-import { probe } from '../probe.js';
-import { pixelRay } from '../rays.js';
 import { SHADER_FILES } from '../shaders.js';
-import { NO_PITFALLS } from '../program-features.js';
-import { fitCanvas } from './canvas.js';
-import { MODE_CAPTIONS } from './captions.js';
-import { plotAttenuation, plotSpot } from './plots.js';
 import { readImage } from '../image.js';
-import { sceneToHash, sceneFromHash } from './url-state.js';
-import { bindShortcuts, SHORTCUTS } from './shortcuts.js';
+import { createStore } from './store.js';
+import { VIEW_DEFAULTS, VIEW_LAYOUTS, WIREFRAMES, panes as panesOf } from './state.js';
+import { stateFromHash } from './url-state.js';
+import { createMeshes } from './meshes.js';
+import { createGL } from './context.js';
+import { createPicture } from './picture.js';
+import { createDifference } from './difference.js';
+import { createCaptionsView } from './captions-view.js';
+import { createPanel } from './panel.js';
+import { createUrlView } from './url-view.js';
+import { createExplainer } from './explain.js';
+import { createActions } from './actions.js';
+import { bindInput } from './input.js';
+import { bindShortcuts } from './shortcuts.js';
+import { layoutView, fillHelp, probeOf, probeText, programView, plotsView, announcement } from './views.js';
 
 // OBJ files under models/ are bundled as text (no network request at run time).
 const OBJ_FILES = import.meta.glob('/models/*.obj', { query: '?raw', import: 'default' });
@@ -34,11 +31,12 @@ const userFiles = new Map();
 const readText = async (p) => {
   if (userFiles.has(p)) return userFiles.get(p);
   const load = OBJ_FILES[`/${p.replace(/^\.?\//, '')}`];
-  if (!load) throw new Error(`${p}: no such model (the app has: ${objChoices.join(', ') || 'none'})`);
+  if (!load) throw new Error(`${p}: no such model (the app has: ${[...objChoices, ...userFiles.keys()].join(', ') || 'none'}; open the file first)`);
   return load();
 };
 
 const $ = (id) => document.getElementById(id);
+const NARROW = window.matchMedia('(max-width: 720px)');
 
 function showMessage(title, err) {
   $('message-title').textContent = title;
@@ -50,487 +48,173 @@ $('message-close').addEventListener('click', hideMessage);
 
 function start() {
   const canvas = $('view');
-  const gl = canvas.getContext('webgl', { antialias: true, preserveDrawingBuffer: false });
-  if (!gl) {
+  const glc = createGL(canvas, { onRestored: () => restored() });
+  if (!glc) {
     $('mode-name').textContent = 'No WebGL';
     showMessage('This browser has no WebGL', new Error('The shading lab draws with WebGL 1. Enable hardware acceleration (or WebGL) in the browser settings, or try another browser.'));
     return null;
   }
-  let renderer = createRenderer(gl);
-  let overlay = createOverlay(gl);
-  let normalsOverlay = createOverlay(gl);
-  // The scene: from the link when it holds one (a bad link says why and falls back).
-  let initial = null;
+
+  // The state: from the link when it holds one (a bad link says why and falls back).
+  let link = null;
   try {
-    initial = sceneFromHash(location.hash);
+    link = stateFromHash(location.hash);
   } catch (err) {
     showMessage('This link holds a scene that cannot be read', err);
   }
-  const scene = initial ?? readScene(structuredClone(DEFAULT_SCENE), { source: 'default scene' });
-  const view = {
-    layout: 'single', difference: 'off', markers: true, glsl: false, plots: true, selectedLight: 0, normalLines: 'none',
-    pitfalls: { ...NO_PITFALLS }, budget: 2,
+  const scene = link?.scene ?? readScene(structuredClone(DEFAULT_SCENE), { source: 'default scene' });
+  const store = createStore({ scene, view: { ...structuredClone(VIEW_DEFAULTS), ...(link?.view ?? {}), panelOpen: !NARROW.matches } });
+
+  const meshes = createMeshes({ readText });
+  let errorShown = false;
+  const onError = (title, err) => {
+    if (title) { errorShown = true; showMessage(title, err); } else if (errorShown) { errorShown = false; hideMessage(); }
   };
-  const state = { size: { width: 1, height: 1 }, gpu: null, mesh: null, raw: null, meshNote: '', normalsKey: '', normalsMesh: null, shaderError: false, meshSpec: scene.mesh, fixedSize: null, pending: false, lastFrameMs: 0, shownProgram: null, lost: false, urlTimer: 0, lastPush: 0 };
+  let frameInfo = null;
+  const difference = createDifference({ onResult: () => { picture.paintHeat(); refreshText(); }, onProgress: () => refreshText() });
+  const picture = createPicture({
+    store, glc, meshes, difference, canvas, heatCanvas: $('heat'), overlayCanvas: $('overlay'), onError,
+    onFrame: (info) => { frameInfo = info; refreshText(); refreshProbe(); programView(store.state, glc.renderer); },
+  });
+  const captions = createCaptionsView({ store });
+  function refreshText() { captions.update(store.state, { difference, frame: frameInfo, meshes, wireframeDrawn: picture.wireframeDrawn }); }
 
-  // The light markers (rebuilt only when a light changes) and the falloff plots of the selected
-  // light (they also follow the camera's `at`, the distance they mark).
-  function updateLightViews({ markers = true } = {}) {
-    if (markers) overlay.setMarkers(lightMarkers(scene.lights));
-    const L = scene.lights[view.selectedLight] ?? scene.lights.find((l) => l.attenuation);
-    const show = view.plots && L && (L.attenuation || L.type === 'spot');
-    $('plots').hidden = !show;
-    if (!show) return;
-    const distance = L.position ? Math.hypot(...L.position.map((x, k) => x - scene.camera.at[k])) : null;
-    $('plot-attenuation').hidden = !L.attenuation;
-    if (L.attenuation) plotAttenuation($('plot-attenuation'), L.attenuation, { dMax: Math.max(4, Math.ceil((distance ?? 0) * 1.5)), distance });
-    $('plot-spot').hidden = L.type !== 'spot';
-    if (L.type === 'spot') plotSpot($('plot-spot'), L.exponent, L.cutoff);
-  }
-
-  function showProgram() {
-    $('program').hidden = !view.glsl;
-    if (!view.glsl) return;
-    const current = renderer.programFor(scene.shading, scene, { pitfalls: view.pitfalls });
-    const all = renderer.programs();
-    $('program-summary').textContent = `Generated program: ${scene.shading}, ${all.length} program${all.length === 1 ? '' : 's'} compiled so far`;
-    if (state.shownProgram === current.key && $('program-list').childElementCount === all.length) return;
-    state.shownProgram = current.key;
-    const list = $('program-list');
-    list.replaceChildren(...all.map((p) => {
-      const row = document.createElement('div');
-      row.textContent = `${p.key === current.key ? '▶ ' : ''}${p.key.replace('|', ': ')} — compile ${p.compileMs.toFixed(1)} ms, link ${p.linkMs.toFixed(1)} ms`;
-      return row;
-    }));
-    $('glsl-vertex').textContent = current.source.vertex;
-    $('glsl-fragment').textContent = current.source.fragment;
-  }
-
-  // One sub-view of the layout: which scene variant and mode it draws, and its caption.
-  function subview(kind) {
-    const m = scene.material;
-    if (kind === 'phong-specular') return { scene: { ...scene, material: { ...m, specular: 'phong' } }, mode: scene.shading, label: `Phong: max(r·v, 0)^${m.alpha}` };
-    if (kind === 'blinn-specular') return { scene: { ...scene, material: { ...m, specular: 'blinn-phong', alpha: 4 * m.alpha } }, mode: scene.shading, label: `Blinn-Phong: max(n·h, 0)^${4 * m.alpha}` };
-    const mode = kind === 'scene' ? scene.shading : kind;
-    return { scene, mode, label: `${MODE_CAPTIONS[mode].name}: ${MODE_CAPTIONS[mode].formula}` };
-  }
-
-  // Draw a layout of n side-by-side views into the canvas.
-  function drawLayout(kinds, size, pitfalls) {
-    const n = kinds.length;
-    kinds.forEach((kind, k) => {
-      const x = Math.floor((k * size.width) / n), w = Math.floor(((k + 1) * size.width) / n) - x;
-      const v = subview(kind);
-      renderer.draw(state.gpu, v.scene, { x, y: 0, width: w, height: size.height, mode: v.mode, pitfalls });
-      if (view.normalLines !== 'none') normalsOverlay.draw(scene, { x, y: 0, width: w, height: size.height });
-      if (view.markers) overlay.draw(scene, { x, y: 0, width: w, height: size.height });
-    });
-  }
-
-  // The difference map: |A - B| of two full-size renders, read back and coloured on the CPU.
-  const DIFFERENCE_PAIRS = {
-    'Gouraud vs Phong': ['gouraud', 'phong'], 'flat vs Phong': ['flat', 'phong'], 'flat vs Gouraud': ['flat', 'gouraud'],
-  };
-  // The exact reference for the current scene and size, kept until either changes (it is
-  // computed in JavaScript: a ray cast for a sphere, a float64 rasterization otherwise).
-  function exactReference(size) {
-    const key = `${sceneToHash(scene)}|${size.width}x${size.height}`;
-    if (state.reference?.key !== key) state.reference = { key, image: referenceImage(scene, state.mesh, { width: size.width, height: size.height }) };
-    return state.reference.image;
-  }
-
-  function drawDifference(size) {
-    if (view.difference === 'mode vs exact reference') {
-      renderer.draw(state.gpu, scene, { ...size, pitfalls: view.pitfalls });
-      const heat = differenceHeatmap(readImage(gl), exactReference(size));
-      paintHeat(heat, size, `|${scene.shading} − exact|`);
-      return heat;
-    }
-    const pair = DIFFERENCE_PAIRS[view.difference];
-    const [a, b] = pair ?? [scene.shading, scene.shading];
-    renderer.draw(state.gpu, scene, { ...size, mode: a, pitfalls: pair ? NO_PITFALLS : view.pitfalls });
-    const imgA = readImage(gl);
-    renderer.draw(state.gpu, scene, { ...size, mode: b });
-    const imgB = readImage(gl);
-    const heat = differenceHeatmap(imgA, imgB);
-    paintHeat(heat, size, `|${a}${pair ? '' : ' with pitfalls'} − ${b}|`);
-    return heat;
-  }
-
-  function paintHeat(heat, size, what) {
-    const c = $('heat');
-    c.width = size.width; c.height = size.height;
-    c.getContext('2d').putImageData(new ImageData(heat.image.data, size.width, size.height), 0, 0);
-    $('heat-legend').textContent = `${what}: max ${heat.max}/255, mean ${heat.mean.toFixed(2)}/255, ${heat.differing} pixels differ · black 0 → red → yellow → white ${heat.scale}/255`;
-  }
-
-  async function runAuto() {
-    $('auto-result').textContent = 'Measuring…';
-    $('auto-result').hidden = false;
-    await new Promise((r) => setTimeout(r, 0));
-    const result = chooseCheapest({ gl, renderer, scene, current: state.gpu, budget: view.budget });
-    if (result.choice) {
-      scene.shading = result.choice.mode;
-      if (result.choice.segments) {
-        await setMesh({ shape: 'sphere', segments: result.choice.segments, rings: result.choice.segments / 2, radius: scene.mesh.radius, fit: false });
-        panel.setMesh(scene.mesh);
-      }
-      panel.refresh();
-    }
-    const table = result.rows.map((r) => `${r.mode.padEnd(8)}${r.segments ? String(r.segments).padStart(4) : '   -'}  ${r.ms.toFixed(2).padStart(7)} ms  p99 ${String(r.p99).padStart(3)}  max ${String(r.max).padStart(3)}`);
-    $('auto-result').textContent = `Auto: ${result.reason}\n\nmode   segs     frame   error (/255, at 160²)\n${table.join('\n')}`;
-    requestRender();
-    return result;
-  }
-
-  const onePixel = new Uint8Array(4);
-  function frame() {
-    state.pending = false;
-    const size = fitCanvas(state.size, canvas, state.fixedSize);
-    const t0 = performance.now();
+  let probeResult = null;
+  function refreshProbe() {
+    const st = store.state;
+    $('probe').hidden = !st.view.probe;
+    if (!st.view.probe) { probeResult = null; return; }
     try {
-      const kinds = VIEW_LAYOUTS[view.layout];
-      const diffOn = view.difference !== 'off';
-      if (diffOn) state.heat = drawDifference(size);
-      else drawLayout(kinds, size, view.pitfalls);
-      // Close the frame with a one-pixel read, so the time shown is the GPU's too.
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, onePixel);
-      state.lastFrameMs = performance.now() - t0;
-      $('heat').hidden = !diffOn;
-      $('heat-legend').hidden = !diffOn;
-      const labels = diffOn ? [] : kinds.length > 1 ? kinds.map((k) => subview(k).label) : [];
-      $('split-note').hidden = diffOn || view.layout !== 'Phong | Blinn-Phong (4α)';
-      $('split-labels').hidden = labels.length === 0;
-      $('split-labels').replaceChildren(...labels.map((text) => { const el = document.createElement('span'); el.textContent = text; return el; }));
-      showProgram();
+      const p = probeOf(st, meshes.current, picture.size);
+      probeResult = p?.result ?? null;
+      $('probe-text').textContent = st.view.difference !== 'off' ? 'The probe reads the shaded picture: switch the difference map off to probe.' : probeText(st, p);
     } catch (err) {
-      state.shaderError = err.name === 'ShaderError';
-      showMessage(state.shaderError ? 'A shader did not compile (the last good program is still drawing)' : 'Cannot draw this scene', err);
-      return;
-    }
-    if (state.shaderError) { state.shaderError = false; hideMessage(); }
-    const cap = MODE_CAPTIONS[scene.shading];
-    $('mode-name').textContent = `${cap.name}:`;
-    $('formula').textContent = cap.formula;
-    $('stats').textContent = state.gpu ? `${state.gpu.triangleCount} triangles, ${state.gpu.vertexCount} vertices${state.meshNote} · frame ${state.lastFrameMs.toFixed(1)} ms` : '';
-  }
-
-  // The pixel probe: a click (not a drag) on the canvas.
-  function probeAt(clientX, clientY) {
-    if (!state.gpu) return null;
-    const rect = canvas.getBoundingClientRect();
-    const kinds = VIEW_LAYOUTS[view.layout];
-    const n = view.difference === 'off' ? kinds.length : 1;
-    const k = Math.min(n - 1, Math.floor(((clientX - rect.left) / rect.width) * n));
-    const v = n > 1 ? subview(kinds[k]) : { scene, mode: scene.shading };
-    const w = rect.width / n;
-    const ray = pixelRay(v.scene, w, rect.height, clientX - rect.left - k * w, clientY - rect.top);
-    const gpu = state.gpu;
-    const r = probe(v.scene, gpu.mesh, gpu.normals, gpu.faceNormals(), ray, v.mode);
-    showProbe(r);
-    return r;
-  }
-  function showProbe(r) {
-    const f = (a) => `(${[...a].map((x) => x.toFixed(3)).join(', ')})`;
-    const lines = [];
-    if (!r) lines.push('No surface under this pixel.');
-    else {
-      lines.push(`${MODE_CAPTIONS[r.mode].name}, triangle ${r.triangle}, evaluated at ${f(r.evaluatedAt)}`);
-      lines.push(`N = ${f(r.normal)}   V = ${f(r.view)}`);
-      r.lights.forEach((L, k) => {
-        if (L.type === 'ambient') { lines.push(`light ${k + 1} (ambient): ka·Ia = ${f(L.ambient)}`); return; }
-        lines.push(`light ${k + 1} (${L.type}): L = ${f(L.i)}  cos θ = ${L.costheta.toFixed(3)}  ${scene.material.specular === 'blinn-phong' ? `H = ${f(L.h)}` : `R = ${f(L.r)}`}  factor ${L.attenuation.toFixed(3)}`);
-        lines.push(`    ambient ${f(L.ambient)}  diffuse ${f(L.diffuse)}  specular ${f(L.specular)}`);
-      });
-      if (r.vertexColors) lines.push(`Gouraud interpolates ${r.vertexColors.map(f).join(', ')} with weights ${f(r.barycentric)}`);
-      lines.push(`colour = ${f(r.color)} (×255: ${r.color.map((x) => Math.round(x * 255)).join(', ')})`);
-    }
-    $('probe-text').textContent = lines.join('\n');
-    $('probe').hidden = false;
-  }
-  $('probe-close').addEventListener('click', () => { $('probe').hidden = true; });
-
-  // The scene goes into the URL a moment after each change: one history entry per burst of
-  // edits (a drag is one entry), so Back and Forward step between views, not between frames.
-  function scheduleUrl() {
-    clearTimeout(state.urlTimer);
-    state.urlTimer = setTimeout(() => {
-      const hash = sceneToHash(scene);
-      if (hash === location.hash) return;
-      const now = performance.now();
-      if (now - state.lastPush > 1000) history.pushState(null, '', hash); else history.replaceState(null, '', hash);
-      state.lastPush = now;
-    }, 250);
-  }
-
-  function requestRender() {
-    scheduleUrl();
-    // Nothing is drawn for a hidden tab or a lost context; visibilitychange and
-    // webglcontextrestored ask again.
-    if (document.hidden || state.lost) return;
-    if (!state.pending) {
-      state.pending = true;
-      requestAnimationFrame(frame);
+      $('probe-text').textContent = `The probe failed here: ${err.message}`;
     }
   }
-  /** Draw now, synchronously (for readPixels in the same task). */
-  function renderNow() { state.pending = false; if (!state.lost) frame(); }
+  $('probe-close').addEventListener('click', () => store.commit({ view: { probe: null } }));
+  $('auto-close').addEventListener('click', () => { $('auto-result').hidden = true; });
+  $('help-close').addEventListener('click', () => store.commit({ view: { help: false } }));
+  $('panel-toggle').addEventListener('click', () => store.commit({ view: { panelOpen: !store.state.view.panelOpen } }));
+  $('chrome-hint').addEventListener('click', () => store.commit({ view: { chrome: true } }));
 
-  // What the caption says of the mesh: welded and split vertices, and for shapes with a
-  // closed-form normal, how far the vertex normals are from it.
-  function describeMesh(mesh, spec) {
-    const parts = [];
-    if (mesh.welded) parts.push(`${mesh.welded} welded`);
-    if (mesh.split) parts.push(`${mesh.split} split at creases`);
-    const truth = analyticNormal(spec);
-    if (truth && !spec.fit) {
-      const e = normalError(mesh.normals, mesh.positions, truth);
-      parts.push(`${scene.normals.weighting} normals ${e.mean.toFixed(3)}° mean, ${e.max.toFixed(3)}° max off the true normal`);
-    }
-    if (mesh.warningCount) parts.push(`${mesh.warningCount} warning${mesh.warningCount === 1 ? '' : 's'} (first: line ${mesh.warnings[0].line}: ${mesh.warnings[0].reason})`);
-    return parts.length ? ` (${parts.join('; ')})` : '';
-  }
+  const files = { obj: $('file'), scene: $('scene-file') };
+  let panel = null;
+  const actions = createActions({ store, meshes, glc, picture, showMessage, hideMessage, getPanel: () => panel, userFiles, files });
+  panel = createPanel({ store, host: $('gui-host'), actions, meshChoices: ['sphere', 'ellipsoid', 'torus', 'cube', 'teapot', 'teapot (Bézier patches)', 'bunny', ...objChoices] });
+  createExplainer({ store, glc, meshes, onEffects: (e) => panel.setPitfallEffects(e) });
+  createUrlView({ store, onLink: (hash) => actions.applyLink(hash) });
+  fillHelp();
 
-  // New normals for the mesh on screen (weighting or crease changed): no reload from source.
-  function refreshNormals() {
-    if (!state.raw) return;
-    try {
-      const mesh = withNormals(state.raw, scene.normals);
-      const gpu = renderer.upload(mesh);
-      renderer.release(state.gpu);
-      state.gpu = gpu;
-      state.mesh = mesh;
-      state.meshNote = describeMesh(mesh, state.meshSpec);
-      updateNormalLines();
-    } catch (err) {
-      showMessage('Cannot compute these normals', err);
-    }
-    requestRender();
-  }
-
-  function updateNormalLines() {
-    if (!state.mesh || view.normalLines === 'none') return;
-    // New normals make a new mesh object: the lines follow the mesh, the choice and the transform.
-    const key = `${view.normalLines}|${JSON.stringify(scene.transform)}`;
-    if (key === state.normalsKey && state.normalsMesh === state.mesh) return;
-    state.normalsKey = key;
-    state.normalsMesh = state.mesh;
-    normalsOverlay.setMarkers(normalLines(state.mesh, scene.transform, view.normalLines));
-  }
-
-  async function setMesh(spec) {
-    const previous = state.meshSpec;
-    try {
-      const raw = await loadMesh(spec, { readText });
-      const mesh = withNormals(raw, scene.normals);
-      const gpu = renderer.upload(mesh);
-      state.raw = raw;
-      state.mesh = mesh;
-      state.meshNote = describeMesh(mesh, spec);
-      if (state.gpu) renderer.release(state.gpu);
-      state.gpu = gpu;
-      state.meshSpec = spec;
-      scene.mesh = spec;
-      updateNormalLines();
-      hideMessage();
-    } catch (err) {
-      // The model on screen stays; the selector goes back to it.
-      showMessage(`Cannot load ${spec.obj ?? spec.shape}`, err);
-      panel.setMesh(previous);
-    }
-    requestRender();
-  }
-
-  let home = structuredClone(scene.camera);
-  const panelCallbacks = {
-    onResetCamera: () => {
-      scene.camera.eye.splice(0, 3, ...home.eye);
-      scene.camera.at.splice(0, 3, ...home.at);
-      requestRender();
-    },
-  };
-  const makePanel = () => buildPanel({
-    scene,
-    view,
-    onScreenshot: () => saveScreenshot(),
-    onAuto: () => runAuto(),
-    onHelp: () => { $('help').hidden = !$('help').hidden; },
-    meshChoices: ['sphere', 'ellipsoid', 'torus', 'cube', 'teapot', 'teapot (Bézier patches)', 'bunny', ...objChoices, ...userFiles.keys()],
-    onChange: () => { updateLightViews({ markers: false }); updateNormalLines(); requestRender(); },
-    onMeshChange: setMesh,
-    onNormalsChange: refreshNormals,
-    onOpenFile: () => $('file').click(),
-    onLightsChange: () => { updateLightViews(); requestRender(); },
-    onSelectLight: (k) => { view.selectedLight = k; },
-    onResetCamera: () => panelCallbacks.onResetCamera(),
+  // The views that are cheap and follow every commit at once.
+  let lastSaid = '';
+  store.subscribe((state, previous) => {
+    layoutView(state);
+    plotsView(state);
+    refreshText();
+    const said = announcement(state, previous);
+    if (said && said !== lastSaid) { lastSaid = said; $('status').textContent = said; }
   });
-  let panel = makePanel();
-  updateLightViews();
+  layoutView(store.state);
+  plotsView(store.state);
 
-  // Mouse: drag to orbit about `at`, wheel to zoom.
-  let drag = null;
-  canvas.addEventListener('pointerdown', (e) => {
-    drag = { x: e.clientX, y: e.clientY, x0: e.clientX, y0: e.clientY };
-    canvas.setPointerCapture(e.pointerId);
-  });
-  canvas.addEventListener('pointermove', (e) => {
-    if (!drag) return;
-    const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
-    drag = { x: e.clientX, y: e.clientY };
-    const cam = scene.camera;
-    orbit(cam.eye, cam.eye, cam.at, cam.up, -dx * 0.01, dy * 0.01);
-    requestRender();
-  });
-  const endDrag = () => { drag = null; };
-  canvas.addEventListener('pointerup', (e) => {
-    // A click that did not move is a probe, not an orbit.
-    if (drag && Math.hypot(e.clientX - drag.x0, e.clientY - drag.y0) < 3) probeAt(e.clientX, e.clientY);
-    endDrag();
-  });
-  canvas.addEventListener('pointercancel', endDrag);
-  canvas.addEventListener('wheel', (e) => {
-    e.preventDefault();
-    const cam = scene.camera;
-    zoom(cam.eye, cam.eye, cam.at, Math.exp(e.deltaY * 0.001));
-    requestRender();
-  }, { passive: false });
-  window.addEventListener('resize', requestRender);
-  document.addEventListener('visibilitychange', () => { if (!document.hidden) requestRender(); });
-
-  // A lost context (the GPU reset, too many contexts, WEBGL_lose_context) takes every buffer
-  // and program with it: stop drawing, and rebuild all of them when it comes back.
-  canvas.addEventListener('webglcontextlost', (e) => {
-    e.preventDefault(); // without this the context is never restored
-    state.lost = true;
-    state.pending = false;
-  });
-  canvas.addEventListener('webglcontextrestored', () => {
-    const files = renderer.files;
-    renderer = createRenderer(gl, { files });
-    overlay = createOverlay(gl);
-    normalsOverlay = createOverlay(gl);
-    state.normalsKey = '';
-    updateNormalLines();
-    state.gpu = state.mesh ? renderer.upload(state.mesh) : null;
-    state.shownProgram = null;
-    state.lost = false;
-    updateLightViews();
-    requestRender();
-  });
-
-  // Back and Forward: the link's scene, without writing a new history entry.
-  window.addEventListener('popstate', async () => {
-    try {
-      const next = sceneFromHash(location.hash) ?? readScene(structuredClone(DEFAULT_SCENE));
-      await applyScene(next);
-    } catch (err) {
-      showMessage('This link holds a scene that cannot be read', err);
-    }
-  });
-
-  // Opening and dropping OBJ files: read as text (never into the DOM), parsed like any other;
-  // a bad file says which line and why, and the model on screen stays.
-  async function openFile(file) {
-    if (!file) return;
-    if (file.size > OBJ_SIZE_LIMIT) {
-      showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; the largest OBJ file the lab reads is ${OBJ_SIZE_LIMIT / 1048576} MB.`));
-      return;
-    }
-    if (!/\.obj$/i.test(file.name)) {
-      showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is not an .obj file: the lab reads Wavefront OBJ (v and f lines).`));
-      return;
-    }
-    userFiles.set(file.name, await file.text());
-    const before = state.meshSpec;
-    await setMesh({ obj: file.name, fit: true });
-    if (state.meshSpec !== before && state.meshSpec.obj === file.name) panel.addMeshChoice(file.name);
-    else userFiles.delete(file.name);
-  }
-  $('file').addEventListener('change', (e) => { openFile(e.target.files[0]); e.target.value = ''; });
+  for (const input of Object.values(files)) input.addEventListener('change', (e) => { actions.openFile(e.target.files[0]); e.target.value = ''; });
   window.addEventListener('dragover', (e) => { e.preventDefault(); });
-  window.addEventListener('drop', (e) => {
-    e.preventDefault();
-    openFile(e.dataTransfer?.files?.[0]);
+  window.addEventListener('drop', (e) => { e.preventDefault(); actions.openFile(e.dataTransfer?.files?.[0]); });
+
+  bindInput({
+    canvas, store, meshes,
+    panesCount: () => (store.state.view.difference === 'off' ? VIEW_LAYOUTS[store.state.view.layout].length : 1),
+    onProbe: (probe) => store.commit({ view: { probe, panelOpen: true } }, { source: 'probe' }),
+    onLimit: (limit) => { $('status').textContent = limit === 'near' ? 'Closest zoom: the eye is just outside the mesh.' : 'Farthest zoom: 20 times the mesh\'s radius.'; },
   });
-
-  function saveScreenshot() {
-    renderNow();
-    canvas.toBlob((blob) => {
-      const a = document.createElement('a');
-      a.href = URL.createObjectURL(blob);
-      a.download = `shading-lab-${scene.shading}.png`;
-      a.click();
-      setTimeout(() => URL.revokeObjectURL(a.href), 1000);
-    }, 'image/png');
-  }
-
-  const help = $('help');
-  $('help-list').replaceChildren(...SHORTCUTS.map(([key, what]) => {
-    const row = document.createElement('div');
-    const k = document.createElement('kbd');
-    k.textContent = key;
-    row.append(k, ` ${what}`);
-    return row;
-  }));
-  $('help-close').addEventListener('click', () => { help.hidden = true; });
+  const toggle = (key) => () => store.commit({ view: { [key]: !store.state.view[key] } });
   bindShortcuts(window, {
-    mode: (m) => { scene.shading = m; panel.refresh(); requestRender(); },
-    toggleSpecular: () => { scene.material.specular = scene.material.specular === 'phong' ? 'blinn-phong' : 'phong'; panel.refresh(); requestRender(); },
-    cycleLayout: () => { const keys = Object.keys(VIEW_LAYOUTS); view.layout = keys[(keys.indexOf(view.layout) + 1) % keys.length]; panel.refresh(); requestRender(); },
-    toggleDifference: () => { view.difference = view.difference === 'off' ? 'Gouraud vs Phong' : 'off'; panel.refresh(); requestRender(); },
-    toggleMarkers: () => { view.markers = !view.markers; panel.refresh(); requestRender(); },
-    toggleGlsl: () => { view.glsl = !view.glsl; panel.refresh(); requestRender(); },
-    resetCamera: () => panelCallbacks.onResetCamera(),
-    screenshot: saveScreenshot,
-    help: () => { help.hidden = !help.hidden; },
+    mode: (m) => store.commit({ scene: { shading: m } }),
+    toggleSpecular: () => store.commit({ scene: { material: { specular: store.state.scene.material.specular === 'phong' ? 'blinn-phong' : 'phong' } } }),
+    cycleLayout: () => { const keys = Object.keys(VIEW_LAYOUTS); store.commit({ view: { layout: keys[(keys.indexOf(store.state.view.layout) + 1) % keys.length] } }); },
+    toggleDifference: () => store.commit({ view: { difference: store.state.view.difference === 'off' ? 'Gouraud vs Phong' : 'off' } }),
+    toggleMarkers: toggle('markers'),
+    cycleWireframe: () => store.commit({ view: { wireframe: WIREFRAMES[(WIREFRAMES.indexOf(store.state.view.wireframe) + 1) % WIREFRAMES.length] } }),
+    toggleGlsl: toggle('glsl'),
+    togglePanel: toggle('panelOpen'),
+    toggleChrome: toggle('chrome'),
+    resetCamera: () => actions.resetCamera(),
+    screenshot: () => actions.screenshot(),
+    help: toggle('help'),
+    // The topmost overlay first: help, an error, picture-only mode, the probe, Auto's table, the drawer.
+    escape() {
+      const v = store.state.view;
+      if (v.help) { store.commit({ view: { help: false } }); return true; }
+      if (!$('message').hidden) { hideMessage(); return true; }
+      if (!v.chrome) { store.commit({ view: { chrome: true } }); return true; }
+      if (v.probe) { store.commit({ view: { probe: null } }); return true; }
+      if (!$('auto-result').hidden) { $('auto-result').hidden = true; return true; }
+      if (v.panelOpen && NARROW.matches) { store.commit({ view: { panelOpen: false } }); return true; }
+      return false;
+    },
   });
+  window.addEventListener('resize', () => picture.request());
+  document.addEventListener('visibilitychange', () => { if (!document.hidden) picture.request(); });
 
-  async function applyScene(next) {
-    for (const key of Object.keys(next)) {
-      if (key !== 'mesh') scene[key] = next[key];
-    }
-    home = structuredClone(next.camera);
-    await setMesh(next.mesh);
-    panel.destroy();
-    panel = makePanel();
-    updateLightViews();
-    renderNow();
+  function restored() {
+    picture.request();
   }
 
-  const ready = setMesh(scene.mesh);
+  const ready = actions.changeMesh(scene.mesh, { frame: false });
 
-  // A handle for the console and for the end-to-end tests.
+  // A handle for the console and for the end-to-end tests. Every getter reads the live state,
+  // renderer and context, so the handle stays valid across a lost context.
   return {
-    scene,
-    view,
-    renderer,
+    get scene() { return store.state.scene; },
+    get view() { return store.state.view; },
+    get state() { return store.state; },
+    commit: (change, meta) => store.commit(change, meta),
+    get renderer() { return glc.renderer; },
     ready,
-    requestRender,
-    renderNow,
-    setMesh,
-    /** Replace the whole scene (JSON text or object), keeping the panel bound to it. */
-    loadScene: (input) => applyScene(readScene(input, { source: 'scene' })),
+    requestRender: () => picture.request(),
+    renderNow: () => picture.now(),
+    setMesh: (spec) => actions.changeMesh(spec, { frame: false }),
+    changeMesh: (spec, opts) => actions.changeMesh(spec, opts),
+    /** Replace the whole scene (JSON text or object); the link's view part stays. */
+    loadScene: (input) => actions.applyScene(readScene(input, { source: 'scene' }), store.state.view),
+    loadPreset: (id, opts) => actions.loadPreset(id, opts),
     /** Replace one shader file (an edit): a compile error is shown and the last good program keeps drawing. */
-    setShaderFile(name, text) {
-      renderer.setShaderFiles({ ...renderer.files, [name]: text });
-      requestRender();
-    },
-    resetShaders() { renderer.setShaderFiles(SHADER_FILES); requestRender(); },
-    saveScreenshot,
+    setShaderFile(name, text) { glc.setShaderFiles({ ...glc.renderer.files, [name]: text }); picture.request(); },
+    resetShaders() { glc.setShaderFiles(SHADER_FILES); picture.request(); },
+    saveScreenshot: () => actions.screenshot(),
+    sceneFileText: () => actions.sceneFileText(),
+    openSceneText: (text, name = 'scene.json') => actions.openSceneText(text, name),
     /** Fix the drawing buffer at width x height CSS pixels (null: follow the window). */
-    setSize(width, height) { state.fixedSize = width ? { width, height } : null; renderNow(); },
+    setSize(width, height) { picture.setSize(width, height); },
     /** Draw and read the canvas back: { width, height, data } with row 0 at the top. */
-    snapshot() {
-      renderNow();
-      return readImage(gl);
-    },
-    get lastFrameMs() { return state.lastFrameMs; },
+    snapshot: () => picture.snapshot(),
+    /** The difference map on screen: { image, max, mean, differing, scale, what }, or null. */
+    get heat() { return difference.heat; },
+    get probe() { return probeResult; },
+    get lastFrameMs() { return picture.lastFrameMs; },
     /** The probe at a point of the canvas (client coordinates), as a click would show it. */
-    probeAt,
-    get heat() { return state.heat; },
-    openFile,
-    get meshNote() { return state.meshNote; },
-    runAuto,
+    probeAt(clientX, clientY) {
+      const r = canvas.getBoundingClientRect();
+      const n = store.state.view.difference === 'off' ? panesOf(store.state).length : 1;
+      const x = clientX - r.left;
+      const k = Math.min(n - 1, Math.floor((x / r.width) * n));
+      const w = r.width / n;
+      store.commit({ view: { probe: { pane: k, u: (x - k * w) / w, v: (clientY - r.top) / r.height }, panelOpen: true } }, { source: 'probe' });
+      picture.now();
+      return probeResult;
+    },
+    openFile: (file) => actions.openFile(file),
+    get meshNote() { return meshes.current?.notes.join('; ') ?? ''; },
+    runAuto: () => actions.runAuto(),
+    /** Resolves when the mesh loads, the difference map and the frame asked for so far are done. */
+    async settled() {
+      await actions.settled();
+      await new Promise((r) => requestAnimationFrame(() => r()));
+      await difference.settled();
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r())));
+    },
+    readImage: () => readImage(glc.gl),
   };
 }
 

@@ -1,191 +1,263 @@
-// The lil-gui panel: every control edits the scene object in place and asks for a redraw;
-// the mesh controls ask for a new mesh; adding or removing a light rebuilds the light folders.
-// lil-gui writes colour arrays [r, g, b] in place. View options live in `view`.
+// The lil-gui panel, a view of the state like any other: its controls are bound to a mutable
+// mirror of the state (`model`), every edit is a commit, and every commit (from anywhere: keys,
+// orbit, Back) is copied back into the mirror and shown. Folders whose shape depends on the
+// state (the lights, the mesh's parameters) are rebuilt when that shape changes.
 import GUI from 'lil-gui';
 import { SHADING_MODES, LIGHT_TYPES, SPECULAR_MODELS, WEIGHTINGS } from '../scene.js';
-import { MAX_LIGHTS } from '../program-features.js';
+import { MAX_LIGHTS, PITFALL_NAMES } from '../program-features.js';
 import { ELLIPSOID_RADII } from '../mesh/ellipsoid.js';
+import { VIEW_LAYOUTS, DIFFERENCES, WIREFRAMES, NORMAL_LINES } from './state.js';
+import { PRESETS, PITFALL_EXPLANATIONS, PITFALL_LABELS, PITFALL_PRESETS, presetById } from './presets.js';
 
+const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 
-// What the canvas shows: one view, or several side by side with one shared camera.
-export const VIEW_LAYOUTS = Object.freeze({
-  single: ['scene'],
-  'flat | Gouraud': ['flat', 'gouraud'],
-  'Gouraud | Phong': ['gouraud', 'phong'],
-  'flat | Gouraud | Phong': ['flat', 'gouraud', 'phong'],
-  'Phong | Blinn-Phong (4α)': ['phong-specular', 'blinn-specular'],
-});
-// The difference map: off, or |A - B| between two shading modes (the pitfalls apply to A).
-export const DIFFERENCES = Object.freeze(['off', 'mode vs exact reference', 'Gouraud vs Phong', 'flat vs Phong', 'flat vs Gouraud', 'with pitfalls vs without']);
-
-// A new light of each type, placed where it shows on the default view.
-export function newLight(type) {
-  switch (type) {
-    case 'ambient': return { type, Ia: [0.1, 0.1, 0.1] };
-    case 'spot': return { type, position: [0.8, 0.8, 1.2], direction: [-0.6, -0.6, -1], exponent: 10, cutoff: 25, Ia: [0, 0, 0], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [1, 0, 0] };
-    case 'directional': return { type, direction: [-1, -1, -1], Id: [0.5, 0.5, 0.5], Is: [0.5, 0.5, 0.5] };
-    default: return { type: 'point', position: [1, 1, 1.5], Ia: [0, 0, 0], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [1, 0, 0] };
+// Copy `source` into `target` keeping every object and array `target` already has (lil-gui's
+// controllers hold references to them).
+function assignInto(target, source) {
+  for (const key of Object.keys(target)) if (!(key in source)) delete target[key];
+  for (const key of Object.keys(source)) {
+    const s = source[key], t = target[key];
+    if (isObject(s) && isObject(t)) assignInto(t, s);
+    else if (Array.isArray(s) && Array.isArray(t) && s.length === t.length) assignArray(t, s);
+    else target[key] = s && typeof s === 'object' ? structuredClone(s) : s;
   }
 }
 
-function vectorControls(folder, vec, label, min, max, onChange) {
-  ['x', 'y', 'z'].forEach((axis, i) => folder.add(vec, String(i), min, max, 0.01).name(`${label}.${axis}`).onChange(onChange));
+function assignArray(t, s) {
+  s.forEach((x, k) => {
+    if (isObject(x) && isObject(t[k])) assignInto(t[k], x);
+    else if (Array.isArray(x) && Array.isArray(t[k]) && x.length === t[k].length) assignArray(t[k], x);
+    else t[k] = x && typeof x === 'object' ? structuredClone(x) : x;
+  });
 }
 
-export function buildPanel({ scene, view, meshChoices, onChange, onMeshChange, onNormalsChange, onOpenFile, onLightsChange, onResetCamera, onSelectLight, onScreenshot, onHelp, onAuto }) {
-  const gui = new GUI({ title: 'Shading lab' });
-  const changed = () => onChange();
+const meshName = (spec) => (spec.obj ?? (spec.shape === 'teapot' && spec.tessellation ? 'teapot (Bézier patches)' : spec.shape));
+const NO_PRESET = '(choose a scene)';
 
-  const meshName = (spec) => (spec.obj ?? (spec.shape === 'teapot' && spec.tessellation ? 'teapot (Bézier patches)' : spec.shape));
-  const meshState = {
-    mesh: meshName(scene.mesh),
-    segments: scene.mesh.segments ?? 32,
-    rings: scene.mesh.rings ?? 16,
-    tessellation: scene.mesh.tessellation ?? 8,
-  };
+export function createPanel({ store, host, actions, meshChoices }) {
+  const model = { scene: structuredClone(store.state.scene), view: structuredClone(store.state.view) };
+  const ui = { preset: NO_PRESET, mesh: '', segments: 32, rings: 16, tessellation: 8, hardEdges: false, creaseAngle: 30, newLightType: 'point', lightsOn: [] };
+  const choices = [...meshChoices];
+  const gui = new GUI({ container: host, title: 'Shading lab' });
+  const commitScene = (patch, source) => store.commit({ scene: patch }, { source: `panel:${source}` });
+  const commitView = (patch, source) => store.commit({ view: patch }, { source: `panel:${source}` });
+  const pitfallNotes = {};
+  let lightsFolder, lightFolders = [], addCtl, structure = '';
+
+  // ---- Scenes: presets that teach one thing each, and scene files.
+  const scenes = gui.addFolder('Scenes');
+  scenes.add(ui, 'preset', [NO_PRESET, ...PRESETS.map((p) => p.name)]).name('scene').onChange((name) => {
+    const p = PRESETS.find((x) => x.name === name);
+    if (p) actions.loadPreset(p.id);
+  });
+  const teaches = document.createElement('p');
+  teaches.className = 'lil-note';
+  teaches.id = 'preset-note';
+  scenes.$children.append(teaches);
+  scenes.add({ open: () => actions.pickSceneFile() }, 'open').name('open scene file…');
+  scenes.add({ save: () => actions.saveSceneFile() }, 'save').name('save scene file');
+
+  // ---- Mesh
   const meshFolder = gui.addFolder('Mesh');
-  let meshCtl = meshFolder.add(meshState, 'mesh', meshChoices).name('mesh');
-  const segCtl = meshFolder.add(meshState, 'segments', 3, 256, 1).name('segments');
-  const ringCtl = meshFolder.add(meshState, 'rings', 2, 128, 1).name('rings');
-  const tessCtl = meshFolder.add(meshState, 'tessellation', 1, 32, 1).name('patch tessellation');
+  let meshCtl = meshFolder.add(ui, 'mesh', choices).name('mesh');
+  const segCtl = meshFolder.add(ui, 'segments', 3, 256, 1).name('segments');
+  const ringCtl = meshFolder.add(ui, 'rings', 2, 128, 1).name('rings');
+  const tessCtl = meshFolder.add(ui, 'tessellation', 1, 32, 1).name('patch tessellation');
   const showShapeControls = () => {
-    const rings = ['sphere', 'ellipsoid'].includes(meshState.mesh);
-    segCtl.show(rings || meshState.mesh === 'torus');
+    const rings = ['sphere', 'ellipsoid'].includes(ui.mesh);
+    segCtl.show(rings || ui.mesh === 'torus');
     ringCtl.show(rings);
-    tessCtl.show(meshState.mesh === 'teapot (Bézier patches)');
+    tessCtl.show(ui.mesh === 'teapot (Bézier patches)');
   };
   const meshSpec = () => {
-    const m = meshState.mesh;
-    if (m === 'sphere') return { shape: 'sphere', segments: meshState.segments, rings: meshState.rings, radius: 1, fit: false };
-    if (m === 'ellipsoid') return { shape: 'ellipsoid', radii: [...ELLIPSOID_RADII], segments: meshState.segments, rings: meshState.rings, fit: false };
-    if (m === 'torus') return { shape: 'torus', radius: 1, tube: 0.25, segments: meshState.segments, sides: Math.max(3, Math.round(meshState.segments / 2)), fit: false };
-    if (m === 'teapot (Bézier patches)') return { shape: 'teapot', tessellation: meshState.tessellation, fit: true };
+    const m = ui.mesh;
+    if (m === 'sphere') return { shape: 'sphere', segments: ui.segments, rings: ui.rings, radius: 1, fit: false };
+    if (m === 'ellipsoid') return { shape: 'ellipsoid', radii: [...ELLIPSOID_RADII], segments: ui.segments, rings: ui.rings, fit: false };
+    if (m === 'torus') return { shape: 'torus', radius: 1, tube: 0.25, segments: ui.segments, sides: Math.max(3, Math.round(ui.segments / 2)), fit: false };
+    if (m === 'teapot (Bézier patches)') return { shape: 'teapot', tessellation: ui.tessellation, fit: true };
     if (m.endsWith('.obj')) return { obj: m, fit: true };
     return { shape: m, fit: m === 'teapot' || m === 'bunny' };
   };
-  const requestMesh = () => { showShapeControls(); onMeshChange(meshSpec()); };
-  meshCtl.onChange(requestMesh);
-  segCtl.onFinishChange(requestMesh);
-  ringCtl.onFinishChange(requestMesh);
-  tessCtl.onFinishChange(requestMesh);
-  showShapeControls();
-  meshFolder.add({ open: onOpenFile }, 'open').name('open an OBJ file… (or drop one)');
-  // Normals: the lecture's average or a weighted one, and hard edges past a crease angle.
-  const normalsState = { hardEdges: scene.normals.creaseAngle !== null, creaseAngle: scene.normals.creaseAngle ?? 30 };
-  meshFolder.add(scene.normals, 'weighting', WEIGHTINGS).name('vertex normal weights').onChange(() => onNormalsChange());
-  const hardCtl = meshFolder.add(normalsState, 'hardEdges').name('hard edges (crease)');
-  const creaseCtl = meshFolder.add(normalsState, 'creaseAngle', 1, 179, 1).name('crease angle (deg)');
-  const applyCrease = () => { scene.normals.creaseAngle = normalsState.hardEdges ? normalsState.creaseAngle : null; creaseCtl.enable(normalsState.hardEdges); onNormalsChange(); };
+  // A new shape is framed by the camera; new parameters of the same shape keep the view.
+  const requestMesh = (frame) => { showShapeControls(); actions.changeMesh(meshSpec(), { frame }); };
+  meshCtl.onChange(() => requestMesh(true));
+  segCtl.onFinishChange(() => requestMesh(false));
+  ringCtl.onFinishChange(() => requestMesh(false));
+  tessCtl.onFinishChange(() => requestMesh(false));
+  meshFolder.add({ open: () => actions.pickObjFile() }, 'open').name('open an OBJ file… (or drop one)');
+  meshFolder.add(model.scene.normals, 'weighting', WEIGHTINGS).name('vertex normal weights').onChange((v) => commitScene({ normals: { weighting: v } }, 'weighting'));
+  const hardCtl = meshFolder.add(ui, 'hardEdges').name('hard edges (crease)');
+  const creaseCtl = meshFolder.add(ui, 'creaseAngle', 1, 179, 1).name('crease angle (deg)');
+  const applyCrease = () => commitScene({ normals: { creaseAngle: ui.hardEdges ? ui.creaseAngle : null } }, 'crease');
   hardCtl.onChange(applyCrease);
   creaseCtl.onFinishChange(applyCrease);
-  creaseCtl.enable(normalsState.hardEdges);
-  meshFolder.add(view, 'normalLines', ['none', 'face', 'vertex', 'both']).name('draw normals').onChange(changed);
+  meshFolder.add(model.view, 'normalLines', NORMAL_LINES).name('draw normals').onChange((v) => commitView({ normalLines: v }, 'normalLines'));
+  meshFolder.add(model.view, 'wireframe', WIREFRAMES).name('wireframe').onChange((v) => commitView({ wireframe: v }, 'wireframe'));
 
-  gui.add(scene, 'shading', SHADING_MODES).name('shading').onChange(changed);
+  gui.add(model.scene, 'shading', SHADING_MODES).name('shading').onChange((v) => commitScene({ shading: v }, 'shading'));
 
+  // ---- Transform: a non-uniform scale is what makes M^-T differ from M.
   const tf = gui.addFolder('Transform');
-  // A non-uniform scale is what makes M^-T differ from M: try it with the "normals by M" pitfall.
-  ['x', 'y', 'z'].forEach((axis, i) => tf.add(scene.transform.scale, String(i), 0.1, 3, 0.01).name(`scale.${axis}`).onChange(changed));
-  ['x', 'y', 'z'].forEach((axis, i) => tf.add(scene.transform.rotate, String(i), -180, 180, 1).name(`rotate.${axis} (deg)`).onChange(changed));
+  ['x', 'y', 'z'].forEach((axis, i) => tf.add(model.scene.transform.scale, String(i), 0.1, 3, 0.01).name(`scale.${axis}`).onChange(() => commitScene({ transform: { scale: [...model.scene.transform.scale] } }, 'scale')));
+  ['x', 'y', 'z'].forEach((axis, i) => tf.add(model.scene.transform.rotate, String(i), -180, 180, 1).name(`rotate.${axis} (deg)`).onChange(() => commitScene({ transform: { rotate: [...model.scene.transform.rotate] } }, 'rotate')));
   tf.close();
 
+  // ---- Material
   const mat = gui.addFolder('Material');
-  mat.addColor(scene.material, 'ka').name('ka (ambient)').onChange(changed);
-  mat.addColor(scene.material, 'kd').name('kd (diffuse)').onChange(changed);
-  mat.addColor(scene.material, 'ks').name('ks (specular)').onChange(changed);
-  const alphaCtl = mat.add(scene.material, 'alpha', 0.5, 1024, 0.5).name('α (shininess)').onChange(changed);
-  mat.add(scene.material, 'specular', SPECULAR_MODELS).name('specular model').onChange(changed);
+  const M = model.scene.material;
+  mat.addColor(M, 'ka').name('ka (ambient)').onChange(() => commitScene({ material: { ka: [...M.ka] } }, 'ka'));
+  mat.addColor(M, 'kd').name('kd (diffuse)').onChange(() => commitScene({ material: { kd: [...M.kd] } }, 'kd'));
+  mat.addColor(M, 'ks').name('ks (specular)').onChange(() => commitScene({ material: { ks: [...M.ks] } }, 'ks'));
+  mat.add(M, 'alpha', 0.5, 1024, 0.5).name('α (shininess)').onChange((v) => commitScene({ material: { alpha: v } }, 'alpha'));
+  mat.add(M, 'specular', SPECULAR_MODELS).name('specular model').onChange((v) => commitScene({ material: { specular: v } }, 'specular'));
   // Blinn-Phong's n.h falls off about half as fast as Phong's r.v: 4α gives a similar highlight.
-  mat.add({ x4: () => { scene.material.alpha = Math.min(1024, scene.material.alpha * 4); alphaCtl.updateDisplay(); changed(); } }, 'x4').name('α × 4 (Phong α → Blinn-Phong)');
-  mat.add({ d4: () => { scene.material.alpha = Math.max(0.5, scene.material.alpha / 4); alphaCtl.updateDisplay(); changed(); } }, 'd4').name('α ÷ 4 (Blinn-Phong → Phong α)');
+  mat.add({ x4: () => commitScene({ material: { alpha: Math.min(1024, store.state.scene.material.alpha * 4) } }, 'x4') }, 'x4').name('α × 4 (Phong α → Blinn-Phong)');
+  mat.add({ d4: () => commitScene({ material: { alpha: Math.max(0.5, store.state.scene.material.alpha / 4) } }, 'd4') }, 'd4').name('α ÷ 4 (Blinn-Phong → Phong α)');
 
-  const lightsFolder = gui.addFolder('Lights');
-  const adder = { type: 'point' };
-  lightsFolder.add(adder, 'type', LIGHT_TYPES).name('new light type');
-  const addCtl = lightsFolder.add({ add: () => {
-    if (scene.lights.length >= MAX_LIGHTS) return;
-    scene.lights.push(newLight(adder.type));
-    rebuildLights();
-    onLightsChange();
-  } }, 'add').name('add light');
-  let lightFolders = [];
+  // ---- Lights
+  lightsFolder = gui.addFolder('Lights');
+  lightsFolder.add(ui, 'newLightType', LIGHT_TYPES).name('new light type');
+  addCtl = lightsFolder.add({ add: () => actions.addLight(ui.newLightType) }, 'add').name('add light');
+
+  function vectorControls(folder, k, field, label, min, max) {
+    const vec = model.scene.lights[k][field];
+    ['x', 'y', 'z'].forEach((axis, i) => folder.add(vec, String(i), min, max, 0.01).name(`${label}.${axis}`).onChange(() => {
+      store.commit((d) => { d.scene.lights[k][field] = [...vec]; d.view.selectedLight = k; }, { source: `panel:light${k}.${field}` });
+    }));
+  }
+  function lightControls(k) {
+    const L = model.scene.lights[k];
+    const f = lightsFolder.addFolder(`${k + 1}: ${L.type}`);
+    const edit = (field) => (v) => store.commit((d) => { d.scene.lights[k][field] = Array.isArray(v) ? [...v] : v; d.view.selectedLight = k; }, { source: `panel:light${k}.${field}` });
+    if (L.position) vectorControls(f, k, 'position', 'p0 (world)', -5, 5);
+    if (L.direction) vectorControls(f, k, 'direction', L.type === 'spot' ? 'u, axis' : 'direction of travel', -1, 1);
+    if (L.type === 'spot') {
+      f.add(L, 'exponent', 0, 200, 0.5).name('e (cos^e)').onChange(edit('exponent'));
+      f.add(L, 'cutoff', 0, 180, 0.5).name('cutoff (degrees)').onChange(edit('cutoff'));
+    }
+    for (const c of ['Ia', 'Id', 'Is']) if (L[c]) f.addColor(L, c).name(c).onChange(() => edit(c)(L[c]));
+    if (L.attenuation) ['a', 'b', 'c'].forEach((name, i) => f.add(L.attenuation, String(i), 0, 4, 0.01).name(`attenuation ${name}`).onChange(() => edit('attenuation')(L.attenuation)));
+    f.add(ui.lightsOn, String(k)).name('switched on').onChange(() => actions.switchLight(k, ui.lightsOn[k]));
+    f.add({ remove: () => actions.removeLight(k) }, 'remove').name('remove this light');
+    f.domElement.addEventListener('pointerdown', () => { if (store.state.view.selectedLight !== k) commitView({ selectedLight: k }, 'select'); });
+    return f;
+  }
   function rebuildLights() {
     lightFolders.forEach((f) => f.destroy());
-    lightFolders = scene.lights.map((L, k) => {
-      const f = lightsFolder.addFolder(`${k + 1}: ${L.type}`);
-      const lightChanged = () => { onSelectLight(k); onLightsChange(); };
-      if (L.position) vectorControls(f, L.position, 'p0 (world)', -5, 5, lightChanged);
-      if (L.direction) vectorControls(f, L.direction, L.type === 'spot' ? 'u, axis' : 'direction of travel', -1, 1, lightChanged);
-      if (L.type === 'spot') {
-        f.add(L, 'exponent', 0, 200, 0.5).name('e (cos^e)').onChange(lightChanged);
-        f.add(L, 'cutoff', 0, 180, 0.5).name('cutoff (degrees)').onChange(lightChanged);
-      }
-      if (L.Ia) f.addColor(L, 'Ia').name('Ia').onChange(lightChanged);
-      if (L.Id) f.addColor(L, 'Id').name('Id').onChange(lightChanged);
-      if (L.Is) f.addColor(L, 'Is').name('Is').onChange(lightChanged);
-      if (L.attenuation) ['a', 'b', 'c'].forEach((name, i) => f.add(L.attenuation, String(i), 0, 4, 0.01).name(`attenuation ${name}`).onChange(lightChanged));
-      f.add({ remove: () => {
-        scene.lights.splice(k, 1);
-        rebuildLights();
-        onLightsChange();
-      } }, 'remove').name('remove this light');
-      f.domElement.addEventListener('pointerdown', () => onSelectLight(k));
-      return f;
-    });
-    addCtl.enable(scene.lights.length < MAX_LIGHTS);
+    lightFolders = model.scene.lights.map((_, k) => lightControls(k));
+    addCtl.enable(model.scene.lights.length < MAX_LIGHTS);
   }
-  rebuildLights();
 
+  // ---- Camera
   const cam = gui.addFolder('Camera');
-  ['x', 'y', 'z'].forEach((axis, i) => cam.add(scene.camera.eye, String(i), -20, 20, 0.01).name(`eye.${axis}`).listen().onChange(changed));
-  ['x', 'y', 'z'].forEach((axis, i) => cam.add(scene.camera.at, String(i), -5, 5, 0.01).name(`at.${axis}`).listen().onChange(changed));
-  if (scene.camera.projection.type === 'perspective') cam.add(scene.camera.projection, 'fovy', 5, 150, 1).name('fovy (degrees)').onChange(changed);
-  cam.add({ reset: onResetCamera }, 'reset').name('reset camera');
+  const C = model.scene.camera;
+  ['x', 'y', 'z'].forEach((axis, i) => cam.add(C.eye, String(i), -20, 20, 0.01).name(`eye.${axis}`).onChange(() => commitScene({ camera: { eye: [...C.eye] } }, 'eye')));
+  ['x', 'y', 'z'].forEach((axis, i) => cam.add(C.at, String(i), -5, 5, 0.01).name(`at.${axis}`).onChange(() => commitScene({ camera: { at: [...C.at] } }, 'at')));
+  const fovCtl = cam.add(C.projection, 'fovy', 5, 150, 1).name('fovy (degrees)').onChange((v) => commitScene({ camera: { projection: { fovy: v } } }, 'fovy'));
+  cam.add({ reset: () => actions.resetCamera() }, 'reset').name('reset camera');
   cam.close();
 
+  // ---- View
+  const V = model.view;
   const viewFolder = gui.addFolder('View');
-  viewFolder.add(view, 'layout', Object.keys(VIEW_LAYOUTS)).name('views').onChange(changed);
-  viewFolder.add(view, 'difference', DIFFERENCES).name('difference map').onChange(changed);
-  viewFolder.add(view, 'markers').name('light markers').onChange(changed);
-  viewFolder.add(view, 'glsl').name('show generated GLSL').onChange(changed);
-  viewFolder.add(view, 'plots').name('falloff plots').onChange(changed);
-  viewFolder.addColor(scene, 'background').name('background').onChange(changed);
-  viewFolder.add({ save: onScreenshot }, 'save').name('save PNG (s)');
-  viewFolder.add({ help: onHelp }, 'help').name('keyboard shortcuts (?)');
+  viewFolder.add(V, 'layout', Object.keys(VIEW_LAYOUTS)).name('views').onChange((v) => commitView({ layout: v }, 'layout'));
+  viewFolder.add(V, 'difference', DIFFERENCES).name('difference map').onChange((v) => commitView({ difference: v }, 'difference'));
+  viewFolder.add(V, 'markers').name('light markers').onChange((v) => commitView({ markers: v }, 'markers'));
+  viewFolder.add(V, 'glsl').name('show generated GLSL').onChange((v) => commitView({ glsl: v }, 'glsl'));
+  viewFolder.add(V, 'plots').name('falloff plots').onChange((v) => commitView({ plots: v }, 'plots'));
+  viewFolder.addColor(model.scene, 'background').name('background').onChange(() => commitScene({ background: [...model.scene.background] }, 'background'));
+  viewFolder.add({ save: () => actions.screenshot() }, 'save').name('save PNG (s)');
+  viewFolder.add({ help: () => commitView({ help: !store.state.view.help }, 'help') }, 'help').name('keyboard shortcuts (?)');
+  viewFolder.add({ hide: () => commitView({ chrome: false }, 'chrome') }, 'hide').name('picture only, for projecting (f)');
 
-  // Auto: the cheapest mode (and, for a sphere, tessellation) within an error budget, measured.
+  // ---- Auto: the cheapest mode (and, for a sphere, tessellation) within an error budget, measured.
   const auto = gui.addFolder('Auto');
-  auto.add(view, 'budget', 0.5, 20, 0.5).name('error budget (/255, p99)');
-  auto.add({ choose: onAuto }, 'choose').name('choose the cheapest');
+  auto.add(V, 'budget', 0.5, 20, 0.5).name('error budget (/255, p99)').onChange((v) => commitView({ budget: v }, 'budget'));
+  auto.add({ choose: () => actions.runAuto() }, 'choose').name('choose the cheapest');
   auto.close();
 
-  // The lecture's warnings, switched on to see what they do (the difference map shows how much).
+  // ---- Pitfalls: the lecture's warnings, switched on to see what they do. Each says what it
+  // breaks; when it changes no pixel of the current scene, the note says so and offers a scene
+  // where it does.
   const pit = gui.addFolder('Pitfalls');
-  pit.add(view.pitfalls, 'noRenormalize').name('no renormalization (Phong)').onChange(changed);
-  pit.add(view.pitfalls, 'modelMatrixNormals').name('normals by M, not M^-T').onChange(changed);
-  pit.add(view.pitfalls, 'noMax').name('no max(cos θ, 0)').onChange(changed);
-  pit.add(view.pitfalls, 'noSpecularGuard').name('no cos θ > 0 guard').onChange(changed);
+  for (const name of PITFALL_NAMES) {
+    const c = pit.add(V.pitfalls, name).name(PITFALL_LABELS[name]).onChange((v) => commitView({ pitfalls: { [name]: v } }, `pitfall.${name}`));
+    const note = document.createElement('div');
+    note.className = 'lil-note pitfall-note';
+    note.dataset.pitfall = name;
+    const text = document.createElement('p');
+    text.textContent = PITFALL_EXPLANATIONS[name];
+    const none = document.createElement('p');
+    none.className = 'no-effect';
+    none.hidden = true;
+    const offer = document.createElement('button');
+    offer.type = 'button';
+    offer.className = 'offer';
+    offer.hidden = true;
+    const preset = presetById(PITFALL_PRESETS[name]);
+    offer.textContent = `Open “${preset.name}”, where it shows`;
+    offer.addEventListener('click', () => actions.loadPreset(preset.id, { pitfalls: { [name]: true } }));
+    note.append(text, none, offer);
+    c.domElement.after(note);
+    pitfallNotes[name] = { none, offer };
+  }
   pit.close();
+
+  function structureOf(state) {
+    return JSON.stringify([state.scene.lights.map((L) => L.type), state.scene.camera.projection.type]);
+  }
+
+  function sync(state) {
+    assignInto(model.scene, structuredClone(state.scene));
+    assignInto(model.view, structuredClone(state.view));
+    const m = state.scene.mesh;
+    ui.mesh = meshName(m);
+    if (!choices.includes(ui.mesh)) { choices.push(ui.mesh); meshCtl = meshCtl.options(choices).name('mesh').onChange(() => requestMesh(true)); }
+    if (m.segments) ui.segments = m.segments;
+    if (m.rings) ui.rings = m.rings;
+    if (m.tessellation) ui.tessellation = m.tessellation;
+    ui.hardEdges = state.scene.normals.creaseAngle !== null;
+    if (ui.hardEdges) ui.creaseAngle = state.scene.normals.creaseAngle;
+    ui.lightsOn.length = 0;
+    state.scene.lights.forEach((_, k) => { ui.lightsOn[k] = !state.view.lightsOff.includes(k); });
+    creaseCtl.enable(ui.hardEdges);
+    fovCtl.show(state.scene.camera.projection.type === 'perspective');
+    showShapeControls();
+    const s = structureOf(state);
+    if (s !== structure) { structure = s; rebuildLights(); }
+    gui.controllersRecursive().forEach((c) => c.updateDisplay());
+  }
+
+  // Copy the state into the panel once per animation frame at most (a drag commits faster).
+  let scheduled = false;
+  store.subscribe(() => {
+    if (scheduled) return;
+    scheduled = true;
+    requestAnimationFrame(() => { scheduled = false; sync(store.state); });
+  });
+  sync(store.state);
 
   return {
     gui,
-    /** Put the mesh selector back (after a mesh failed to load). */
-    setMesh(spec) {
-      meshState.mesh = meshName(spec);
-      if (spec.segments) meshState.segments = spec.segments;
-      if (spec.rings) meshState.rings = spec.rings;
-      if (spec.tessellation) meshState.tessellation = spec.tessellation;
-      meshCtl.updateDisplay(); segCtl.updateDisplay(); ringCtl.updateDisplay(); tessCtl.updateDisplay();
-      showShapeControls();
+    /** Show the preset's one-line lesson (or nothing). */
+    setPresetNote(preset) {
+      ui.preset = preset ? preset.name : NO_PRESET;
+      teaches.textContent = preset ? preset.teaches : '';
+      teaches.hidden = !preset;
+      gui.controllersRecursive().forEach((c) => c.updateDisplay());
     },
-    /** Add a user's file to the mesh choices (after it loaded). */
-    addMeshChoice(name) {
-      if (!meshChoices.includes(name)) meshChoices.push(name);
-      meshCtl = meshCtl.options(meshChoices).name('mesh').onChange(requestMesh);
-      meshState.mesh = name;
-      meshCtl.updateDisplay();
+    /** effects: { pitfall: true (changes pixels) | false (changes none) | undefined (unknown, or off) }. */
+    setPitfallEffects(effects) {
+      for (const name of PITFALL_NAMES) {
+        const n = pitfallNotes[name];
+        const none = effects[name] === false;
+        n.none.hidden = !none;
+        n.offer.hidden = !none;
+        if (none) n.none.textContent = 'In this scene it changes no pixel.';
+      }
     },
-    refresh() { gui.controllersRecursive().forEach((c) => c.updateDisplay()); },
-    destroy() { gui.destroy(); },
+    /** Open the folder titled `title` (a preset, a message pointing at it). */
+    openFolder(title) { gui.foldersRecursive().find((f) => f._title === title)?.open(); },
+    refresh() { sync(store.state); },
   };
 }

@@ -1,10 +1,14 @@
-// The view's state in the URL, so a shared link reopens the same view: the scene (mesh, mode,
-// camera, material, lights, transform, background) as base64url JSON in the hash,
-// `#scene=...`. Reading goes through readScene: a bad or tampered link gives a SceneError, never
-// a half-applied state.
-import { readScene } from '../scene.js';
+// The state in the URL, so a shared link reopens the same picture: the scene (mesh, mode,
+// camera, material, lights, transform, background) and the view's part that changes the picture
+// (layout, difference map, pitfalls, switched-off lights, markers, wireframe, normals), each as
+// base64url JSON: `#scene=...&view=...`. Reading goes through readScene and readView: a bad or
+// tampered link gives an error that names the field, never a half-applied state.
+import { readScene, SceneError } from '../scene.js';
+import { VIEW_DEFAULTS, VIEW_LAYOUTS, DIFFERENCES, WIREFRAMES, NORMAL_LINES, LINK_VIEW_KEYS } from './state.js';
+import { PITFALL_NAMES, MAX_LIGHTS } from '../program-features.js';
 
 const KEY = 'scene=';
+const VIEW_KEY = 'view=';
 
 function toBase64Url(text) {
   const bytes = new TextEncoder().encode(text);
@@ -18,21 +22,99 @@ function fromBase64Url(s) {
   return new TextDecoder().decode(Uint8Array.from(bin, (c) => c.charCodeAt(0)));
 }
 
+const round = (_, v) => (typeof v === 'number' ? Number(v.toPrecision(6)) : v);
+
+function parts(hash) {
+  const h = hash.startsWith('#') ? hash.slice(1) : hash;
+  const out = {};
+  for (const part of h.split('&')) {
+    if (part.startsWith(KEY)) out.scene = part.slice(KEY.length);
+    else if (part.startsWith(VIEW_KEY)) out.view = part.slice(VIEW_KEY.length);
+  }
+  return out;
+}
+
 /** The hash for a scene: '#scene=...'. Numbers rounded to 6 significant digits to stay short. */
 export function sceneToHash(scene) {
-  const json = JSON.stringify(scene, (_, v) => (typeof v === 'number' ? Number(v.toPrecision(6)) : v));
-  return `#${KEY}${toBase64Url(json)}`;
+  return `#${KEY}${toBase64Url(JSON.stringify(scene, round))}`;
 }
 
 /** The scene in a hash, checked; null when the hash holds none. Throws SceneError when bad. */
 export function sceneFromHash(hash) {
-  const h = hash.startsWith('#') ? hash.slice(1) : hash;
-  if (!h.startsWith(KEY)) return null;
+  const { scene } = parts(hash);
+  if (scene === undefined) return null;
   let text;
   try {
-    text = fromBase64Url(h.slice(KEY.length));
+    text = fromBase64Url(scene);
   } catch {
     return readScene('not base64', { source: 'link' }); // reports "not valid JSON" with the source
   }
   return readScene(text, { source: 'link' });
+}
+
+/** The view's link part: only what differs from the defaults, only what changes the picture. */
+export function linkView(view) {
+  const out = {};
+  for (const key of LINK_VIEW_KEYS) {
+    if (key === 'pitfalls') {
+      const on = PITFALL_NAMES.filter((p) => view.pitfalls[p]);
+      if (on.length) out.pitfalls = on;
+    } else if (key === 'lightsOff') {
+      if (view.lightsOff.length) out.lightsOff = [...view.lightsOff];
+    } else if (view[key] !== VIEW_DEFAULTS[key]) {
+      out[key] = view[key];
+    }
+  }
+  return out;
+}
+
+/** '#scene=...' plus '&view=...' when the view is not the default one. */
+export function stateToHash(scene, view) {
+  const v = linkView(view);
+  return Object.keys(v).length ? `${sceneToHash(scene)}&${VIEW_KEY}${toBase64Url(JSON.stringify(v))}` : sceneToHash(scene);
+}
+
+/** Check a link's view part: { layout, difference, pitfalls, lightsOff, ... } with defaults filled in. */
+export function readView(input, { source = 'link', lights = MAX_LIGHTS } = {}) {
+  const fail = (field, message) => { throw new SceneError(message, { field: `view.${field}`, source }); };
+  if (input === null || typeof input !== 'object' || Array.isArray(input)) fail('', 'expected an object');
+  const out = {};
+  for (const key of Object.keys(input)) if (!LINK_VIEW_KEYS.includes(key)) fail(key, `unknown key; allowed: ${LINK_VIEW_KEYS.join(', ')}`);
+  const oneOf = (key, allowed) => {
+    if (input[key] === undefined) return VIEW_DEFAULTS[key];
+    if (!allowed.includes(input[key])) fail(key, `expected one of ${allowed.map((a) => `"${a}"`).join(', ')}, got ${JSON.stringify(input[key])}`);
+    return input[key];
+  };
+  out.layout = oneOf('layout', Object.keys(VIEW_LAYOUTS));
+  out.difference = oneOf('difference', DIFFERENCES);
+  out.wireframe = oneOf('wireframe', WIREFRAMES);
+  out.normalLines = oneOf('normalLines', NORMAL_LINES);
+  out.markers = input.markers === undefined ? VIEW_DEFAULTS.markers : input.markers;
+  if (typeof out.markers !== 'boolean') fail('markers', 'expected true or false');
+  const pit = input.pitfalls ?? [];
+  if (!Array.isArray(pit)) fail('pitfalls', `expected a list of pitfall names (${PITFALL_NAMES.join(', ')})`);
+  out.pitfalls = Object.fromEntries(PITFALL_NAMES.map((p) => [p, false]));
+  for (const p of pit) {
+    if (!PITFALL_NAMES.includes(p)) fail('pitfalls', `unknown pitfall ${JSON.stringify(p)}; one of ${PITFALL_NAMES.join(', ')}`);
+    out.pitfalls[p] = true;
+  }
+  const off = input.lightsOff ?? [];
+  if (!Array.isArray(off) || off.some((k) => !Number.isInteger(k) || k < 0 || k >= lights)) fail('lightsOff', `expected a list of light indices from 0 to ${lights - 1}`);
+  out.lightsOff = [...new Set(off)].sort((a, b) => a - b);
+  return out;
+}
+
+/** { scene, view } of a hash (view: the link's part only), null when it holds no scene. Throws SceneError. */
+export function stateFromHash(hash) {
+  const scene = sceneFromHash(hash);
+  if (!scene) return null;
+  const { view } = parts(hash);
+  if (view === undefined) return { scene, view: readView({}) };
+  let json;
+  try {
+    json = JSON.parse(fromBase64Url(view));
+  } catch {
+    throw new SceneError('not valid base64url JSON', { field: 'view', source: 'link' });
+  }
+  return { scene, view: readView(json, { lights: scene.lights.length }) };
 }

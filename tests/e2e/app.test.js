@@ -31,6 +31,8 @@ const snapshot = () => page.evaluate(() => {
   return { width, height, data: Array.from(data) };
 });
 const nextFrame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+// Mesh loads and the difference map (computed in a worker) finish, then a frame is drawn.
+const settled = () => page.evaluate(() => window.lab.settled());
 const differing = (a, b) => {
   let n = 0;
   for (let i = 0; i < a.data.length; i += 4) if (Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]) > 6) n++;
@@ -111,7 +113,7 @@ describe('the app in Chromium', () => {
     await page.waitForFunction(() => window.lab.scene.mesh.shape === 'sphere');
     await nextFrame();
     // A UV sphere has 2 * segments * (rings - 1) triangles and 2 + (rings - 1) * segments vertices.
-    expect(await page.$eval('#stats', (el) => el.textContent)).toMatch(new RegExp(`^${2 * 32 * 15} triangles, ${2 + 15 * 32} vertices \\(unweighted normals [0-9.]+° mean, [0-9.]+° max off the true normal\\) · frame [0-9.]+ ms$`));
+    expect(await page.$eval('#stats', (el) => el.textContent)).toMatch(new RegExp(`^${2 * 32 * 15} triangles, ${2 + 15 * 32} vertices \\(unweighted normals off the true one: [0-9.]+° mean, [0-9.]+° max at the vertices, [0-9.]+° max across the faces\\) · frame [0-9.]+ ms$`));
     expect(differing(before, await snapshot())).toBeGreaterThan(500);
     const segments = await control('segments', 'input');
     await segments.click({ count: 3 });
@@ -175,11 +177,15 @@ describe('the app in Chromium', () => {
     await nextFrame();
     const split = await snapshot();
     expect(differing(single, split)).toBeGreaterThan(1000);
-    expect(await page.$$eval('#split-labels span', (els) => els.map((e) => e.textContent))).toEqual(['Phong: max(r·v, 0)^10', 'Blinn-Phong: max(n·h, 0)^40']);
-    expect(await page.$eval('#split-note', (el) => !el.hidden && el.textContent)).toMatch(/about half the angle/);
+    // One caption per pane, each naming its own specular term.
+    const captions = await page.$$eval('#captions .pane-caption', (els) => els.map((e) => e.textContent));
+    expect(captions).toHaveLength(2);
+    expect(captions[0]).toMatch(/^Phong, Phong specular:.*max\(r·v, 0\)\^10/);
+    expect(captions[1]).toMatch(/^Phong, Blinn-Phong specular \(4α\):.*max\(n·h, 0\)\^40/);
+    expect(captions[1]).toMatch(/h = \(i \+ v\)\/\|i \+ v\|/);
     await layout.select('flat | Gouraud | Phong');
     await nextFrame();
-    const labels = await page.$$eval('#split-labels span', (els) => els.map((e) => e.textContent.split(':')[0]));
+    const labels = await page.$$eval('#captions .pane-name', (els) => els.map((e) => e.textContent.split(':')[0]));
     expect(labels).toEqual(['Flat', 'Gouraud', 'Phong']);
     const three = await snapshot();
     // The right third is the Phong view of the same camera: it differs from the flat third.
@@ -197,19 +203,24 @@ describe('the app in Chromium', () => {
 
   it('shows a difference map with its scale, all zero for a mode against itself', async () => {
     await (await control('difference map')).select('Gouraud vs Phong');
-    await nextFrame();
+    await settled();
     const heat = await page.evaluate(() => window.lab.heat);
     expect(heat.max).toBeGreaterThan(5);
-    expect(await page.$eval('#heat-legend', (el) => el.textContent)).toMatch(/^\|gouraud − phong\|: max \d+\/255/);
+    expect(await page.$eval('#heat-text', (el) => el.textContent)).toMatch(/^\|gouraud − phong\|: max \d+\/255/);
+    // The legend is a colour bar with numbers from 0 to the map's scale.
+    const ticks = await page.$$eval('#heat-ticks span', (els) => els.map((e) => e.textContent));
+    expect(ticks).toHaveLength(4);
+    expect([ticks[0], ticks[3]]).toEqual(['0', `${heat.scale}/255`]);
+    expect(Number(ticks[1])).toBeCloseTo(heat.scale / 3, 0);
     // "with pitfalls vs without" with no pitfall on: a mode against itself.
     await (await control('difference map')).select('with pitfalls vs without');
-    await nextFrame();
+    await settled();
     expect(await page.evaluate(() => window.lab.heat.max)).toBe(0);
     // Each pitfall then shows up in the map.
     await openFolder('Pitfalls');
     for (const name of ['no renormalization (Phong)', 'no max(cos θ, 0)']) {
       await (await control(name, 'input')).click();
-      await nextFrame();
+      await settled();
       expect(await page.evaluate(() => window.lab.heat.max), name).toBeGreaterThan(3);
       await (await control(name, 'input')).click();
     }
@@ -264,7 +275,7 @@ describe('the app in Chromium', () => {
     const sceneJSON = JSON.parse(readFileSync(path.join(root, 'tests', 'scenes', 'sphere-coarse.json'), 'utf8'));
     sceneJSON.shading = 'phong';
     // Light markers off: they are the app's, not the renderer's.
-    await page.evaluate(async (json) => { window.lab.view.markers = false; await window.lab.loadScene(json); window.lab.setSize(256, 256); }, sceneJSON);
+    await page.evaluate(async (json) => { window.lab.commit({ view: { markers: false } }); await window.lab.loadScene(json); window.lab.setSize(256, 256); }, sceneJSON);
     const browserImg = await snapshot();
     const gl = createHeadlessContext(256, 256);
     let nodeImg;
@@ -297,20 +308,21 @@ describe('the app in Chromium', () => {
 
   it('maps a mode against the exact reference: Phong close to it, Gouraud further', async () => {
     await page.evaluate(async () => {
-      window.lab.view.markers = false;
+      window.lab.commit({ view: { markers: false } });
       await window.lab.loadScene({ mesh: { shape: 'sphere', segments: 16, rings: 8 }, material: { ka: [0.3, 0.3, 0.3], kd: [0.5, 0.5, 0.5], ks: [0.8, 0.8, 0.8], alpha: 32 }, lights: [{ type: 'point', position: [1, 1, 2], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [1, 0, 0] }] });
       window.lab.setSize(200, 200);
     });
     await (await control('difference map')).select('mode vs exact reference');
-    await nextFrame();
+    await settled();
     const phong = await page.evaluate(() => window.lab.heat);
-    expect(await page.$eval('#heat-legend', (el) => el.textContent)).toMatch(/^\|phong − exact\|/);
-    await page.evaluate(() => { window.lab.scene.shading = 'gouraud'; window.lab.renderNow(); });
+    expect(await page.$eval('#heat-text', (el) => el.textContent)).toMatch(/^\|phong − exact\|/);
+    await page.evaluate(() => window.lab.commit({ scene: { shading: 'gouraud' } }));
+    await settled();
     const gouraud = await page.evaluate(() => window.lab.heat);
     expect(gouraud.mean).toBeGreaterThan(2 * phong.mean);
     expect(gouraud.max).toBeGreaterThan(40); // the lost highlight
     await (await control('difference map')).select('off');
-    await page.evaluate(() => { window.lab.scene.shading = 'phong'; window.lab.renderNow(); });
+    await page.evaluate(() => window.lab.commit({ scene: { shading: 'phong' } }));
   });
 
   it('chooses the cheapest mode and tessellation within the error budget, and says why', async () => {
@@ -320,7 +332,7 @@ describe('the app in Chromium', () => {
     await budget.type('3');
     await budget.press('Enter');
     await (await control('choose the cheapest', 'button')).click();
-    await page.waitForFunction(() => /^Auto: /.test(document.getElementById('auto-result').textContent), { timeout: 60000 });
+    await page.waitForFunction(() => /^Auto: /.test(document.getElementById('auto-text').textContent), { timeout: 60000 });
     const result = await page.evaluate(() => window.lab.runAuto());
     expect(result.budget).toBe(3);
     expect(result.rows).toHaveLength(15); // 3 modes x 5 tessellations
@@ -330,7 +342,7 @@ describe('the app in Chromium', () => {
     expect(await page.evaluate(() => [window.lab.scene.shading, window.lab.scene.mesh.segments])).toEqual([result.choice.mode, result.choice.segments]);
     // Flat never meets a 3/255 budget on a curved surface; 8 segments of anything neither.
     expect(result.rows.filter((r) => r.mode === 'flat').every((r) => r.p99 > 3)).toBe(true);
-    expect(await page.$eval('#auto-result', (el) => el.textContent)).toMatch(/the cheapest of \d+ that meet the budget/);
+    expect(await page.$eval('#auto-text', (el) => el.textContent)).toMatch(/the cheapest of \d+ that meet the budget/);
   });
 
   it('logged no console error in the whole run, and never reloaded', () => {

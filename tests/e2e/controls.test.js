@@ -13,6 +13,8 @@ const NO_VISIBLE_CHANGE = {
   'open an OBJ file… (or drop one)': 'opens the system file picker; tests/e2e/robust.test.js loads a file through it',
   'hard edges (crease)': 'the 24 x 12 sphere has no edge sharper than 30 degrees, so nothing splits; tests/render/normals.test.js creases the cube',
   'error budget (/255, p99)': 'a parameter of "choose the cheapest", exercised next; tests/e2e/app.test.js checks its effect',
+  'open scene file…': 'opens the system file picker; tests/e2e/scenes.test.js opens scene files through it',
+  'save scene file': 'downloads a file; tests/e2e/scenes.test.js reads the scene file back',
 };
 
 beforeAll(async () => {
@@ -37,10 +39,12 @@ afterAll(async () => {
   await app?.close();
 });
 
-// The page left of the panel (canvas, overlays, plots, captions), as raw RGBA.
+// The page but the panel's own controls (canvas, overlays, captions, plots, probe, GLSL), as raw
+// RGBA: the lil-gui panel's box is blanked.
 async function view() {
-  const left = await page.evaluate(() => Math.floor(document.querySelector('.lil-gui.lil-root').getBoundingClientRect().left));
-  const png = PNG.sync.read(await page.screenshot({ clip: { x: 0, y: 0, width: left, height: 700 } }));
+  const r = await page.evaluate(() => { const b = document.querySelector('.lil-gui.lil-root').getBoundingClientRect(); return { x: Math.floor(b.left), y: Math.floor(b.top), w: Math.ceil(b.width), h: Math.ceil(b.height) }; });
+  const png = PNG.sync.read(await page.screenshot());
+  for (let y = Math.max(0, r.y); y < Math.min(png.height, r.y + r.h); y++) png.data.fill(0, (y * png.width + Math.max(0, r.x)) * 4, (y * png.width + Math.min(png.width, r.x + r.w)) * 4);
   return png.data;
 }
 const settle = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 60)))));
@@ -92,12 +96,14 @@ async function act(id, type) {
 describe('every control in the panel', () => {
   it('changes what the page shows', async () => {
     const all = await listControls();
-    // The mesh selector last: it hides the sphere's controls. Removing lights last: it rebuilds the folders.
+    // The mesh and scene selectors last: they hide the sphere's controls. Removing lights last: it rebuilds the folders.
     // Shown only for the patch teapot: exercised after choosing it, below.
     const later = all.filter((c) => c.name === 'patch tessellation');
+    const last = new Set(['mesh', 'scene', 'remove this light', 'patch tessellation']);
     const order = [
-      ...all.filter((c) => c.name !== 'mesh' && c.name !== 'remove this light' && c.name !== 'patch tessellation'),
+      ...all.filter((c) => !last.has(c.name)),
       ...all.filter((c) => c.name === 'remove this light').slice(0, 1),
+      ...all.filter((c) => c.name === 'scene'),
       ...all.filter((c) => c.name === 'mesh'),
     ];
     const silent = [];
@@ -105,20 +111,19 @@ describe('every control in the panel', () => {
     for (const c of order) {
       // The pitfalls and the lights' highlights show best in Phong shading (no renormalization
       // is Phong's own): look at them there.
-      if (c.id.includes('/ Pitfalls /') || c.id.includes('/ Lights /')) await page.evaluate(() => { window.lab.scene.shading = 'phong'; window.lab.renderNow(); });
+      if (c.id.includes('/ Pitfalls /') || c.id.includes('/ Lights /')) await page.evaluate(() => { window.lab.commit({ scene: { shading: 'phong' } }); window.lab.renderNow(); });
       await settle();
       const before = await view();
       await act(c.id, c.type);
       await settle();
       if (c.name === 'mesh') await page.waitForFunction(() => window.lab.scene.mesh.shape !== 'sphere');
+      if (c.name === 'scene') await page.evaluate(() => window.lab.settled());
       const n = changed(before, await view());
       exercised.push(c.id);
       if (n < 20 && !(c.name in NO_VISIBLE_CHANGE)) silent.push(`${c.id} (${c.type}): ${n} pixels changed`);
-      // Undo what would hide later controls: closing the help, leaving split or difference views.
-      await page.evaluate(() => {
-        document.getElementById('help').hidden = true;
-        if (window.lab.view.difference !== 'off' || window.lab.view.layout !== 'single') { window.lab.view.difference = 'off'; window.lab.view.layout = 'single'; window.lab.requestRender(); }
-      });
+      // Undo what would hide later controls: closing the help, showing the panel again, leaving
+      // split or difference views.
+      await page.evaluate(() => window.lab.commit({ view: { help: false, chrome: true, panelOpen: true, difference: 'off', layout: 'single' } }));
       await settle();
     }
     // The patch teapot's tessellation: choose that mesh as a user would, then move the slider.

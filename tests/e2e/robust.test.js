@@ -23,7 +23,7 @@ afterAll(async () => {
 
 async function open(where) {
   await openApp(page, where);
-  await page.evaluate(() => { window.lab.view.markers = false; window.lab.setSize(200, 150); });
+  await page.evaluate(() => { window.lab.commit({ view: { markers: false } }); window.lab.setSize(200, 150); });
 }
 const snapshot = () => page.evaluate(() => { const s = window.lab.snapshot(); return { width: s.width, height: s.height, data: Array.from(s.data) }; });
 const frames = (n = 2) => page.evaluate((k) => new Promise((r) => { const step = (i) => (i ? requestAnimationFrame(() => step(i - 1)) : r()); step(k); }), n);
@@ -55,12 +55,12 @@ describe('robustness in Chromium', () => {
   });
 
   it('keeps the view in the URL: a copied link reopens it, Back and Forward step through views', async () => {
-    await page.evaluate(() => { window.lab.scene.shading = 'gouraud'; window.lab.scene.material.alpha = 33; window.lab.requestRender(); });
+    await page.evaluate(() => window.lab.commit({ scene: { shading: 'gouraud', material: { alpha: 33 } } }));
     await page.waitForFunction(() => location.hash.startsWith('#scene='));
     await new Promise((r) => setTimeout(r, 1100)); // the next change is a new history entry
     const gouraudLink = await page.evaluate(() => location.href);
     const gouraud = await snapshot();
-    await page.evaluate(() => { window.lab.scene.shading = 'flat'; window.lab.requestRender(); });
+    await page.evaluate(() => window.lab.commit({ scene: { shading: 'flat' } }));
     await page.waitForFunction((u) => location.href !== u, {}, gouraudLink);
     const flat = await snapshot();
     expect(same(gouraud, flat)).toBe(false);
@@ -96,7 +96,7 @@ describe('robustness in Chromium', () => {
     expect(await page.evaluate(() => window.lab.view.layout)).toBe('flat | Gouraud');
     await page.keyboard.press('?');
     expect(await page.$eval('#help', (el) => el.hidden)).toBe(false);
-    expect(await page.$$eval('#help-list kbd', (els) => els.map((e) => e.textContent))).toEqual(['1', '2', '3', 'b', 'v', 'd', 'm', 'g', 'r', 's', '?']);
+    expect(await page.$$eval('#help-list kbd', (els) => els.map((e) => e.textContent))).toEqual(['1', '2', '3', 'b', 'v', 'd', 'm', 'w', 'g', 'c', 'f', 'r', 's', '?', 'Esc', '← → ↑ ↓', '+ −']);
     await page.keyboard.press('?');
     expect(await page.$eval('#help', (el) => el.hidden)).toBe(true);
   });
@@ -141,8 +141,7 @@ describe('robustness in Chromium', () => {
       let frames = 0;
       const orig = window.lab.renderer.draw;
       window.lab.renderer.draw = (...a) => { frames++; return orig(...a); };
-      window.lab.scene.shading = 'flat';
-      window.lab.requestRender();
+      window.lab.commit({ scene: { shading: 'flat' } });
       await new Promise((r) => setTimeout(r, 200));
       window.lab.renderer.draw = orig;
       delete document.hidden;
@@ -155,11 +154,17 @@ describe('robustness in Chromium', () => {
     await page.evaluate(() => window.lab.setSize(null));
     await page.setViewport({ width: 640, height: 480, deviceScaleFactor: 2 });
     await frames(3);
+    // The canvas fills the picture area (the window's width on a narrow screen, less the text
+    // under it and the controls' sheet), its drawing buffer that size times devicePixelRatio.
     const size = await page.evaluate(() => { const c = document.getElementById('view'); return [c.width, c.height, c.clientWidth, c.clientHeight]; });
-    expect(size).toEqual([1280, 960, 640, 480]);
+    expect(size[2]).toBe(640);
+    expect(size[3]).toBeGreaterThan(150);
+    expect(size.slice(0, 2)).toEqual([2 * size[2], 2 * size[3]]);
     await page.setViewport({ width: 500, height: 400, deviceScaleFactor: 1 });
     await frames(3);
-    expect(await page.evaluate(() => { const c = document.getElementById('view'); return [c.width, c.height]; })).toEqual([500, 400]);
+    const small = await page.evaluate(() => { const c = document.getElementById('view'); return [c.width, c.height, c.clientWidth, c.clientHeight]; });
+    expect(small[2]).toBe(500);
+    expect(small.slice(0, 2)).toEqual(small.slice(2));
   });
 
   it('opens an OBJ file from the picker, and from a drop: the mesh appears with its counts', async () => {
@@ -258,6 +263,12 @@ describe('the production build', () => {
       await openApp(p, server.resolvedUrls.local[0]);
       const lit = await p.evaluate(() => { const s = window.lab.snapshot(); let n = 0; for (let i = 0; i < s.data.length; i += 4) if (s.data[i] > 30) n++; return n; });
       expect(lit).toBeGreaterThan(1000);
+      // The difference map's worker is bundled and allowed by the policy (worker-src 'self').
+      await p.evaluate(() => window.lab.commit({ view: { difference: 'mode vs exact reference' } }));
+      await p.waitForFunction(() => window.lab.heat !== null || !document.getElementById('message').hidden, { timeout: 60000 });
+      const heat = await p.evaluate(() => window.lab.heat && { max: window.lab.heat.max, what: window.lab.heat.what });
+      expect(heat?.what).toBe('|phong − exact|');
+      expect(heat.max).toBeGreaterThan(0);
       expect(errors).toEqual([]);
     } finally {
       await p.close();

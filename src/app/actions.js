@@ -1,0 +1,234 @@
+// What the user can ask for that is more than one commit: a new mesh (loaded first, then
+// committed with a camera framed to it), a scene from a preset, a file or a link, lights added
+// and removed, Auto, the screenshot and the scene file. Every change still ends in a commit; a
+// failure shows what went wrong and commits nothing, so nothing the user had is lost.
+import { readScene } from '../scene.js';
+import { OBJ_SIZE_LIMIT } from '../mesh/obj.js';
+import { MAX_LIGHTS } from '../program-features.js';
+import { VIEW_DEFAULTS, LINK_VIEW_KEYS, NO_PITFALL_SET, drawnScene } from './state.js';
+import { stateFromHash } from './url-state.js';
+import { presetById } from './presets.js';
+import { frameCamera, worldBounds } from './navigate.js';
+import { chooseCheapest } from './auto.js';
+
+export const SCENE_FILE_LIMIT = 1048576; // bytes: a scene file is a few hundred
+
+// Lights added from the panel: tints that tell them apart, placed around the view direction.
+const TINTS = [[1, 0.9, 0.75], [0.75, 0.85, 1], [0.8, 1, 0.8], [1, 0.8, 0.95], [1, 1, 0.7], [0.7, 1, 1], [1, 0.75, 0.75], [0.9, 0.9, 0.9]];
+
+/**
+ * A new light of `type` for `scene`: in view (three quarters of the way to the edge of the
+ * field of view, seen from the eye), between the camera and the mesh, at an angle around the
+ * view axis that differs for each light already there, so each marker is seen and each
+ * highlight falls in its own place; in its own tint. `wb`: the mesh's world bounding sphere.
+ */
+export function newLight(type, scene, wb) {
+  const k = scene.lights.filter((L) => L.type !== 'ambient').length;
+  const tint = TINTS[k % TINTS.length].map((x) => 0.7 * x);
+  if (type === 'ambient') return { type, Ia: [0.1, 0.1, 0.1] };
+  const cam = scene.camera;
+  const unit = (v) => { const l = Math.hypot(...v); return v.map((x) => x / l); };
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const n = unit(cam.eye.map((x, i) => x - cam.at[i])); // towards the eye
+  const right = unit(cross(cam.up, n));
+  const up = cross(n, right);
+  const toCentre = Math.hypot(...cam.eye.map((x, i) => x - wb.center[i]));
+  const halfFov = cam.projection.type === 'perspective' ? (cam.projection.fovy * Math.PI) / 360 : 0.35;
+  const beta = 0.75 * halfFov;
+  const fromEye = Math.max(0.3 * toCentre, toCentre - 1.8 * wb.radius);
+  const place = (j) => {
+    const angle = ((45 + 90 * j + 22.5 * Math.floor(j / 4)) * Math.PI) / 180;
+    const d = [0, 1, 2].map((i) => -n[i] * Math.cos(beta) + Math.sin(beta) * (Math.cos(angle) * right[i] + Math.sin(angle) * up[i]));
+    return cam.eye.map((e, i) => e + fromEye * d[i]);
+  };
+  // The first free place: no light of the scene within half a radius of it.
+  let j = k, p = place(j);
+  const taken = (q) => scene.lights.some((L) => L.position && Math.hypot(...L.position.map((x, i) => x - q[i])) < 0.5 * wb.radius);
+  while (taken(p) && j < k + 16) p = place(++j);
+  const position = p.map((x) => Number(x.toFixed(3)));
+  const toMesh = wb.center.map((c, i) => Number((c - position[i]).toFixed(3)));
+  if (type === 'directional') return { type, direction: toMesh, Id: tint, Is: tint };
+  const base = { position, Ia: [0, 0, 0], Id: tint, Is: tint, attenuation: [1, 0, 0] };
+  if (type === 'spot') return { type, position, direction: toMesh, exponent: 8, cutoff: 20, Ia: base.Ia, Id: tint, Is: tint, attenuation: base.attenuation };
+  return { type: 'point', ...base };
+}
+
+export function createActions({ store, meshes, glc, picture, showMessage, hideMessage, getPanel, userFiles, files }) {
+  let home = structuredClone(store.state.scene.camera);
+  let busy = Promise.resolve();
+  const track = (p) => { busy = busy.then(() => p, () => p); return p; };
+
+  const boundsFor = (scene) => {
+    const m = meshes.current;
+    return m ? worldBounds(m.bounds, scene.transform) : { center: scene.camera.at, radius: 1 };
+  };
+
+  /** Load a mesh entry, then commit it (framing the camera to it when `frame`). */
+  function changeMesh(spec, { frame = true } = {}) {
+    return track((async () => {
+      try {
+        await meshes.load(spec);
+        const scene = { ...store.state.scene, mesh: spec };
+        const mesh = meshes.prepared(scene);
+        const camera = frame ? frameCamera(scene.camera, worldBounds(mesh.bounds, scene.transform)) : scene.camera;
+        if (frame) home = structuredClone(camera);
+        store.commit((d) => { d.scene.mesh = structuredClone(spec); d.scene.camera = structuredClone(camera); d.view.probe = null; }, { source: 'mesh' });
+        hideMessage();
+      } catch (err) {
+        // The model on screen stays; the selector goes back to it.
+        showMessage(`Cannot load ${spec.obj ?? spec.shape}`, err);
+        getPanel()?.refresh();
+      }
+    })());
+  }
+
+  /** Replace the scene (checked already) and the link's part of the view; the mesh is loaded first. */
+  function applyScene(scene, view = {}, meta = {}) {
+    return track((async () => {
+      try {
+        await meshes.load(scene.mesh);
+      } catch (err) {
+        showMessage(`Cannot load ${scene.mesh.obj ?? scene.mesh.shape}`, err);
+        return false;
+      }
+      home = structuredClone(scene.camera);
+      store.commit((d) => {
+        d.scene = structuredClone(scene);
+        for (const key of LINK_VIEW_KEYS) d.view[key] = structuredClone(view[key] ?? VIEW_DEFAULTS[key]);
+        d.view.probe = null;
+        d.view.selectedLight = 0;
+      }, meta);
+      return true;
+    })());
+  }
+
+  async function loadPreset(id, { pitfalls = {} } = {}) {
+    const p = presetById(id);
+    const scene = readScene(p.scene, { source: p.name });
+    const ok = await applyScene(scene, { ...p.view, pitfalls: { ...NO_PITFALL_SET, ...p.view.pitfalls, ...pitfalls } }, { source: `preset:${id}` });
+    if (ok) { getPanel()?.setPresetNote(p); hideMessage(); }
+  }
+
+  /** Back, Forward, or a link opened: its state, or a message and the state as it was. */
+  async function applyLink(hash) {
+    let link;
+    try {
+      link = stateFromHash(hash);
+    } catch (err) {
+      showMessage('This link holds a scene that cannot be read', err);
+      return;
+    }
+    if (!link) link = { scene: readScene(presetById('teapot').scene), view: {} };
+    await applyScene(link.scene, link.view, { history: 'none' });
+    getPanel()?.setPresetNote(null);
+  }
+
+  function openSceneText(text, name) {
+    let scene;
+    try {
+      scene = readScene(text, { source: name });
+    } catch (err) {
+      showMessage(`Cannot open ${name}`, err);
+      return Promise.resolve(false);
+    }
+    getPanel()?.setPresetNote(null);
+    return applyScene(scene, store.state.view, { source: `file:${name}` });
+  }
+
+  // Opening and dropping files: read as text (never into the DOM) and parsed like any other; a
+  // bad file says which line or field and why, and the scene on screen stays.
+  async function openFile(file) {
+    if (!file) return;
+    if (/\.json$/i.test(file.name)) {
+      if (file.size > SCENE_FILE_LIMIT) { showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; a scene file is a few hundred bytes of JSON (the lab reads up to 1 MB).`)); return; }
+      await openSceneText(await file.text(), file.name);
+      return;
+    }
+    if (file.size > OBJ_SIZE_LIMIT) {
+      showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; the largest OBJ file the lab reads is ${OBJ_SIZE_LIMIT / 1048576} MB.`));
+      return;
+    }
+    if (!/\.obj$/i.test(file.name)) {
+      showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is neither an .obj file (Wavefront OBJ: v and f lines) nor a .json scene file.`));
+      return;
+    }
+    const had = userFiles.get(file.name);
+    userFiles.set(file.name, await file.text());
+    const before = store.state.scene.mesh;
+    await changeMesh({ obj: file.name, fit: true }, { frame: true });
+    if (store.state.scene.mesh === before) { if (had === undefined) userFiles.delete(file.name); else userFiles.set(file.name, had); }
+  }
+
+  function download(blob, name) {
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = name;
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  }
+
+  /** The scene file of the current scene (every light, switched off or not): the CLI's format. */
+  const sceneFileText = () => `${JSON.stringify(store.state.scene, null, 2)}\n`;
+
+  async function runAuto() {
+    const box = document.getElementById('auto-result');
+    const text = document.getElementById('auto-text');
+    text.textContent = 'Measuring…';
+    box.hidden = false;
+    const mesh = meshes.current;
+    const scene = drawnScene(store.state.scene, store.state.view);
+    const result = await chooseCheapest({ gl: glc.gl, renderer: glc.renderer, scene, current: glc.gpuFor(mesh), mesh, budget: store.state.view.budget });
+    if (result.choice) {
+      const c = result.choice;
+      if (c.segments) {
+        await changeMesh({ shape: 'sphere', segments: c.segments, rings: c.segments / 2, radius: scene.mesh.radius, fit: false }, { frame: false });
+      }
+      store.commit({ scene: { shading: c.mode } }, { source: 'auto' });
+    }
+    const table = result.rows.map((r) => `${r.mode.padEnd(8)}${r.segments ? String(r.segments).padStart(4) : '   -'}  ${r.ms.toFixed(2).padStart(7)} ms  p99 ${String(r.p99).padStart(3)}  max ${String(r.max).padStart(3)}`);
+    text.textContent = `Auto: ${result.reason}\n\nmode   segs     frame   error (/255, at 160²)\n${table.join('\n')}`;
+    picture.request();
+    return result;
+  }
+
+  return {
+    changeMesh,
+    applyScene,
+    applyLink,
+    loadPreset,
+    openFile,
+    openSceneText,
+    pickSceneFile: () => files.scene.click(),
+    pickObjFile: () => files.obj.click(),
+    sceneFileText,
+    saveSceneFile() { download(new Blob([sceneFileText()], { type: 'application/json' }), `shading-lab-${store.state.scene.mesh.obj ?? store.state.scene.mesh.shape}.json`); },
+    addLight(type) {
+      const scene = store.state.scene;
+      if (scene.lights.length >= MAX_LIGHTS) return;
+      const L = newLight(type, scene, boundsFor(scene));
+      store.commit((d) => { d.scene.lights.push(L); d.view.selectedLight = d.scene.lights.length - 1; }, { source: 'add-light' });
+    },
+    removeLight(k) {
+      store.commit((d) => {
+        d.scene.lights.splice(k, 1);
+        d.view.lightsOff = d.view.lightsOff.filter((j) => j !== k).map((j) => (j > k ? j - 1 : j));
+        d.view.selectedLight = Math.min(d.view.selectedLight, Math.max(0, d.scene.lights.length - 1));
+      }, { source: 'remove-light' });
+    },
+    switchLight(k, on) {
+      store.commit((d) => {
+        const off = new Set(d.view.lightsOff);
+        if (on) off.delete(k); else off.add(k);
+        d.view.lightsOff = [...off].sort((a, b) => a - b);
+      }, { source: `switch-light${k}` });
+    },
+    resetCamera() { store.commit({ scene: { camera: structuredClone(home) } }, { source: 'reset-camera' }); },
+    runAuto,
+    screenshot() {
+      picture.now();
+      glc.gl.canvas.toBlob((blob) => download(blob, `shading-lab-${store.state.scene.shading}.png`), 'image/png');
+    },
+    /** Resolves when every mesh load asked for so far has finished. */
+    settled: () => busy,
+  };
+}

@@ -1,0 +1,99 @@
+// The text under the picture, derived from the state: one caption per pane (the formula drawn
+// there), the mesh's counts and the frame time, why the picture is black when it is, and the
+// difference map's legend (a colour bar with its numbers) or its progress. None of it lies over
+// the picture.
+import { panes as panesOf, darkness, glare } from './state.js';
+import { vec3 } from 'gl-matrix';
+import { modelOf } from './engine.js';
+import { WIREFRAME_LIMIT } from './overlay2d.js';
+
+const $ = (id) => document.getElementById(id);
+
+function el(tag, cls, text) {
+  const e = document.createElement(tag);
+  if (cls) e.className = cls;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+export function createCaptionsView({ store }) {
+  const box = $('captions');
+  let shown = '';
+  // The mesh's vertices in world space, for the glare note (made again when the mesh or its transform changes).
+  let world = { mesh: null, transform: null, positions: null };
+  function worldPositions(mesh, transform) {
+    const key = JSON.stringify(transform);
+    if (world.mesh !== mesh || world.transform !== key) {
+      const M = modelOf(transform), P = mesh.positions, out = new Float32Array(P.length), v = [0, 0, 0];
+      for (let i = 0; i < P.length; i += 3) {
+        vec3.transformMat4(v, [P[i], P[i + 1], P[i + 2]], M);
+        out[i] = v[0]; out[i + 1] = v[1]; out[i + 2] = v[2];
+      }
+      world = { mesh, transform: key, positions: out };
+    }
+    return world.positions;
+  }
+
+  function paneCaptions(state, difference) {
+    const { view } = state;
+    let list;
+    if (view.difference !== 'off') {
+      list = [{ name: 'Difference map:', formula: `${view.difference} — ${difference.heat?.what ?? '…'} per pixel, the largest of |ΔR|, |ΔG|, |ΔB| in 1/255 steps (${view.layout === 'single' ? '' : `the ${view.layout} layout returns when the map is off; `}d switches it off)` }];
+    } else {
+      list = panesOf(state).map((p) => ({ name: `${p.caption.name}:`, formula: p.caption.formula }));
+    }
+    const key = JSON.stringify(list);
+    if (key === shown) return;
+    shown = key;
+    // The first caption keeps its ids (#mode-name, #formula): the single view's caption.
+    const nodes = list.map((c, k) => {
+      const d = k === 0 && box.firstElementChild ? box.firstElementChild : el('div', 'pane-caption');
+      d.tabIndex = 0; // a caption taller than its box scrolls, by keyboard too
+      let name = d.querySelector('.pane-name'), formula = d.querySelector('.pane-formula');
+      if (!name) { d.replaceChildren(); name = el('strong', 'pane-name'); formula = el('span', 'pane-formula'); d.append(name, ' ', formula); }
+      if (k === 0) { name.id = 'mode-name'; formula.id = 'formula'; }
+      name.textContent = c.name;
+      formula.textContent = c.formula;
+      return d;
+    });
+    box.replaceChildren(...nodes);
+    box.dataset.panes = String(list.length);
+  }
+
+  function legend(state, difference) {
+    const on = state.view.difference !== 'off';
+    const L = $('heat-legend');
+    L.hidden = !on;
+    if (!on) return;
+    const heat = difference.heat;
+    const text = $('heat-text');
+    if (difference.error) text.textContent = difference.error;
+    else if (!heat) text.textContent = 'Computing the difference map…';
+    else text.textContent = `${heat.what}: max ${heat.max}/255, mean ${heat.mean.toFixed(2)}/255, ${heat.differing} pixels differ${difference.pending ? ' (updating…)' : ''}`;
+    const s = heat?.scale ?? 1;
+    const ticks = $('heat-ticks');
+    const values = [0, s / 3, (2 * s) / 3, s].map((v) => `${Number(v.toFixed(v < 10 ? 1 : 0))}`);
+    if (ticks.dataset.scale !== String(s)) {
+      ticks.dataset.scale = String(s);
+      ticks.replaceChildren(...values.map((v, k) => el('span', '', k === 3 ? `${v}/255` : v)));
+    }
+    $('heat-progress').hidden = !difference.pending;
+  }
+
+  return {
+    update(state, { difference, frame, meshes, wireframeDrawn }) {
+      paneCaptions(state, difference);
+      legend(state, difference);
+      const mesh = meshes.current;
+      let dark = darkness(state.scene, state.view);
+      const g = !dark && mesh ? glare(state.scene, state.view, worldPositions(mesh, state.scene.transform)) : null;
+      if (g) dark = `Light ${g.k + 1} is only ${g.distance.toFixed(2)} from the surface: its falloff 1/(a + b·d + c·d²) is ${g.factor.toFixed(1)} there, so the colour clips at white. Move it away (Lights → p0) or lower its falloff.`;
+      $('darkness').hidden = !dark;
+      $('darkness').textContent = dark ?? '';
+      if (mesh) {
+        const wf = state.view.wireframe !== 'off' && !wireframeDrawn && state.view.difference === 'off' ? ` · wireframe not drawn: over ${WIREFRAME_LIMIT} triangles` : '';
+        $('stats').textContent = `${mesh.triangleCount} triangles, ${mesh.vertexCount} vertices${mesh.notes.length ? ` (${mesh.notes.join('; ')})` : ''}${wf} · frame ${(frame?.ms ?? 0).toFixed(1)} ms`;
+      }
+    },
+  };
+}

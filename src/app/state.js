@@ -1,0 +1,143 @@
+// What the state means for the picture: the view's defaults, the layouts, the difference maps,
+// the scene that is drawn (the scene without its switched-off lights) and the panes of the
+// canvas, each with its scene, mode, pitfalls and caption. Pure: no DOM, no `gl`.
+import { NO_PITFALLS, PITFALL_NAMES } from '../program-features.js';
+import { paneCaption, MODE_CAPTIONS } from './captions.js';
+
+// What the canvas shows: one view, or several side by side with one shared camera.
+export const VIEW_LAYOUTS = Object.freeze({
+  single: ['scene'],
+  'flat | Gouraud': ['flat', 'gouraud'],
+  'Gouraud | Phong': ['gouraud', 'phong'],
+  'flat | Gouraud | Phong': ['flat', 'gouraud', 'phong'],
+  'Phong | Blinn-Phong (4α)': ['phong-specular', 'blinn-specular'],
+  'correct | with pitfalls': ['correct', 'scene'],
+});
+
+// The difference map: off, or |A - B| between two pictures (the pitfalls apply to A).
+export const DIFFERENCES = Object.freeze(['off', 'mode vs exact reference', 'Gouraud vs Phong', 'flat vs Phong', 'flat vs Gouraud', 'with pitfalls vs without']);
+export const DIFFERENCE_PAIRS = Object.freeze({
+  'Gouraud vs Phong': ['gouraud', 'phong'], 'flat vs Phong': ['flat', 'phong'], 'flat vs Gouraud': ['flat', 'gouraud'],
+});
+
+export const WIREFRAMES = Object.freeze(['off', 'edges', 'edges + vertices']);
+export const NORMAL_LINES = Object.freeze(['none', 'face', 'vertex', 'both']);
+
+export const NO_PITFALL_SET = Object.freeze(Object.fromEntries(PITFALL_NAMES.map((p) => [p, false])));
+
+// The view state. Everything above the line changes the picture and goes into the link.
+export const VIEW_DEFAULTS = Object.freeze({
+  layout: 'single',
+  difference: 'off',
+  pitfalls: NO_PITFALL_SET,
+  lightsOff: Object.freeze([]),
+  markers: true,
+  wireframe: 'off',
+  normalLines: 'none',
+  // ---- not in the link: they show more about the picture, not a different one
+  glsl: false,
+  plots: true,
+  selectedLight: 0,
+  probe: null,          // { pane, u, v }: the probed pixel, in the pane's 0..1 coordinates
+  panelOpen: true,
+  chrome: true,         // false: everything but the picture hidden (projecting in a lecture)
+  help: false,
+  budget: 2,
+});
+export const LINK_VIEW_KEYS = Object.freeze(['layout', 'difference', 'pitfalls', 'lightsOff', 'markers', 'wireframe', 'normalLines']);
+
+/** The pitfalls as the renderer takes them (NO_PITFALLS' shape, debugNaN off). */
+export function drawPitfalls(pitfalls) {
+  return { ...NO_PITFALLS, ...pitfalls };
+}
+
+export function anyPitfall(pitfalls) {
+  return PITFALL_NAMES.some((p) => pitfalls[p]);
+}
+
+/** The scene that is drawn: the state's scene less the lights that are switched off. */
+export function drawnScene(scene, view) {
+  if (!view.lightsOff.length) return scene;
+  return { ...scene, lights: scene.lights.filter((_, k) => !view.lightsOff.includes(k)) };
+}
+
+/** Why the picture has no shading, or null: no light at all, or ambient light only. */
+export function darkness(scene, view) {
+  const on = drawnScene(scene, view).lights;
+  if (scene.lights.length === 0) return 'No lights: the surface reflects nothing, so only the background is drawn. Add one under Lights (or choose a scene).';
+  if (on.length === 0) return `All ${scene.lights.length} lights are switched off: only the background is drawn. Switch one on under Lights.`;
+  if (on.every((L) => L.type === 'ambient')) return 'Ambient light only: every point gets the same ka·Ia, so the surface is one flat colour with no shading. Add a point, spot or directional light.';
+  return null;
+}
+
+/**
+ * The scene as a pane of `aspect` (width / height) draws it: a pane taller than it is wide
+ * keeps the scene's field of view across its width (a split pane or a phone held upright would
+ * otherwise crop the sides of what the camera frames).
+ */
+export function fitView(scene, aspect) {
+  const p = scene.camera.projection;
+  if (p.type !== 'perspective' || !(aspect < 1)) return scene;
+  const fovy = (2 * Math.atan(Math.tan((p.fovy * Math.PI) / 360) / aspect) * 180) / Math.PI;
+  return { ...scene, camera: { ...scene.camera, projection: { ...p, fovy: Math.min(fovy, 170) } } };
+}
+
+/**
+ * The panes of the canvas: for each, { kind, scene, mode, pitfalls, caption: { name, formula } },
+ * and with `size` ({ width, height } in pixels) its `rect` ({ x, width }) and its scene fitted
+ * to the pane (fitView).
+ */
+export function panes(state, size = null) {
+  const { scene, view } = state;
+  const drawn = drawnScene(scene, view);
+  const pit = drawPitfalls(view.pitfalls);
+  const kinds = VIEW_LAYOUTS[view.layout] ?? VIEW_LAYOUTS.single;
+  return kinds.map((kind, k) => {
+    const m = drawn.material;
+    let s = drawn, mode = drawn.shading, pitfalls = pit;
+    if (kind === 'phong-specular') s = { ...drawn, material: { ...m, specular: 'phong' } };
+    else if (kind === 'blinn-specular') s = { ...drawn, material: { ...m, specular: 'blinn-phong', alpha: 4 * m.alpha } };
+    else if (kind === 'correct') pitfalls = drawPitfalls(NO_PITFALL_SET);
+    else if (kind !== 'scene') mode = kind;
+    const pane = { kind, scene: s, mode, pitfalls };
+    const name = MODE_CAPTIONS[mode].name;
+    const title = { 'phong-specular': `${name}, Phong specular`, 'blinn-specular': `${name}, Blinn-Phong specular (4α)`, correct: `${name}, correct` }[kind] ?? null;
+    pane.caption = paneCaption(pane, { title: title ?? (view.layout === 'correct | with pitfalls' ? `${name}, with the pitfalls` : null) });
+    if (size) {
+      pane.rect = paneRect(k, kinds.length, size.width);
+      pane.scene = fitView(pane.scene, pane.rect.width / size.height);
+    }
+    return pane;
+  });
+}
+
+/** The x range of pane k of n in a width w (pixels): as the canvas is split. */
+export function paneRect(k, n, width) {
+  const x = Math.floor((k * width) / n);
+  return { x, width: Math.floor(((k + 1) * width) / n) - x };
+}
+
+/**
+ * A light so close to the mesh that its falloff multiplies it well past 1 there (the colour
+ * clips at white), or null: { k, distance, factor } for the worst such light. `worldPositions`:
+ * the mesh's vertices in world space (the nearest one gives the distance).
+ */
+export function glare(scene, view, worldPositions) {
+  let worst = null;
+  scene.lights.forEach((L, k) => {
+    if (!L.position || !L.attenuation || view.lightsOff.includes(k)) return;
+    const [a, b, c] = L.attenuation;
+    if (b === 0 && c === 0) return;
+    const [x, y, z] = L.position, P = worldPositions;
+    let d2 = Infinity;
+    for (let i = 0; i < P.length; i += 3) {
+      const dx = P[i] - x, dy = P[i + 1] - y, dz = P[i + 2] - z;
+      const e = dx * dx + dy * dy + dz * dz;
+      if (e < d2) d2 = e;
+    }
+    const d = Math.sqrt(d2);
+    const f = 1 / (a + b * d + c * d * d);
+    if (f > 2 && (!worst || f > worst.factor)) worst = { k, distance: d, factor: f };
+  });
+  return worst;
+}

@@ -1,0 +1,139 @@
+// The smaller views of the state: the page's layout classes (panel open, picture only), the
+// help, the probe's numbers, the generated GLSL, the falloff plots, and the status line that
+// tells a screen reader what changed (a mode, a layout, a pitfall; never a frame).
+import { MODE_CAPTIONS, PITFALL_CAPTIONS } from './captions.js';
+import { panes as panesOf, drawnScene, anyPitfall } from './state.js';
+import { probePixel } from './engine.js';
+import { plotAttenuation, plotSpot } from './plots.js';
+import { SHORTCUTS } from './shortcuts.js';
+import { PITFALL_NAMES } from '../program-features.js';
+
+const $ = (id) => document.getElementById(id);
+const f3 = (a) => `(${[...a].map((x) => x.toFixed(3)).join(', ')})`;
+const sum3 = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+
+/** The page's classes and the panel button: derived from view.panelOpen and view.chrome. */
+export function layoutView(state) {
+  const b = document.body.classList;
+  b.toggle('panel-open', state.view.panelOpen);
+  b.toggle('picture-only', !state.view.chrome);
+  const t = $('panel-toggle');
+  t.setAttribute('aria-expanded', String(state.view.panelOpen));
+  t.textContent = state.view.panelOpen ? 'Hide controls' : 'Controls';
+  $('chrome-hint').hidden = state.view.chrome;
+  $('help').hidden = !state.view.help;
+}
+
+export function fillHelp() {
+  $('help-list').replaceChildren(...SHORTCUTS.map(([key, what]) => {
+    const row = document.createElement('div');
+    const k = document.createElement('kbd');
+    k.textContent = key;
+    row.append(k, ` ${what}`);
+    return row;
+  }));
+}
+
+// The three terms of one light, summed over the lights: a vertex's colour split.
+function split(terms) {
+  return terms.reduce((acc, L) => ({ ambient: sum3(acc.ambient, L.ambient), diffuse: sum3(acc.diffuse, L.diffuse), specular: sum3(acc.specular, L.specular) }), { ambient: [0, 0, 0], diffuse: [0, 0, 0], specular: [0, 0, 0] });
+}
+
+/** The probe of the state's probed pixel (or null), computed from the state and the CPU mesh. */
+export function probeOf(state, mesh, size) {
+  const pr = state.view.probe;
+  if (!pr || !mesh || state.view.difference !== 'off') return null;
+  const pane = panesOf(state, size)[pr.pane];
+  if (!pane) return null;
+  const { rect } = pane;
+  const px = Math.min(rect.width - 1, Math.floor(pr.u * rect.width));
+  const py = Math.min(size.height - 1, Math.floor(pr.v * size.height));
+  const result = probePixel(pane.scene, mesh, { width: rect.width, height: size.height, mode: pane.mode, pitfalls: pane.pitfalls }, px, py);
+  return { pane, px: rect.x + px, py, result };
+}
+
+export function probeText(state, probe) {
+  const lines = [];
+  const r = probe?.result;
+  if (!probe) return '';
+  if (!r) return `No surface under this pixel (${probe.px}, ${probe.py}). Click or tap the surface.`;
+  const { pane } = probe;
+  const blinn = pane.scene.material.specular === 'blinn-phong';
+  lines.push(`${MODE_CAPTIONS[r.mode].name}, triangle ${r.triangle}, pixel (${probe.px}, ${probe.py}), evaluated at ${f3(r.evaluatedAt)} (eye space: the camera at the origin, looking down −z)`);
+  const on = PITFALL_NAMES.filter((p) => pane.pitfalls[p]);
+  if (on.length) lines.push(`with ${on.map((p) => PITFALL_CAPTIONS[p].replace('pitfall: ', '')).join('; ')}`);
+  if (r.vertexColors) {
+    lines.push('Gouraud lit the three vertices of this triangle and blends their colours:');
+    r.vertexColors.forEach((c, k) => {
+      const t = split(r.vertexTerms[k]);
+      lines.push(`  vertex ${k + 1}: ${f3(c)} = ambient ${f3(t.ambient)} + diffuse ${f3(t.diffuse)} + specular ${f3(t.specular)} (clamped to 1)`);
+    });
+    lines.push(`  blended with weights ${f3(r.barycentric)}.`);
+    lines.push('The per-pixel terms below are what Phong would compute at this pixel; Gouraud never computes them here:');
+  }
+  lines.push(`N = ${f3(r.normal)}   V = ${f3(r.view)}`);
+  r.lights.forEach((L, k) => {
+    if (L.type === 'ambient') { lines.push(`light ${k + 1} (ambient): ka·Ia = ${f3(L.ambient)}`); return; }
+    lines.push(`light ${k + 1} (${L.type}): L = ${f3(L.i)}  cos θ = ${L.costheta.toFixed(3)}  ${blinn ? `H = ${f3(L.h)}` : `R = ${f3(L.r)}`}  factor ${L.attenuation.toFixed(3)}`);
+    lines.push(`    ambient ${f3(L.ambient)}  diffuse ${f3(L.diffuse)}  specular ${f3(L.specular)}`);
+  });
+  lines.push(`colour = ${f3(r.color)} (×255: ${r.color.map((x) => Math.round(Math.min(1, Math.max(0, x)) * 255)).join(', ')})`);
+  return lines.join('\n');
+}
+
+export function programView(state, renderer) {
+  $('program').hidden = !state.view.glsl;
+  if (!state.view.glsl) return;
+  const scene = drawnScene(state.scene, state.view);
+  let current;
+  try {
+    current = renderer.programFor(scene.shading, scene, { pitfalls: panesOf(state)[0].pitfalls });
+  } catch {
+    return; // a shader error: the message says it
+  }
+  const all = renderer.programs();
+  $('program-summary').textContent = `Generated program: ${scene.shading}${anyPitfall(state.view.pitfalls) ? ' with pitfalls' : ''}, ${all.length} program${all.length === 1 ? '' : 's'} compiled so far`;
+  $('program-list').replaceChildren(...all.map((p) => {
+    const row = document.createElement('div');
+    row.textContent = `${p.key === current.key ? '▶ ' : ''}${String(p.key).replace('|', ': ')} — compile ${p.compileMs.toFixed(1)} ms, link ${p.linkMs.toFixed(1)} ms`;
+    return row;
+  }));
+  if ($('glsl-vertex').textContent !== current.source.vertex) $('glsl-vertex').textContent = current.source.vertex;
+  if ($('glsl-fragment').textContent !== current.source.fragment) $('glsl-fragment').textContent = current.source.fragment;
+}
+
+// The falloff plots of the selected light (they mark the distance to the camera's `at`).
+export function plotsView(state) {
+  const { scene, view } = state;
+  const L = scene.lights[view.selectedLight] ?? scene.lights.find((l) => l.attenuation);
+  const show = view.plots && L && (L.attenuation || L.type === 'spot');
+  $('plots').hidden = !show;
+  if (!show) return;
+  const k = scene.lights.indexOf(L);
+  $('plots-title').textContent = `Light ${k + 1} (${L.type})${view.lightsOff.includes(k) ? ', switched off' : ''}`;
+  const distance = L.position ? Math.hypot(...L.position.map((x, i) => x - scene.camera.at[i])) : null;
+  $('plot-attenuation').hidden = !L.attenuation;
+  if (L.attenuation) plotAttenuation($('plot-attenuation'), L.attenuation, { dMax: Math.max(4, Math.ceil((distance ?? 0) * 1.5)), distance });
+  $('plot-spot').hidden = L.type !== 'spot';
+  if (L.type === 'spot') plotSpot($('plot-spot'), L.exponent, L.cutoff);
+}
+
+// What a screen reader hears: a sentence when something the picture is about changes.
+export function announcement(state, previous) {
+  if (!previous) return null;
+  const s = state.scene, p = previous.scene, v = state.view, q = previous.view;
+  const said = [];
+  if (s.shading !== p.shading) said.push(`${MODE_CAPTIONS[s.shading].name} shading`);
+  if (s.material.specular !== p.material.specular) said.push(`${s.material.specular === 'phong' ? 'Phong' : 'Blinn-Phong'} specular`);
+  if (v.layout !== q.layout) said.push(`views: ${v.layout}`);
+  if (v.difference !== q.difference) said.push(`difference map ${v.difference}`);
+  for (const name of PITFALL_NAMES) if (v.pitfalls[name] !== q.pitfalls[name]) said.push(`${PITFALL_CAPTIONS[name].replace('pitfall: ', '')} ${v.pitfalls[name] ? 'on' : 'off'}`);
+  if (v.wireframe !== q.wireframe) said.push(`wireframe ${v.wireframe}`);
+  if (v.markers !== q.markers) said.push(`light markers ${v.markers ? 'on' : 'off'}`);
+  if (v.chrome !== q.chrome) said.push(v.chrome ? 'controls shown' : 'picture only; press F or Escape for the controls');
+  if (v.panelOpen !== q.panelOpen) said.push(`controls ${v.panelOpen ? 'open' : 'closed'}`);
+  if (s.lights.length !== p.lights.length) said.push(`${s.lights.length} light${s.lights.length === 1 ? '' : 's'}`);
+  if (v.lightsOff.length !== q.lightsOff.length) said.push(`${s.lights.length - v.lightsOff.length} of ${s.lights.length} lights on`);
+  if (JSON.stringify(s.mesh) !== JSON.stringify(p.mesh)) said.push(`mesh: ${s.mesh.obj ?? s.mesh.shape}`);
+  return said.length ? `${said.join(', ')}.` : null;
+}

@@ -1,0 +1,258 @@
+// Scenes, not six edits: the presets, scene files opened and saved, a new mesh framed by the
+// camera, lights placed where they show and switched off, a black picture that says why, a
+// pitfall that changes nothing here and the preset where it does, zoom within its limits, and a
+// two-finger pinch on a touch screen.
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { writeFileSync, mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { startApp, openApp } from '../helpers/app-page.js';
+import { readScene } from '../../src/scene.js';
+
+let app, page;
+
+beforeAll(async () => {
+  app = await startApp({ width: 1024, height: 700 });
+  page = app.page;
+  await openApp(page, app.url);
+});
+
+afterAll(async () => {
+  await app?.close();
+});
+
+const settled = () => page.evaluate(() => window.lab.settled());
+const commit = (change) => page.evaluate((c) => window.lab.commit(c), change);
+const snapshot = () => page.evaluate(() => { const s = window.lab.snapshot(); return { width: s.width, height: s.height, data: Array.from(s.data) }; });
+const differing = (a, b) => { let n = 0; for (let i = 0; i < a.data.length; i += 4) if (Math.abs(a.data[i] - b.data[i]) + Math.abs(a.data[i + 1] - b.data[i + 1]) + Math.abs(a.data[i + 2] - b.data[i + 2]) > 6) n++; return n; };
+const select = async (name, value) => {
+  const h = await page.evaluateHandle((label) => [...document.querySelectorAll('.lil-controller')].find((el) => el.querySelector('.lil-name')?.textContent === label)?.querySelector('select'), name);
+  await h.asElement().select(value);
+};
+const button = (label) => page.evaluate((l) => [...document.querySelectorAll('.lil-controller button, .lil-note button')].find((b) => b.textContent === l || b.textContent.startsWith(l)).click(), label);
+// Fractions of the picture that are surface (not background) and clipped white.
+const exposure = (img) => {
+  let surface = 0, white = 0;
+  for (let i = 0; i < img.data.length; i += 4) {
+    const s = img.data[i] + img.data[i + 1] + img.data[i + 2];
+    if (s > 12) surface++;
+    if (img.data[i] > 250 && img.data[i + 1] > 250 && img.data[i + 2] > 250) white++;
+  }
+  const n = img.width * img.height;
+  return { surface: surface / n, white: white / n };
+};
+
+describe('scenes and lights', () => {
+  it('loads each preset from the scenes menu, with its lesson, and none is blown out or black', async () => {
+    const names = await page.evaluate(() => [...[...document.querySelectorAll('.lil-controller')].find((el) => el.querySelector('.lil-name')?.textContent === 'scene').querySelectorAll('option')].map((o) => o.value).slice(1));
+    expect(names.length).toBeGreaterThanOrEqual(6);
+    for (const name of names) {
+      await select('scene', name);
+      await settled();
+      const e = exposure(await snapshot());
+      expect(e.surface, name).toBeGreaterThan(0.1);
+      expect(e.white, name).toBeLessThan(0.02);
+      expect(await page.$eval('#preset-note', (el) => el.textContent), name).toMatch(/\w+/);
+      expect(await page.$eval('#darkness', (el) => el.hidden), name).toBe(true);
+    }
+    // The lost highlight is the README's scene, in one step.
+    await select('scene', 'lost highlight (16 × 8 sphere)');
+    await settled();
+    const s = await page.evaluate(() => window.lab.scene);
+    expect([s.mesh.shape, s.mesh.segments, s.mesh.rings, s.material.alpha]).toEqual(['sphere', 16, 8, 32]);
+    expect(s.lights.map((L) => [L.position, L.attenuation])).toEqual([[[1, 1, 2], [1, 0, 0]]]);
+  });
+
+  it('frames the camera to a new mesh: the teapot\'s sphere is in view and whole, and the note says when a light is too close', async () => {
+    await page.evaluate(() => window.lab.loadPreset('teapot'));
+    await settled();
+    expect(await page.$eval('#darkness', (el) => el.hidden)).toBe(true);
+    await select('mesh', 'sphere');
+    await page.waitForFunction(() => window.lab.scene.mesh.shape === 'sphere');
+    await settled();
+    const cam = await page.evaluate(() => window.lab.scene.camera);
+    expect(cam.at).toEqual([0, 0, -1]); // the sphere's centre, under the scene's translate
+    const img = await snapshot();
+    // Whole: no surface pixel on the picture's border.
+    let border = 0;
+    for (let x = 0; x < img.width; x++) for (const y of [0, img.height - 1]) if (img.data[(y * img.width + x) * 4] > 12) border++;
+    expect(border).toBe(0);
+    expect(exposure(img).surface).toBeGreaterThan(0.2);
+    // The lecture's light is 0.6 from this sphere with 1/d²: the picture says why it is white.
+    expect(await page.$eval('#darkness', (el) => !el.hidden && el.textContent)).toMatch(/Light 1 is only 0\.60 from the surface.*clips at white/);
+  });
+
+  it('opens a scene file, says what is wrong with a bad one and keeps the scene, and saves the scene file', async () => {
+    const dir = mkdtempSync(path.join(tmpdir(), 'shading-lab-scenes-'));
+    const good = path.join(dir, 'cube.json');
+    writeFileSync(good, JSON.stringify({ mesh: { shape: 'cube' }, shading: 'flat', camera: { eye: [2, 1.5, 3] } }));
+    await (await page.$('#scene-file')).uploadFile(good);
+    await page.waitForFunction(() => window.lab.scene.mesh.shape === 'cube');
+    await settled();
+    expect(await page.evaluate(() => window.lab.scene.shading)).toBe('flat');
+    const before = await snapshot();
+    const sceneBefore = await page.evaluate(() => window.lab.scene);
+    const bad = path.join(dir, 'bad.json');
+    writeFileSync(bad, '{\n  "lights": [{ "type": "point", "Id": [1, 1, 1] }]\n}\n');
+    await (await page.$('#scene-file')).uploadFile(bad);
+    await page.waitForFunction(() => !document.getElementById('message').hidden);
+    expect(await page.$eval('#message-title', (el) => el.textContent)).toBe('Cannot open bad.json');
+    expect(await page.$eval('#message-text', (el) => el.textContent)).toMatch(/^bad\.json: lights\[0\]\.position: a point light needs a position/);
+    expect(await page.evaluate(() => window.lab.scene)).toEqual(sceneBefore);
+    expect(differing(before, await snapshot())).toBe(0);
+    await page.keyboard.press('Escape');
+    // A scene file naming a model the page does not have: the model's error, the scene stays.
+    await page.evaluate(() => window.lab.openSceneText(JSON.stringify({ mesh: { obj: 'models/missing.obj' } }), 'missing.json'));
+    expect(await page.$eval('#message-text', (el) => el.textContent)).toMatch(/models\/missing\.obj: no such model/);
+    expect(await page.evaluate(() => window.lab.scene)).toEqual(sceneBefore);
+    // Save: the download is the CLI's scene format and reads back to the same scene.
+    const saved = await page.evaluate(() => new Promise((resolve) => {
+      const orig = URL.createObjectURL;
+      URL.createObjectURL = (blob) => { URL.createObjectURL = orig; blob.text().then((t) => resolve({ type: blob.type, text: t })); return orig(blob); };
+      [...document.querySelectorAll('.lil-controller button')].find((b) => b.textContent === 'save scene file').click();
+    }));
+    expect(saved.type).toBe('application/json');
+    expect(readScene(saved.text, { source: 'saved' })).toEqual(sceneBefore);
+  });
+
+  it('places new lights where they show and apart, switches each off, and says why the picture is black', async () => {
+    await page.evaluate(() => window.lab.loadPreset('blinn-phong'));
+    // Without markers: a switched-off light keeps a grey one, and the pictures compare the lighting.
+    await commit({ view: { layout: 'single', markers: false } });
+    await settled();
+    await page.evaluate(() => document.querySelectorAll('.lil-gui.lil-closed > .lil-title').forEach((t) => t.click()));
+    const pictures = [await snapshot()];
+    for (let k = 0; k < 3; k++) {
+      await select('new light type', 'point');
+      await button('add light');
+      await settled();
+      pictures.push(await snapshot());
+      expect(differing(pictures[k], pictures[k + 1]), `light ${k + 2} adds a highlight`).toBeGreaterThan(200);
+    }
+    const { lights, camera } = await page.evaluate(() => window.lab.scene);
+    const fovy = (camera.projection.fovy * Math.PI) / 180;
+    const axis = camera.at.map((a, i) => a - camera.eye[i]);
+    const unit = (v) => { const l = Math.hypot(...v); return v.map((x) => x / l); };
+    for (const L of lights.slice(1)) {
+      // In view: within the vertical half-angle of the view axis, in front of the eye.
+      const to = unit(L.position.map((x, i) => x - camera.eye[i]));
+      expect(Math.acos(to.reduce((s, x, i) => s + x * unit(axis)[i], 0))).toBeLessThan(fovy / 2);
+    }
+    for (let a = 1; a < lights.length; a++) for (let b = 0; b < a; b++) expect(Math.hypot(...lights[a].position.map((x, i) => x - lights[b].position[i]))).toBeGreaterThan(0.5);
+    // Switched off from the panel: the picture without it, and back.
+    const boxes = await page.$$eval('.lil-controller.lil-boolean', (els) => els.filter((e) => e.querySelector('.lil-name').textContent === 'switched on').length);
+    expect(boxes).toBe(4);
+    await page.evaluate(() => [...document.querySelectorAll('.lil-controller.lil-boolean')].filter((e) => e.querySelector('.lil-name').textContent === 'switched on')[3].querySelector('input').click());
+    await settled();
+    expect(await page.evaluate(() => window.lab.view.lightsOff)).toEqual([3]);
+    expect(differing(pictures[3], await snapshot())).toBeGreaterThan(200);
+    expect(differing(pictures[2], await snapshot())).toBe(0); // as before the fourth light came
+    // Everything off: black, and the page says why.
+    await commit({ view: { lightsOff: [0, 1, 2, 3] } });
+    await settled();
+    expect(exposure(await snapshot()).surface).toBe(0);
+    expect(await page.$eval('#darkness', (el) => el.textContent)).toMatch(/All 4 lights are switched off/);
+    await commit({ view: { lightsOff: [] }, scene: { lights: [] } });
+    await settled();
+    expect(await page.$eval('#darkness', (el) => el.textContent)).toMatch(/^No lights: the surface reflects nothing/);
+    await commit({ view: { lightsOff: [], markers: true } });
+  });
+
+  it('says when a pitfall changes no pixel here, and opens the preset where it does', async () => {
+    await page.evaluate(() => window.lab.loadPreset('teapot'));
+    await settled();
+    await page.evaluate(() => document.querySelectorAll('.lil-gui.lil-closed > .lil-title').forEach((t) => t.click()));
+    const note = () => page.$eval('.pitfall-note[data-pitfall="modelMatrixNormals"]', (el) => ({ text: el.textContent, none: !el.querySelector('.no-effect').hidden, offer: !el.querySelector('.offer').hidden }));
+    expect((await note()).text).toMatch(/M\^-T/);
+    await page.evaluate(() => [...document.querySelectorAll('.lil-controller')].find((el) => el.querySelector('.lil-name')?.textContent === 'normals by M, not M^-T').querySelector('input').click());
+    await page.waitForFunction(() => !document.querySelector('.pitfall-note[data-pitfall="modelMatrixNormals"] .no-effect').hidden, { timeout: 5000 });
+    const n = await note();
+    expect(n.none && n.offer).toBe(true);
+    expect(n.text).toMatch(/In this scene it changes no pixel/);
+    await page.evaluate(() => document.querySelector('.pitfall-note[data-pitfall="modelMatrixNormals"] .offer').click());
+    await page.waitForFunction(() => window.lab.scene.transform.scale[1] !== 1);
+    await settled();
+    await new Promise((r) => setTimeout(r, 600)); // the check runs when the picture is idle
+    expect(await page.evaluate(() => [window.lab.view.layout, window.lab.view.pitfalls.modelMatrixNormals])).toEqual(['correct | with pitfalls', true]);
+    expect((await note()).none).toBe(false);
+    // The two panes, correct and with the pitfall, differ.
+    const img = await snapshot();
+    let d = 0;
+    const half = Math.floor(img.width / 2);
+    for (let y = 0; y < img.height; y++) for (let x = 0; x < half; x++) { const a = (y * img.width + x) * 4, b = a + half * 4; if (Math.abs(img.data[a] - img.data[b]) > 6) d++; }
+    expect(d).toBeGreaterThan(500);
+    // Each pitfall's preset shows it.
+    for (const name of ['noRenormalize', 'noMax', 'noSpecularGuard']) {
+      await page.evaluate((p) => document.querySelector(`.pitfall-note[data-pitfall="${p}"] .offer`).click(), name);
+      await settled();
+      await new Promise((r) => setTimeout(r, 600));
+      expect(await page.evaluate((p) => window.lab.view.pitfalls[p], name)).toBe(true);
+      expect(await page.$eval(`.pitfall-note[data-pitfall="${name}"] .no-effect`, (el) => el.hidden), name).toBe(true);
+    }
+  });
+
+  it('stops zooming just outside the mesh\'s bounding sphere and at 20 times its radius', async () => {
+    await page.evaluate(() => window.lab.loadPreset('lost-highlight'));
+    await commit({ view: { layout: 'single' } });
+    await settled();
+    const c = await page.evaluate(() => { const b = document.getElementById('view').getBoundingClientRect(); return { x: b.left + b.width / 2, y: b.top + b.height / 2 }; });
+    const dist = () => page.evaluate(() => Math.hypot(...window.lab.scene.camera.eye));
+    await page.mouse.move(c.x, c.y);
+    for (let k = 0; k < 40; k++) await page.mouse.wheel({ deltaY: -400 });
+    await settled();
+    const near = await dist();
+    expect(near).toBeGreaterThan(1); // the sphere's radius
+    expect(near).toBeLessThan(1.3);
+    for (let k = 0; k < 40; k++) await page.mouse.wheel({ deltaY: 400 });
+    await settled();
+    expect(await dist()).toBeCloseTo(20, 3);
+    // The keyboard on the focused picture: + zooms in, the arrows orbit.
+    await page.focus('#view');
+    await page.keyboard.press('+');
+    expect(await dist()).toBeLessThan(20);
+    const eye = await page.evaluate(() => window.lab.scene.camera.eye);
+    await page.keyboard.press('ArrowLeft');
+    expect(await page.evaluate(() => window.lab.scene.camera.eye)).not.toEqual(eye);
+    await page.keyboard.press('r');
+  });
+
+  it('zooms with a two-finger pinch and pans with two fingers on a touch screen', async () => {
+    await page.setViewport({ width: 390, height: 844, deviceScaleFactor: 1, isMobile: true, hasTouch: true });
+    await page.evaluate(() => window.lab.loadPreset('lost-highlight'));
+    await settled();
+    const c = await page.evaluate(() => { const b = document.getElementById('view').getBoundingClientRect(); return { x: b.left + b.width / 2, y: b.top + b.height / 2 }; });
+    const cdp = await page.createCDPSession();
+    const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+    const cam = () => page.evaluate(() => window.lab.scene.camera);
+    const d = (k) => Math.hypot(...k.eye.map((x, i) => x - k.at[i]));
+    const before = await cam();
+    // Fingers 60 px apart move to 120 px apart: half as far.
+    await touch('touchStart', [[c.x - 30, c.y], [c.x + 30, c.y]]);
+    for (let s = 1; s <= 6; s++) await touch('touchMove', [[c.x - 30 - 5 * s, c.y], [c.x + 30 + 5 * s, c.y]]);
+    await touch('touchEnd', []);
+    await settled();
+    const pinched = await cam();
+    expect(d(pinched)).toBeCloseTo(d(before) / 2, 1);
+    expect(d(pinched)).toBeGreaterThan(1); // and not into the sphere
+    // Two fingers moving together: a pan (at moves), the distance kept.
+    await touch('touchStart', [[c.x - 40, c.y], [c.x + 40, c.y]]);
+    for (let s = 1; s <= 5; s++) await touch('touchMove', [[c.x - 40 + 12 * s, c.y + 8 * s], [c.x + 40 + 12 * s, c.y + 8 * s]]);
+    await touch('touchEnd', []);
+    await settled();
+    const panned = await cam();
+    expect(panned.at).not.toEqual(pinched.at);
+    expect(d(panned)).toBeCloseTo(d(pinched), 3);
+    // One finger orbits.
+    await touch('touchStart', [[c.x, c.y]]);
+    for (let s = 1; s <= 5; s++) await touch('touchMove', [[c.x + 15 * s, c.y]]);
+    await touch('touchEnd', []);
+    await settled();
+    const orbited = await cam();
+    expect(orbited.eye).not.toEqual(panned.eye);
+    expect(orbited.at).toEqual(panned.at);
+  });
+
+  it('logged no console error', () => {
+    expect(app.problems).toEqual([]);
+  });
+});

@@ -1,0 +1,284 @@
+// One state, every view derived from it, in Chromium as a user would drive it: shortcuts that
+// work after any panel click, a link that reopens the same pixels (split layout, difference map,
+// pitfalls) and Back, captions that name what each pane draws, a probe that follows the state,
+// and a difference map computed off the main thread (long tasks observed).
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { startApp, openApp } from '../helpers/app-page.js';
+
+let app, page;
+
+beforeAll(async () => {
+  app = await startApp({ width: 1024, height: 700 });
+  page = app.page;
+  await openApp(page, app.url);
+});
+
+afterAll(async () => {
+  await app?.close();
+});
+
+const settled = (p = page) => p.evaluate(() => window.lab.settled());
+const state = (p = page) => p.evaluate(() => window.lab.state);
+const commit = (change) => page.evaluate((c) => window.lab.commit(c), change);
+const picture = (p = page) => p.evaluate(() => {
+  const s = window.lab.snapshot();
+  const h = window.lab.heat;
+  return { width: s.width, height: s.height, data: Array.from(s.data), heat: h && Array.from(h.image.data) };
+});
+const control = async (name, selector) => {
+  const h = await page.evaluateHandle((label, sel) => [...document.querySelectorAll('.lil-controller')].find((el) => el.querySelector('.lil-name')?.textContent === label)?.querySelector(sel) ?? null, name, selector);
+  if (!h.asElement()) throw new Error(`no "${name}" control`);
+  return h.asElement();
+};
+const openFolders = () => page.evaluate(() => document.querySelectorAll('.lil-gui.lil-closed > .lil-title').forEach((t) => t.click()));
+// Pixels of pane k of n that differ between two snapshots.
+const paneDiff = (a, b, k, n) => {
+  let d = 0;
+  const x0 = Math.floor((k * a.width) / n), x1 = Math.floor(((k + 1) * a.width) / n);
+  for (let y = 0; y < a.height; y++) for (let x = x0; x < x1; x++) {
+    const o = (y * a.width + x) * 4;
+    if (Math.abs(a.data[o] - b.data[o]) + Math.abs(a.data[o + 1] - b.data[o + 1]) + Math.abs(a.data[o + 2] - b.data[o + 2]) > 6) d++;
+  }
+  return d;
+};
+
+describe('one state in Chromium', () => {
+  it('after a click on any panel checkbox (or a choice in a menu), pressing 2 switches to Gouraud', async () => {
+    await openFolders();
+    await new Promise((r) => setTimeout(r, 400));
+    const boxes = await page.$$eval('.lil-controller.lil-boolean input', (els) => els.map((e, k) => k));
+    expect(boxes.length).toBeGreaterThanOrEqual(9);
+    for (const k of boxes) {
+      await commit({ scene: { shading: 'phong' } });
+      const box = (await page.$$('.lil-controller.lil-boolean input'))[k];
+      await box.click();
+      expect(await page.evaluate(() => document.activeElement?.type)).toBe('checkbox');
+      await page.keyboard.press('2');
+      expect(await page.evaluate(() => window.lab.scene.shading), `checkbox ${k}`).toBe('gouraud');
+      await box.click(); // back as it was
+    }
+    // A <select> keeps the focus too: its letter-jump must not eat the key.
+    const select = await control('specular model', 'select');
+    await select.select('phong');
+    await select.focus();
+    await page.keyboard.press('3');
+    expect(await page.evaluate(() => window.lab.scene.shading)).toBe('phong');
+    expect(await page.evaluate(() => window.lab.scene.material.specular)).toBe('phong');
+    // A number typed into the panel keeps its digits.
+    const alpha = await control('α (shininess)', 'input');
+    await alpha.click({ count: 3 });
+    await alpha.type('2');
+    await alpha.press('Enter');
+    await page.waitForFunction(() => window.lab.scene.material.alpha === 2);
+    expect(await page.evaluate(() => window.lab.scene.shading)).toBe('phong');
+    await commit({ scene: { material: { alpha: 10 } } });
+  });
+
+  it('closes the help, the probe, an error and picture-only mode with Escape, one at a time', async () => {
+    await page.evaluate(() => document.activeElement?.blur()); // out of the α field the last test typed in
+    await page.keyboard.press('?');
+    expect(await page.$eval('#help', (el) => el.hidden)).toBe(false);
+    await page.keyboard.press('Escape');
+    expect(await page.$eval('#help', (el) => el.hidden)).toBe(true);
+    const c = await page.evaluate(() => { const b = document.getElementById('view').getBoundingClientRect(); return { x: b.left + b.width / 2, y: b.top + b.height / 2 }; });
+    await page.mouse.click(c.x, c.y);
+    expect(await page.$eval('#probe', (el) => el.hidden)).toBe(false);
+    await page.keyboard.press('f');
+    await page.keyboard.press('Escape');
+    expect(await page.evaluate(() => window.lab.view.chrome)).toBe(true);
+    expect(await page.$eval('#probe', (el) => el.hidden)).toBe(false);
+    await page.keyboard.press('Escape');
+    expect(await page.$eval('#probe', (el) => el.hidden)).toBe(true);
+    await page.evaluate(() => window.lab.openSceneText('{"shading": "toon"}', 'toon.json'));
+    expect(await page.$eval('#message', (el) => el.hidden)).toBe(false);
+    await page.keyboard.press('Escape');
+    expect(await page.$eval('#message', (el) => el.hidden)).toBe(true);
+  });
+
+  it('a link copied with a split layout, a difference map and two pitfalls reopens with identical pixels; Back restores the previous view', async () => {
+    await page.evaluate(() => window.lab.loadPreset('lost-highlight'));
+    await page.evaluate(() => window.lab.setSize(240, 180));
+    await settled();
+    await openFolders();
+    await new Promise((r) => setTimeout(r, 400));
+    // As a user: the views menu, the difference map menu, two pitfall boxes.
+    await (await control('views', 'select')).select('flat | Gouraud | Phong');
+    await settled();
+    await (await control('difference map', 'select')).select('with pitfalls vs without');
+    await settled();
+    await (await control('no max(cos θ, 0)', 'input')).click();
+    await settled();
+    await new Promise((r) => setTimeout(r, 400)); // the URL is written a moment after a change
+    const before = await picture();
+    const beforeHash = await page.evaluate(() => location.hash);
+    await (await control('no renormalization (Phong)', 'input')).click();
+    await settled();
+    await page.waitForFunction((h) => location.hash !== h, {}, beforeHash);
+    const link = await page.evaluate(() => location.href);
+    const mine = await picture();
+    expect(mine.heat).not.toBe(null);
+    const s = await state();
+    expect([s.view.layout, s.view.difference, s.view.pitfalls.noMax, s.view.pitfalls.noRenormalize]).toEqual(['flat | Gouraud | Phong', 'with pitfalls vs without', true, true]);
+
+    // A new page from the link: the same state, the same pixels (canvas and map).
+    const other = await app.browser.newPage();
+    await other.setViewport({ width: 1024, height: 700 });
+    await openApp(other, link);
+    await other.evaluate(() => window.lab.setSize(240, 180));
+    await settled(other);
+    const t = await state(other);
+    expect(t.scene).toEqual(s.scene);
+    for (const key of ['layout', 'difference', 'pitfalls', 'lightsOff', 'markers', 'wireframe', 'normalLines']) expect(t.view[key], key).toEqual(s.view[key]);
+    const theirs = await picture(other);
+    expect(theirs.data).toEqual(mine.data);
+    expect(theirs.heat).toEqual(mine.heat);
+    // The split layout comes back when the map is switched off, in both pages alike.
+    await other.evaluate(() => window.lab.commit({ view: { difference: 'off' } }));
+    await settled(other);
+    expect(await other.$$eval('#captions .pane-caption', (els) => els.length)).toBe(3);
+    await other.close();
+
+    // Back: the view before the last change, and its pixels.
+    await page.goBack();
+    await page.waitForFunction(() => !window.lab.view.pitfalls.noRenormalize);
+    await settled();
+    expect(await page.evaluate(() => location.hash)).toBe(beforeHash);
+    expect((await state()).view.pitfalls.noMax).toBe(true);
+    const back = await picture();
+    expect(back.heat).toEqual(before.heat);
+    await page.goForward();
+    await page.waitForFunction(() => window.lab.view.pitfalls.noRenormalize);
+    await commit({ view: { difference: 'off', layout: 'single', pitfalls: { noMax: false, noRenormalize: false } } });
+    await page.evaluate(() => window.lab.setSize(null));
+  });
+
+  it('names in each pane\'s caption what that pane draws, for each pitfall and each specular model', async () => {
+    await page.evaluate(() => window.lab.loadPreset('lost-highlight'));
+    await commit({ view: { layout: 'flat | Gouraud | Phong', wireframe: 'off' } });
+    await settled();
+    const captions = () => page.$$eval('#captions .pane-caption', (els) => els.map((e) => e.textContent));
+    const PHRASES = {
+      noRenormalize: /not renormalized/,
+      modelMatrixNormals: /normals by M, not M\^-T/,
+      noMax: /no max\(…, 0\) on the diffuse term/,
+      noSpecularGuard: /no i·n > 0 guard/,
+    };
+    for (const specular of ['phong', 'blinn-phong']) {
+      await commit({ scene: { material: { specular } } });
+      const term = specular === 'phong' ? /max\(r·v, 0\)\^32/ : /max\(n(_f)?·h, 0\)\^32/;
+      const plain = await captions();
+      expect(plain.map((c) => c.split(':')[0])).toEqual(['Flat', 'Gouraud', 'Phong']);
+      for (const c of plain) { expect(c).toMatch(term); expect(c).not.toMatch(/pitfall/); }
+      if (specular === 'blinn-phong') for (const c of plain) expect(c).toMatch(/h = \(i \+ v\)\/\|i \+ v\|/);
+      expect(plain[1]).toMatch(/lit at each vertex/);
+      expect(plain[2]).toMatch(/renormalized; lit per pixel/);
+      for (const [name, phrase] of Object.entries(PHRASES)) {
+        await commit({ view: { pitfalls: { [name]: true } } });
+        const c = await captions();
+        // No renormalization exists only where something is interpolated and used per pixel: Phong.
+        const panes = name === 'noRenormalize' ? [2] : [0, 1, 2];
+        for (let k = 0; k < 3; k++) {
+          if (panes.includes(k)) expect(c[k], `${specular} ${name} pane ${k}`).toMatch(phrase);
+          else expect(c[k], `${specular} ${name} pane ${k}`).not.toMatch(phrase);
+        }
+        if (name === 'noRenormalize') expect(c[2]).not.toMatch(/interpolated and renormalized/);
+        await commit({ view: { pitfalls: { [name]: false } } });
+      }
+    }
+    // And the picture agrees with the captions: no renormalization changes the Phong pane only.
+    await commit({ scene: { material: { specular: 'phong' } } });
+    await settled();
+    const a = await picture();
+    await commit({ view: { pitfalls: { noRenormalize: true } } });
+    await settled();
+    const b = await picture();
+    expect([paneDiff(a, b, 0, 3), paneDiff(a, b, 1, 3)]).toEqual([0, 0]);
+    expect(paneDiff(a, b, 2, 3)).toBeGreaterThan(100);
+    await commit({ view: { pitfalls: { noRenormalize: false }, layout: 'single' } });
+  });
+
+  it('the probe follows a mode change and an orbit, marks its pixel, and splits Gouraud\'s vertex colours', async () => {
+    await page.evaluate(() => window.lab.loadPreset('lost-highlight'));
+    await commit({ view: { layout: 'single', wireframe: 'off' }, scene: { shading: 'phong' } });
+    await settled();
+    const c = await page.evaluate(() => { const b = document.getElementById('view').getBoundingClientRect(); return { x: b.left + b.width * 0.55, y: b.top + b.height * 0.42, left: b.left, top: b.top }; });
+    await page.mouse.click(c.x, c.y);
+    await settled();
+    const text = () => page.$eval('#probe-text', (el) => el.textContent);
+    const phong = await text();
+    expect(phong).toMatch(/^Phong, triangle \d+/);
+    // The mark: opaque pixels of the overlay around the probed point.
+    const marked = await page.evaluate(({ x, y, left, top }) => {
+      const o = document.getElementById('overlay');
+      const d = o.getContext('2d').getImageData(Math.round(x - left) - 8, Math.round(y - top) - 8, 17, 17).data;
+      let n = 0; for (let i = 3; i < d.length; i += 4) if (d[i] > 0) n++;
+      return n;
+    }, c);
+    expect(marked).toBeGreaterThan(20);
+    await page.keyboard.press('2');
+    await settled();
+    const gouraud = await text();
+    expect(gouraud).toMatch(/^Gouraud, triangle \d+/);
+    for (const k of [1, 2, 3]) expect(gouraud).toMatch(new RegExp(`vertex ${k}: \\(.*\\) = ambient \\(.*\\) \\+ diffuse \\(.*\\) \\+ specular \\(`));
+    expect(gouraud).toMatch(/The per-pixel terms below are what Phong would compute at this pixel/);
+    // The probe's colour is the pixel's, within 3/255, before and after an orbit.
+    const check = async () => {
+      const r = await page.evaluate(() => window.lab.probe);
+      const img = await picture();
+      const v = await page.evaluate(() => window.lab.view.probe);
+      const px = Math.floor(v.u * img.width), py = Math.floor(v.v * img.height);
+      const o = (py * img.width + px) * 4;
+      for (let k = 0; k < 3; k++) expect(Math.abs(img.data[o + k] - Math.min(1, r.color[k]) * 255)).toBeLessThanOrEqual(3);
+    };
+    await check();
+    await page.mouse.move(c.x - 120, c.y + 60);
+    await page.mouse.down();
+    await page.mouse.move(c.x - 60, c.y + 40, { steps: 6 });
+    await page.mouse.up();
+    await settled();
+    const orbited = await text();
+    expect(orbited).toMatch(/^Gouraud/);
+    expect(orbited).not.toBe(gouraud);
+    await check();
+    await page.keyboard.press('Escape');
+  });
+
+  it('computes the exact difference map in a worker: no long task over 50 ms, progress shown, stale results dropped', async () => {
+    // The teapot has no closed form: its exact reference is a float64 rasterization.
+    await page.evaluate(() => window.lab.loadPreset('teapot'));
+    await page.evaluate(() => window.lab.setSize(400, 300));
+    await settled();
+    await page.evaluate(() => {
+      window.longTasks = [];
+      window.longTaskObserver = new PerformanceObserver((list) => { for (const e of list.getEntries()) window.longTasks.push(e.duration); });
+      window.longTaskObserver.observe({ type: 'longtask' });
+    });
+    await commit({ view: { difference: 'mode vs exact reference' } });
+    // While it is computed the legend says so.
+    const progress = await page.evaluate(() => !document.getElementById('heat-progress').hidden || window.lab.heat !== null);
+    expect(progress).toBe(true);
+    // Three changes in a row: the first two answers are stale when they come back.
+    for (const alpha of [12, 14, 16]) await commit({ scene: { material: { alpha } } });
+    await settled();
+    const heat = await page.evaluate(() => ({ what: window.lab.heat.what, max: window.lab.heat.max, mean: window.lab.heat.mean, workerMs: window.lab.heat.workerMs, referenceMs: window.lab.heat.referenceMs }));
+    const longTasks = await page.evaluate(() => { window.longTaskObserver.disconnect(); return window.longTasks; });
+    console.log(`exact difference map at 400×300: reference ${heat.referenceMs.toFixed(0)} ms and map ${heat.workerMs.toFixed(0)} ms in the worker; long tasks on the page: ${longTasks.length ? longTasks.map((d) => d.toFixed(0)).join(', ') : 'none'} ms`);
+    // The work would have blocked the page: it took longer than 50 ms, in the worker.
+    expect(heat.workerMs).toBeGreaterThan(50);
+    expect(Math.max(0, ...longTasks)).toBeLessThan(50);
+    expect(heat.what).toBe('|phong − exact|');
+    // What is shown is the answer for the last state: asking again for it gives the same map.
+    await commit({ view: { difference: 'off' } });
+    await settled();
+    await commit({ view: { difference: 'mode vs exact reference' } });
+    await settled();
+    const again = await page.evaluate(() => ({ max: window.lab.heat.max, mean: window.lab.heat.mean }));
+    expect(again).toEqual({ max: heat.max, mean: heat.mean });
+    await commit({ view: { difference: 'off' } });
+    await page.evaluate(() => window.lab.setSize(null));
+  });
+
+  it('logged no console error', () => {
+    expect(app.problems).toEqual([]);
+  });
+});
