@@ -16,8 +16,8 @@ varying float v_bad;  // 1 where this vertex computed a NaN or an overflow
 
 void main() {
   vec3 c = (u_modelView * vec4(a_centroid, 1.0)).xyz;
-  vec3 n = normalize(u_normalMatrix * a_normal);
   vec3 v = normalize(-c);
+  vec3 n = FACE_VIEWER(normalize(u_normalMatrix * a_normal), v);
   vec3 R = lighting(c, n, v);
   v_color = clamp(R, 0.0, 1.0);
 #if DEBUG_NAN

@@ -14,11 +14,18 @@ varying float v_bad;  // 1 where this vertex computed a NaN or an overflow
 
 void main() {
   vec4 p = u_modelView * vec4(a_position, 1.0);
-  // Renormalize: M^-T of a scaled modelview does not keep unit length.
-  vec3 n = normalize(u_normalMatrix * a_normal);
   vec3 v = normalize(-p.xyz);
+  // Renormalize: M^-T of a scaled modelview does not keep unit length.
+  vec3 n = FACE_VIEWER(normalize(u_normalMatrix * a_normal), v);
   vec3 R = lighting(p.xyz, n, v);
+#if CLAMP_VERTEX_COLOR
+  // Each corner's colour is clamped before the rasterizer blends them: what the lab draws.
   v_color = clamp(R, 0.0, 1.0);
+#else
+  // The textbook's demos blend the unclamped colours (a corner at 1.4 brightens its
+  // neighbours); the framebuffer clamps each pixel at the end.
+  v_color = R;
+#endif
 #if DEBUG_NAN
   v_bad = isBad(R) || isBad(n) || isBad(p.xyz) ? 1.0 : 0.0;
 #endif

@@ -8,6 +8,8 @@ varying float v_bad;
 #endif
 
 void main() {
+  // A fixed-point framebuffer clamps gl_FragColor to [0, 1]: a Gouraud colour left unclamped
+  // at the corners (gouraud.clampVertexColor false) is clamped here, per pixel.
   gl_FragColor = vec4(v_color, 1.0);
 #if DEBUG_NAN
   if (v_bad > 0.0 || isBad(v_color)) gl_FragColor = DEBUG_COLOR;

@@ -10,6 +10,16 @@
 // specialization buys: npm run bench -- lighting).
 #include "phong-reflection.glsl"
 
+// material.twoSided: a surface lit on both sides. Seen from behind (its normal facing away from
+// the eye, n . v < 0) the normal is turned toward the viewer, so an open mesh's far side is lit
+// as its near side would be (the Cornell box from outside, the back of a sheet). Without it
+// the lecture's one-sided model leaves such faces in their ambient term.
+#if TWO_SIDED
+#define FACE_VIEWER(n, v) (dot(n, v) < 0.0 ? -(n) : (n))
+#else
+#define FACE_VIEWER(n, v) (n)
+#endif
+
 #if GENERIC_LIGHTS
 #include "lights-generic.glsl"
 #else

@@ -28,6 +28,7 @@ void main() {
   // exact: the position is affine across the triangle, so its interpolation is the true point.
   vec3 v = normalize(-v_position);
 #endif
+  n = FACE_VIEWER(n, v);
   vec3 R = lighting(v_position, n, v);
   gl_FragColor = vec4(clamp(R, 0.0, 1.0), 1.0);
 #if DEBUG_NAN

@@ -68,9 +68,11 @@ export function createFrame(F = Float32Array) {
   };
 }
 
-// World-space light L into eye-space slot S by the view matrix V.
+// Light L into eye-space slot S: a world-space light by the view matrix V; a light fixed to
+// the camera (space "eye", the textbook's demos, a miner's lamp) is in eye space already.
 function toEye(S, L, V) {
   S.type = L.type;
+  if (L.space === 'eye') V = IDENTITY;
   if (L.position) {
     const P = L.position, x = P[0], y = P[1], z = P[2];
     S.position[0] = V[0] * x + V[4] * y + V[8] * z + V[12];
@@ -97,6 +99,7 @@ function toEye(S, L, V) {
   if (L.attenuation) S.attenuation.set(L.attenuation); else S.attenuation.set(NO_FALLOFF);
 }
 const NO_FALLOFF = Object.freeze([1, 0, 0]);
+const IDENTITY = Object.freeze([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
 
 function setSource(sources, k, S) {
   const o = 4 * k;
@@ -108,11 +111,12 @@ function setSource(sources, k, S) {
 }
 
 /**
- * The frame of `scene` drawn into a width x height viewport in `mode`, with `pitfalls` on;
+ * The frame of `scene` drawn into a width x height viewport in `mode`, with `pitfalls` on
+ * (default: the scene file's own `pitfalls`);
  * `closed`: the mesh is closed (its back faces are culled); `generic`: the generic light
  * program. Fills and returns `out`.
  */
-export function frameOf(scene, { width, height, mode = scene.shading, pitfalls = NO_PITFALLS, generic = false, closed = true } = {}, out = createFrame()) {
+export function frameOf(scene, { width, height, mode = scene.shading, pitfalls = scene.pitfalls ?? NO_PITFALLS, generic = false, closed = true } = {}, out = createFrame()) {
   if (!(width > 0 && height > 0)) throw new RangeError(`frameOf: width and height must be positive, got ${width} x ${height}`);
   out.width = width; out.height = height; out.mode = mode; out.pitfalls = pitfalls; out.scene = scene;
   out.material = scene.material; out.background = scene.background;

@@ -7,7 +7,7 @@
 import { pickTriangle } from './pick.js';
 import { pixelRay } from './rays.js';
 import { faceNormals as computeFaceNormals } from './normals.js';
-import { incidence, halfway, phongReflection, normalize } from './lighting.js';
+import { incidence, halfway, phongReflection, normalize, clamp01 } from './lighting.js';
 import { FLOAT64 } from './reference/precision.js';
 import { frameInverses } from './reference/space.js';
 import { shaderStage, shade } from './reference/shade.js';
@@ -98,6 +98,7 @@ export function probe(frame, mesh, px, py) {
       out.vertexTerms.push(lightTerms(stage, P[k], n, v));
     }
     out.color = blend(w, ...out.vertexColors);
+    if (!stage.clamp) clamp01(out.color, out.color); // the framebuffer clamps unclamped corners' blend
     // What Phong would compute at this pixel, for comparison (the caller says so).
     const p = blend(w, ...P);
     const n = normalize([0, 0, 0], blend(w, ...Ns));

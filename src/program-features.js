@@ -53,6 +53,9 @@ export function sceneFeatures(scene, out = {}) {
   const ks = scene.material.ks;
   out.specular = ks[0] > 0 || ks[1] > 0 || ks[2] > 0 ? 1 : 0;
   out.blinnPhong = out.specular && scene.material.specular === 'blinn-phong' ? 1 : 0;
+  out.twoSided = scene.material.twoSided ? 1 : 0;
+  // The lab clamps each Gouraud vertex colour before interpolating; the textbook's demos do not.
+  out.clampVertexColor = scene.gouraud?.clampVertexColor === false ? 0 : 1;
   return out;
 }
 
@@ -61,7 +64,8 @@ export function sceneFeatures(scene, out = {}) {
  * integers, same program. Computed every frame without allocating.
  */
 export function programSignature(f, mode, generic = false, pit = NO_PITFALLS) {
-  const pitfalls = (pit.noRenormalize && mode === 'phong' ? 1 << 21 : 0) | (pit.noMax ? 1 << 22 : 0) | (pit.noSpecularGuard ? 1 << 23 : 0) | (pit.debugNaN ? 1 << 24 : 0);
+  const pitfalls = (pit.noRenormalize && mode === 'phong' ? 1 << 21 : 0) | (pit.noMax ? 1 << 22 : 0) | (pit.noSpecularGuard ? 1 << 23 : 0) | (pit.debugNaN ? 1 << 24 : 0) |
+    (f.twoSided ? 1 << 18 : 0) | (mode === 'gouraud' && f.clampVertexColor === 0 ? 1 << 19 : 0);
   if (generic) return (1 << 20) | MODE_INDEX[mode] | pitfalls;
   return MODE_INDEX[mode] | (f.point << 2) | (f.spot << 6) | (f.directional << 10) |
     (f.ambient << 14) | (f.specular << 15) | (f.blinnPhong << 16) | (f.attenuation << 17) | pitfalls;
@@ -69,7 +73,12 @@ export function programSignature(f, mode, generic = false, pit = NO_PITFALLS) {
 
 /** The #defines for a mode and a scene's features (see shaders/lights.glsl). A new object. */
 export function programDefines(f, mode, generic = false, pit = NO_PITFALLS) {
-  const pitfalls = { PITFALL_NO_MAX: pit.noMax ? 1 : 0, PITFALL_NO_GUARD: pit.noSpecularGuard ? 1 : 0, DEBUG_NAN: pit.debugNaN ? 1 : 0 };
+  const pitfalls = {
+    PITFALL_NO_MAX: pit.noMax ? 1 : 0, PITFALL_NO_GUARD: pit.noSpecularGuard ? 1 : 0, DEBUG_NAN: pit.debugNaN ? 1 : 0,
+    TWO_SIDED: f.twoSided ? 1 : 0,
+    // Only Gouraud interpolates colours that could exceed [0, 1] (flat's three corners agree).
+    CLAMP_VERTEX_COLOR: mode === 'gouraud' && f.clampVertexColor === 0 ? 0 : 1,
+  };
   const noRenormalize = Boolean(pit.noRenormalize) && mode === 'phong';
   if (generic) return { GENERIC_LIGHTS: 1, MAX_LIGHTS, SPECULAR: 1, BLINN_PHONG: 0, HALFWAY_VARYINGS: 0, ATTENUATION: 1, LIGHT_DIR_VARYINGS: 0, PITFALL_NO_RENORMALIZE: 0, ...pitfalls };
   const lit = f.point + f.spot + f.directional;

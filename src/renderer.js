@@ -135,7 +135,7 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
   }
 
   /** The program a mode and scene need (compiled on first use): for tools and tests. */
-  function programFor(mode, scene, { generic = false, pitfalls = NO_PITFALLS } = {}) {
+  function programFor(mode, scene, { generic = false, pitfalls = scene.pitfalls ?? NO_PITFALLS } = {}) {
     return compiled(programOf(sceneFeatures(scene), mode, generic, pitfalls));
   }
 
@@ -220,7 +220,7 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
    * the lecture's mistakes on purpose (program-features.js: NO_PITFALLS). The frame is
    * src/frame.js's, computed into scratch storage: drawing allocates nothing.
    */
-  function draw(gpu, scene, { x = 0, y = 0, width, height, mode = scene.shading, generic = false, pitfalls = NO_PITFALLS } = {}) {
+  function draw(gpu, scene, { x = 0, y = 0, width, height, mode = scene.shading, generic = false, pitfalls = scene.pitfalls ?? NO_PITFALLS } = {}) {
     frameOf(scene, { width, height, mode, generic, pitfalls, closed: gpu ? gpu.closed : true }, scratchFrame);
     drawFrame(gpu, scratchFrame, { x, y });
   }

@@ -22,7 +22,7 @@
 //                   (a visibility pass first, so hidden fragments are never shaded)
 import { faceNormals, vertexNormals } from '../normals.js';
 import { isClosed } from '../mesh/closed.js';
-import { halfway, normalize } from '../lighting.js';
+import { halfway, normalize, clamp01 } from '../lighting.js';
 import { frameOf, createFrame } from '../frame.js';
 import { NO_PITFALLS, SHADING_MODES } from '../program-features.js';
 import { shaderStage, shade } from './shade.js';
@@ -79,7 +79,7 @@ const farDist = (D, o) => D[o + 3] - D[o + 2];  // z <= w
  * color } in Gouraud; { face, weights, p, n, halfways } in Phong (eye space, n not normalized,
  * as phong.frag receives them; halfways by scene light index, or null).
  */
-export function rasterize(scene, mesh, { width, height, mode = scene.shading, precision = 'float64', halfway: halfwayMode = 'varyings', subpixelBits = 8, pitfalls = NO_PITFALLS } = {}) {
+export function rasterize(scene, mesh, { width, height, mode = scene.shading, precision = 'float64', halfway: halfwayMode = 'varyings', subpixelBits = 8, pitfalls = scene.pitfalls ?? NO_PITFALLS } = {}) {
   if (!SHADING_MODES.includes(mode)) throw new RangeError(`rasterize: unknown mode "${mode}"`);
   const closed = mesh.closed ?? isClosed(mesh);
   const stages = precisionStages(precision);
@@ -330,6 +330,8 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
       c[0] = Rf(l0 * D[o0] + l1 * D[o1] + l2 * D[o2]);
       c[1] = Rf(l0 * D[o0 + 1] + l1 * D[o1 + 1] + l2 * D[o2 + 1]);
       c[2] = Rf(l0 * D[o0 + 2] + l1 * D[o1 + 2] + l2 * D[o2 + 2]);
+      // Unclamped corners (CLAMP_VERTEX_COLOR 0): the framebuffer clamps the blend.
+      if (!vs.clamp) clamp01(c, c);
     } else {
       for (let j = 0; j < 3; j++) {
         p[j] = Rf(l0 * D[o0 + j] + l1 * D[o1 + j] + l2 * D[o2 + j]);

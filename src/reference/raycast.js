@@ -168,7 +168,7 @@ export function surfaceAt(caster, shape, px, py, out = { t: 0, p: [0, 0, 0], n: 
  * the frame and the program have them (no max, no guard, normals by M; no renormalization has
  * nothing to act on: the exact normal is unit). Returns an image (image.js).
  */
-export function raycast(scene, { width, height, precision = 'float64', shape = analyticShape(scene.mesh), pitfalls = NO_PITFALLS } = {}) {
+export function raycast(scene, { width, height, precision = 'float64', shape = analyticShape(scene.mesh), pitfalls = scene.pitfalls ?? NO_PITFALLS } = {}) {
   if (!shape) throw new Error(`raycast: the mesh ${JSON.stringify(scene.mesh)} has no analytic surface`);
   const stages = precisionStages(precision);
   const frame = frameOf(scene, { width, height, mode: 'phong', pitfalls: { ...pitfalls, noRenormalize: false } }, createFrame(stages.uniforms));

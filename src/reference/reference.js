@@ -42,7 +42,7 @@ function meshOf(spec) {
  * image { width, height, data, color, coverage } (image.js) and `method`: 'raycast' or
  * 'rasterize'. `pitfalls` (program-features.js) are honoured as the GPU's program has them.
  */
-export function referenceImage(scene, mesh, { width, height, mode = 'exact', precision = 'float64', subpixelBits, pitfalls = NO_PITFALLS } = {}) {
+export function referenceImage(scene, mesh, { width, height, mode = 'exact', precision = 'float64', subpixelBits, pitfalls = scene.pitfalls ?? NO_PITFALLS } = {}) {
   if (!REFERENCE_MODES.includes(mode)) throw new RangeError(`referenceImage: mode must be one of ${REFERENCE_MODES.join(', ')}, got "${mode}"`);
   if (!(width > 0 && height > 0)) throw new RangeError('referenceImage: width and height are required');
   if (mode === 'exact') {

@@ -37,12 +37,17 @@ export function shaderStage(frame, ar) {
     material: roundValues(frame.material, ar.round),
     // PITFALL_NO_RENORMALIZE: only Phong's fragment stage has it (program-features.js).
     noRenormalize: frame.program.defines.PITFALL_NO_RENORMALIZE === 1,
+    twoSided: frame.program.defines.TWO_SIDED === 1,
+    // gouraud.vert's CLAMP_VERTEX_COLOR: every other stage clamps what it outputs.
+    clamp: frame.program.defines.CLAMP_VERTEX_COLOR !== 0,
     n: [0, 0, 0], v: [0, 0, 0], p: [0, 0, 0], mv: [0, 0, 0], raw: [0, 0, 0],
   };
 }
 
 /**
- * out = clamp(lighting(p, normalize(n), normalize(-p)), 0, 1) in the stage's arithmetic. p and n
+ * out = clamp(lighting(p, normalize(n), normalize(-p)), 0, 1) in the stage's arithmetic (not
+ * clamped in a Gouraud vertex stage with CLAMP_VERTEX_COLOR 0; n turned toward the eye under
+ * TWO_SIDED). p and n
  * are rounded to it first (a varying or attribute read at that precision). `varyings`, when
  * given, are the interpolated per-light vectors (lighting.js: lightingVaryings) and, under the
  * no-renormalization pitfall, `view`: the interpolated unit v, used as is with n.
@@ -63,7 +68,12 @@ export function shade(out, stage, p, n, varyings = null) {
     stage.mv[0] = -q[0]; stage.mv[1] = -q[1]; stage.mv[2] = -q[2];
     normalize(stage.v, stage.mv, ar);
   }
+  if (stage.twoSided) {
+    // FACE_VIEWER of lights.glsl: seen from behind, the normal turns toward the eye.
+    const N = stage.n, V = stage.v;
+    if (R(R(R(N[0] * V[0]) + R(N[1] * V[1])) + R(N[2] * V[2])) < 0) { N[0] = -N[0]; N[1] = -N[1]; N[2] = -N[2]; }
+  }
   if (varyings) lightingVaryings(out, stage.lights, stage.material, q, stage.n, stage.v, varyings, ar);
   else lighting(out, stage.lights, stage.material, q, stage.n, stage.v, ar);
-  return clamp01(out, out);
+  return stage.clamp ? clamp01(out, out) : out;
 }

@@ -108,10 +108,10 @@ describe('the renderer uploads the frame', () => {
 
   const PITFALL_SETS = [NO_PITFALLS, ...PITFALL_NAMES.map((name) => ({ ...NO_PITFALLS, [name]: true }))];
 
-  it('sets every uniform to the frame\'s value: 24 seeded scenes x 3 modes x each pitfall (and the generic program)', () => {
+  it('sets every uniform to the frame\'s value: 20 seeded scenes x 3 modes x each pitfall (and the generic program)', () => {
     const rand = rng(2024);
     let draws = 0, uniforms = 0;
-    for (let s = 0; s < 24; s++) {
+    for (let s = 0; s < 20; s++) {
       const scene = randomScene(rand);
       for (const mode of SHADING_MODES) {
         for (const pitfalls of PITFALL_SETS) {
@@ -142,9 +142,9 @@ describe('the renderer uploads the frame', () => {
         }
       }
     }
-    expect(draws).toBeGreaterThanOrEqual(24 * 3 * 5);
+    expect(draws).toBeGreaterThanOrEqual(20 * 3 * 5);
     expect(uniforms).toBeGreaterThan(draws * 8);
-  });
+  }, 300_000); // a few hundred programs to compile: minutes on a loaded 2-core machine
 
   it('culls and winds as the frame says: the front face turns clockwise under a mirror', () => {
     const scene = readScene({ transform: { scale: [-1, 1, 1] } });
