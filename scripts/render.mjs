@@ -67,12 +67,25 @@ if (!process.env.DISPLAY && !process.env.SHADING_LAB_UNDER_XVFB) {
 }
 
 register('./raw-hooks.mjs', import.meta.url);
-const { readSceneFile, renderScene } = await import('../src/node/render.js');
+const { readSceneFile, renderScene, loadSceneMesh } = await import('../src/node/render.js');
 const { encodePNG } = await import('../src/node/headless.js');
+
+// The mesh's warnings (the OBJ reader's, an inside-out mesh turned, file normals that could not
+// be used) on stderr: the picture is made anyway, and the exit status stays 0.
+function printWarnings(scene, mesh) {
+  const source = scene.mesh.obj ?? `mesh "${scene.mesh.shape}"`;
+  const warnings = mesh.warnings ?? [];
+  for (const w of warnings) process.stderr.write(`render: warning: ${source}: ${w.line != null ? `line ${w.line}: ` : ''}${w.reason}\n`);
+  const more = (mesh.warningCount ?? warnings.length) - warnings.length;
+  if (more > 0) process.stderr.write(`render: warning: ${source}: ${more} more warning${more === 1 ? '' : 's'} not shown\n`);
+}
 
 try {
   const scene = await readSceneFile(args.scene);
-  const image = await renderScene(scene, { width, height, mode: args.mode ?? scene.shading, baseDir: path.dirname(path.resolve(args.scene)) });
+  const baseDir = path.dirname(path.resolve(args.scene));
+  const mesh = await loadSceneMesh(scene, baseDir);
+  printWarnings(scene, mesh);
+  const image = await renderScene(scene, { width, height, mode: args.mode ?? scene.shading, baseDir, mesh });
   await writeFile(args.out, encodePNG(image));
   process.stdout.write(`${args.out}: ${width}x${height}, ${args.mode ?? scene.shading}\n`);
 } catch (err) {
