@@ -1,6 +1,6 @@
 // Welding by a tolerance relative to the bounding-box diagonal, and exactly at 0.
 import { describe, it, expect } from 'vitest';
-import { weld, weldMap, WELD_TOLERANCE, sphere } from '../../src/index.js';
+import { weld, weldMap, sphere } from '../../src/index.js';
 
 // A sphere cut into triangle soup (every triangle its own 3 vertices), the copies of each
 // vertex moved by `jitter` in a direction of their own, and everything scaled by `scale`.
@@ -64,11 +64,31 @@ describe('weld', () => {
 
   it('merges each vertex into the nearest representative, not a chain', () => {
     // 0, 0.6h, 1.2h along x (h the tolerance): 0.6h joins 0, 1.2h is 1.2h from 0 and stays.
-    const h = WELD_TOLERANCE * 10; // the diagonal is 10 (the last vertex is at x = 10)
+    // h is the documented default, 1e-6 of the diagonal, written out (not read from
+    // WELD_TOLERANCE, so a wrong constant cannot move the offsets with it).
+    const h = 1e-6 * 10; // the diagonal is 10 (the last vertex is at x = 10)
     const positions = new Float32Array([0, 0, 0, 0.6 * h, 0, 0, 1.2 * h, 0, 0, 10, 0, 0]);
     const { remap, count } = weldMap(positions);
     expect(count).toBe(3);
     expect([...remap]).toEqual([0, 0, 1, 2]);
+  });
+
+  // The documented default (src/mesh/weld.js, docs/meshes.md): 1e-6 of the bounding-box
+  // diagonal. Absolute numbers, at three scales: a pair half that apart merges, a pair 1.5 times
+  // that apart stays two (a tolerance 10x too large would merge it, 10x too small would not
+  // merge the first).
+  it.each([1e-3, 1, 1e3])('merges a pair 0.5e-6 of the diagonal apart and keeps one 1.5e-6 apart (scale %s)', (scale) => {
+    const D = 10 * scale; // the diagonal: the far vertex at x = D
+    const pair = (gap) => new Float32Array([0, 0, 0, gap, 0, 0, D, 0, 0]);
+    const near = weldMap(pair(0.5e-6 * D));
+    expect(near.count).toBe(2);
+    expect([...near.remap]).toEqual([0, 0, 1]);
+    const apart = weldMap(pair(1.5e-6 * D));
+    expect(apart.count).toBe(3);
+    expect([...apart.remap]).toEqual([0, 1, 2]);
+    // weld itself (the default of its options, not only weldMap's) keeps the pair apart too.
+    expect(weld({ positions: pair(1.5e-6 * D), cells: new Uint32Array([0, 1, 2]) }).welded).toBe(0);
+    expect(weld({ positions: pair(0.5e-6 * D), cells: new Uint32Array([0, 1, 2]) }).welded).toBe(1);
   });
 
   it('rejects a negative or non-finite tolerance', () => {

@@ -4,14 +4,17 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { vec3 } from 'gl-matrix';
+import { vec3, mat4 } from 'gl-matrix';
 import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../../src/node/headless.js';
 import { readSceneFile, renderScene, loadSceneMesh } from '../../src/node/render.js';
+import { readImage } from '../../src/node/headless.js';
+import { createRenderer } from '../../src/renderer.js';
 import { lighting, incidence, halfway, phongReflection, clamp01 } from '../../src/lighting.js';
 import { readScene } from '../../src/scene.js';
 import { pixel } from '../helpers/baseline.js';
 import { pixelRay, hitPlaneZ0, barycentric2 } from '../helpers/rays.js';
 import { LIGHTS } from '../helpers/lights.js';
+import { NO_PITFALLS } from '../../src/program-features.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const SCENES = path.join(here, '..', 'scenes');
@@ -28,8 +31,8 @@ beforeAll(async () => {
 });
 afterAll(() => { if (gl) destroyHeadless(gl); });
 
-function sceneWith(lights, material = {}) {
-  return readScene({ ...base, mesh: { ...base.mesh }, lights, material: { ...base.material, ...material } });
+function sceneWith(lights, material = {}, camera = base.camera) {
+  return readScene({ ...base, mesh: { ...base.mesh }, camera, lights, material: { ...base.material, ...material } });
 }
 
 // The equation at world point p, seen from the camera, with an optional h per light.
@@ -48,10 +51,10 @@ function colorAt(scene, p, hFor) {
   return clamp01([], R);
 }
 
-function samples(scene) {
+function samples(scene, step = 7) {
   const out = [];
-  for (let py = 3; py < SIZE; py += 7) {
-    for (let px = 3; px < SIZE; px += 7) {
+  for (let py = 3; py < SIZE; py += step) {
+    for (let px = 3; px < SIZE; px += step) {
       const p = hitPlaneZ0(pixelRay(scene, SIZE, SIZE, px, py));
       const l = barycentric2(p, ...verts);
       if (Math.min(...l) <= 0.02) continue;
@@ -68,8 +71,9 @@ function samples(scene) {
   return out;
 }
 
-function expected(scene, mode, s) {
-  const blinnInterpolated = mode === 'phong' && scene.material.specular === 'blinn-phong';
+function expected(scene, mode, s, generic = false) {
+  // The generic program has no halfway varyings: it works h out per fragment.
+  const blinnInterpolated = mode === 'phong' && scene.material.specular === 'blinn-phong' && !generic;
   if (mode === 'phong' && !blinnInterpolated) return colorAt(scene, s.p);
   if (mode === 'phong') {
     // Blinn-Phong in Phong shading interpolates each light's h from the vertices, then
@@ -93,14 +97,25 @@ function expected(scene, mode, s) {
   return colorAt(scene, centroid);
 }
 
-async function check(scene, mode) {
+// The generic program (one loop over u_lights, branching on the type) through the renderer itself.
+function renderGeneric(scene, mode) {
+  const renderer = createRenderer(gl);
+  const gpu = renderer.upload(mesh);
+  renderer.draw(gpu, scene, { width: SIZE, height: SIZE, mode, generic: true });
+  const image = readImage(gl, SIZE, SIZE);
+  renderer.release(gpu);
+  renderer.dispose();
+  return image;
+}
+
+async function check(scene, mode, { step, pitfalls, generic = false } = {}) {
   resizeHeadless(gl, SIZE, SIZE);
-  const image = await renderScene(scene, { width: SIZE, height: SIZE, mode, gl, mesh });
-  const pts = samples(scene);
+  const image = generic ? renderGeneric(scene, mode) : await renderScene(scene, { width: SIZE, height: SIZE, mode, gl, mesh, pitfalls });
+  const pts = samples(scene, step);
   let worst = { err: 0 };
   let lit = 0;
   for (const s of pts) {
-    const want = expected(scene, mode, s);
+    const want = expected(scene, mode, s, generic);
     const got = pixel(image, s.px, s.py);
     if (want[0] + want[1] + want[2] > 0.05) lit++;
     for (let c = 0; c < 3; c++) {
@@ -122,6 +137,97 @@ describe.each(['flat', 'gouraud', 'phong'])('%s shading', (mode) => {
         const w = r.worst;
         expect(w.err, `worst at (${w.s?.px}, ${w.s?.py}): got ${w.got?.map((x) => x.toFixed(4))} want ${w.want?.map((x) => x.toFixed(4))}`).toBeLessThanOrEqual(TOL);
       });
+    }
+  }
+});
+
+// The cameras above look down -z with y up: their view rotation is the identity, so a direction
+// left in world space would be right there by accident. These cameras roll, tilt and turn; the
+// twin stays in world space (angles and lengths do not change under the rigid view), so it checks
+// the renderer's eye-space upload independently.
+const ROTATED = {
+  'rolled 120 deg about its view axis': { eye: [0, 0, 2], at: [0, 0.05, 0], up: [-Math.sqrt(3), -1, 0], projection: base0().projection },
+  'oblique from +x -y': { eye: [1.2, -0.9, 1.3], at: [0, 0, 0], up: [0, 1, 0], projection: base0().projection },
+  'oblique from -x +y, up tipped towards -x': { eye: [-0.8, 1.1, 1.2], at: [0, 0.1, 0], up: [-1, 0.2, 0.3], projection: base0().projection },
+  'perspective, turned': { eye: [0.9, 0.7, 2.2], at: [0, 0, 0], up: [0.3, 1, 0], projection: { type: 'perspective', fovy: 60, near: 0.1, far: 10 } },
+};
+function base0() {
+  return { projection: { type: 'orthographic', left: -1.1, right: 1.1, bottom: -1.1, top: 1.1, near: 0.1, far: 10 } };
+}
+// The angle (degrees) by which the view matrix (gl-matrix's own lookAt) turns a world direction.
+function turnOf(camera, d) {
+  const V = mat4.lookAt([], camera.eye, camera.at, camera.up);
+  const u = vec3.normalize([], d);
+  const e = [0, 1, 2].map((r) => V[r] * u[0] + V[4 + r] * u[1] + V[8 + r] * u[2]);
+  return (Math.acos(Math.min(1, vec3.dot(u, e))) * 180) / Math.PI;
+}
+
+describe.each(Object.keys(ROTATED))('a camera %s', (cam) => {
+  const camera = ROTATED[cam];
+  it('turns the lights\' directions: world and eye space really differ', () => {
+    for (const name of ['spot', 'directional']) expect(turnOf(camera, LIGHTS[name][0].direction)).toBeGreaterThan(15);
+  });
+  for (const mode of ['flat', 'gouraud', 'phong']) {
+    for (const [name, lights] of Object.entries(LIGHTS)) {
+      for (const specular of name === 'ambient' ? ['phong'] : ['phong', 'blinn-phong']) {
+        it(`${mode}, ${name} light${lights.length > 1 ? 's' : ''}, ${specular} specular: within 1/255 of the world-space twin`, async () => {
+          const r = await check(sceneWith(lights, { specular }, camera), mode, { step: 5 });
+          expect(r.pts).toBeGreaterThan(80);
+          if (!(mode === 'gouraud' && name === 'spot')) expect(r.lit).toBeGreaterThan(10);
+          const w = r.worst;
+          expect(w.err, `worst at (${w.s?.px}, ${w.s?.py}): got ${w.got?.map((x) => x.toFixed(4))} want ${w.want?.map((x) => x.toFixed(4))}`).toBeLessThanOrEqual(TOL);
+        });
+      }
+    }
+    for (const specular of ['phong', 'blinn-phong']) {
+      it(`${mode}, every light type at once, ${specular} specular, the generic program: within 1/255 of the world-space twin`, async () => {
+        const r = await check(sceneWith(LIGHTS.multi, { specular }, camera), mode, { step: 5, generic: true });
+        expect(r.pts).toBeGreaterThan(80);
+        expect(r.lit).toBeGreaterThan(10);
+        const w = r.worst;
+        expect(w.err, `worst at (${w.s?.px}, ${w.s?.py}): got ${w.got?.map((x) => x.toFixed(4))} want ${w.want?.map((x) => x.toFixed(4))}`).toBeLessThanOrEqual(TOL);
+      });
+    }
+  }
+});
+
+// Lights behind the surface (the triangle faces +z; these sit at z < 0 or shine towards +z),
+// seen from the side the mirror direction points to: r . v > 0 and n . h > 0 at every sample,
+// so only the cos theta > 0 guard keeps the highlight off. With it, each pixel is the ambient
+// part alone, exactly what the twin gives; with the noSpecularGuard pitfall the GPU shows it.
+const BEHIND = {
+  point: [{ type: 'point', position: [2.5, 0.3, -0.15], Ia: [0.1, 0.1, 0.1], Id: [0.9, 0.9, 0.9], Is: [1, 1, 1], attenuation: [1, 0, 0] }],
+  spot: [{ type: 'spot', position: [2.5, 0.3, -0.15], direction: [-1, -0.1, 0.05], exponent: 1, cutoff: 45, Ia: [0.1, 0.1, 0.1], Id: [0.9, 0.9, 0.9], Is: [1, 1, 1], attenuation: [1, 0, 0] }],
+  directional: [{ type: 'directional', direction: [-1, -0.1, 0.06], Id: [0.9, 0.9, 0.9], Is: [1, 1, 1] }],
+};
+const BEHIND_CAMERA = { eye: [-2, 0, 1.5], at: [0, 0, 0], up: [0, 1, 0], projection: base0().projection };
+
+describe('a light behind the surface (the cos theta > 0 guard)', () => {
+  for (const mode of ['flat', 'gouraud', 'phong']) {
+    for (const [name, lights] of Object.entries(BEHIND)) {
+      for (const specular of ['phong', 'blinn-phong']) {
+        it(`${mode}, ${name}, ${specular}: only the ambient part, as the twin says; the pitfall lights it`, async () => {
+          const scene = sceneWith(lights, { specular, ks: [1, 1, 1], alpha: 2 }, BEHIND_CAMERA);
+          const L = scene.lights[0];
+          const centroid = [0, 1, 2].map((c) => (verts[0][c] + verts[1][c] + verts[2][c]) / 3);
+          for (const p of [...samples(scene, 5).map((s) => s.p), ...verts, centroid]) {
+            // The premise, from the geometry alone: the light is behind, the mirror direction
+            // (and h) towards the eye, so an unguarded specular term would be positive.
+            const { i, f } = incidence(L, p);
+            const v = vec3.normalize([], vec3.sub([], scene.camera.eye, p));
+            expect(i[2]).toBeLessThan(0);
+            expect(specular === 'phong' ? -i[0] * v[0] - i[1] * v[1] + i[2] * v[2] : halfway([], i, v)[2]).toBeGreaterThan(0.1);
+            // ... and the twin gives the ambient part alone there: ka Ia f (a directional light has none).
+            const want = colorAt(scene, p);
+            for (let c = 0; c < 3; c++) expect(want[c]).toBeCloseTo(L.type === 'directional' ? 0 : scene.material.ka[c] * L.Ia[c] * f, 12);
+          }
+          const guarded = await check(scene, mode, { step: 5 });
+          expect(guarded.pts).toBeGreaterThan(80);
+          expect(guarded.worst.err).toBeLessThanOrEqual(TOL);
+          const unguarded = await check(scene, mode, { step: 5, pitfalls: { ...NO_PITFALLS, noSpecularGuard: true } });
+          expect(unguarded.worst.err).toBeGreaterThan(0.02);
+        });
+      }
     }
   }
 });
