@@ -6,6 +6,7 @@ import { frameOf, createFrame } from '../src/frame.js';
 import { NO_PITFALLS, programSignature, sceneFeatures } from '../src/program-features.js';
 import { readScene } from '../src/scene.js';
 import { rng } from './helpers/rng.js';
+import { randomScene } from './helpers/scenes.js';
 
 const DEG = Math.PI / 180;
 
@@ -30,28 +31,6 @@ const near = (got, want, tol, what) => {
   expect(got.length, what).toBe(want.length);
   for (let k = 0; k < want.length; k++) expect(Math.abs(got[k] - want[k]), `${what}[${k}]: ${got[k]} vs ${want[k]}`).toBeLessThan(tol * Math.max(1, Math.abs(want[k])));
 };
-
-function randomScene(rand) {
-  const r = (a, b) => a + (b - a) * rand();
-  const v3 = (a, b) => [r(a, b), r(a, b), r(a, b)];
-  const types = ['ambient', 'point', 'spot', 'directional'];
-  const lights = Array.from({ length: 1 + Math.floor(rand() * 6) }, () => {
-    const type = types[Math.floor(rand() * 4)];
-    const L = { type, Ia: v3(0, 0.3), Id: v3(0, 1), Is: v3(0, 1) };
-    if (type === 'ambient') return { type, Ia: L.Ia };
-    if (type !== 'directional') { L.position = v3(-4, 4); L.attenuation = [r(0.5, 1), r(0, 0.5), r(0, 0.5)]; }
-    if (type !== 'point') L.direction = v3(-1, 1);
-    if (type === 'spot') { L.exponent = r(0, 40); L.cutoff = r(5, 90); }
-    if (type === 'directional') delete L.Ia;
-    return L;
-  });
-  return readScene({
-    transform: { scale: [r(0.3, 2), r(0.3, 2), r(0.3, 2)], rotate: v3(-180, 180), translate: v3(-1, 1) },
-    camera: { eye: [r(-5, 5), r(-5, 5), r(3, 6)], at: v3(-0.5, 0.5), up: [r(-0.3, 0.3), 1, r(-0.3, 0.3)], projection: rand() < 0.3 ? { type: 'orthographic', left: -2, right: 2, bottom: -1.5, top: 1.5, near: 0.1, far: 50 } : { type: 'perspective', fovy: r(20, 70), near: 0.1, far: 50 } },
-    material: { specular: rand() < 0.5 ? 'phong' : 'blinn-phong', alpha: r(1, 100) },
-    lights,
-  });
-}
 
 describe('frameOf', () => {
   it('matches gl-matrix\'s matrices and hand-moved eye-space lights on 40 seeded scenes', () => {

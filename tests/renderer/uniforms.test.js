@@ -10,6 +10,7 @@ import { NO_PITFALLS, PITFALL_NAMES, SHADING_MODES } from '../../src/program-fea
 import { sphere } from '../../src/mesh/sphere.js';
 import { readScene } from '../../src/scene.js';
 import { rng } from '../helpers/rng.js';
+import { randomScene } from '../helpers/scenes.js';
 
 const W = 48, H = 40;
 const GENERIC_TYPE = { ambient: 0, point: 1, spot: 2, directional: 3 };
@@ -73,27 +74,6 @@ function expectedUniforms(frame) {
   for (let k = 0; k < d.HALFWAY_VARYINGS; k++) want.set(`u_halfwayLights[${k}]`, f32(Ls.sources.subarray(4 * k, 4 * k + 4)));
   for (let k = 0; k < d.LIGHT_DIR_VARYINGS; k++) want.set(`u_lightDirSources[${k}]`, f32(Ls.sources.subarray(4 * k, 4 * k + 4)));
   return want;
-}
-
-function randomScene(rand) {
-  const r = (a, b) => a + (b - a) * rand();
-  const v3 = (a, b) => [r(a, b), r(a, b), r(a, b)];
-  const types = ['ambient', 'point', 'spot', 'directional'];
-  const lights = Array.from({ length: 1 + Math.floor(rand() * 8) }, () => {
-    const type = types[Math.floor(rand() * 4)];
-    if (type === 'ambient') return { type, Ia: v3(0, 0.3) };
-    const L = { type, Id: v3(0, 1), Is: v3(0, 1) };
-    if (type !== 'directional') { L.Ia = v3(0, 0.2); L.position = v3(-4, 4); L.attenuation = rand() < 0.3 ? [1, 0, 0] : [r(0.5, 1), r(0, 0.5), r(0, 0.5)]; }
-    if (type !== 'point') L.direction = v3(-1, 1);
-    if (type === 'spot') { L.exponent = r(0, 40); L.cutoff = r(5, 90); }
-    return L;
-  });
-  return readScene({
-    transform: { scale: [r(0.3, 2), r(0.3, 2), rand() < 0.2 ? -1 : r(0.3, 2)], rotate: v3(-180, 180), translate: v3(-1, 1) },
-    camera: { eye: [r(-5, 5), r(-5, 5), r(3, 6)], at: v3(-0.5, 0.5), up: [r(-0.3, 0.3), 1, r(-0.3, 0.3)] },
-    material: { specular: rand() < 0.5 ? 'phong' : 'blinn-phong', alpha: r(1, 100), ks: rand() < 0.15 ? [0, 0, 0] : v3(0, 1) },
-    lights,
-  });
 }
 
 describe('the renderer uploads the frame', () => {
