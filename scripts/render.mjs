@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// npm run render -- --scene FILE.json --out FILE.png [--mode flat|gouraud|phong] [--width W] [--height H]
+// npm run render -- --scene FILE.json --out FILE.png [--mode flat|gouraud|phong] [--width W] [--height H] [--pitfall NAME]...
 // Renders a scene file with the same renderer the browser uses, through headless-gl.
 // Without a display it re-runs itself under `xvfb-run -a`.
 import { register } from 'node:module';
@@ -7,9 +7,11 @@ import { spawnSync } from 'node:child_process';
 import { writeFile } from 'node:fs/promises';
 import path from 'node:path';
 import { parseArgs } from 'node:util';
+import { PITFALL_NAMES } from '../src/program-features.js';
 
-const USAGE = 'usage: npm run render -- --scene FILE.json --out FILE.png [--mode flat|gouraud|phong] [--width W] [--height H]\n' +
-  '       npm run render -- --scene FILE.json --print-glsl [--mode flat|gouraud|phong]';
+const USAGE = 'usage: npm run render -- --scene FILE.json --out FILE.png [--mode flat|gouraud|phong] [--width W] [--height H] [--pitfall NAME]...\n' +
+  '       npm run render -- --scene FILE.json --print-glsl [--mode flat|gouraud|phong] [--pitfall NAME]...\n' +
+  `       --pitfall (repeatable) turns on one of the lecture's mistakes on top of the scene's own: ${PITFALL_NAMES.join(', ')}`;
 
 function fail(message, code = 2) {
   process.stderr.write(`render: ${message}\n`);
@@ -23,6 +25,7 @@ try {
       scene: { type: 'string' }, out: { type: 'string' }, mode: { type: 'string' },
       width: { type: 'string', default: '512' }, height: { type: 'string', default: '512' },
       'print-glsl': { type: 'boolean' },
+      pitfall: { type: 'string', multiple: true, default: [] },
       help: { type: 'boolean', short: 'h' },
     },
   }).values;
@@ -40,6 +43,9 @@ const size = (name) => {
 const width = size('width');
 const height = size('height');
 if (args.mode !== undefined && !['flat', 'gouraud', 'phong'].includes(args.mode)) fail(`--mode must be flat, gouraud or phong, got "${args.mode}"`);
+for (const name of args.pitfall) if (!PITFALL_NAMES.includes(name)) fail(`--pitfall must be one of ${PITFALL_NAMES.join(', ')}, got "${name}"`);
+// The scene file's pitfalls, and those named on the command line on top.
+const withPitfalls = (scene) => ({ ...scene.pitfalls, ...Object.fromEntries(args.pitfall.map((name) => [name, true])) });
 
 if (args['print-glsl']) {
   // The generated program needs no GPU: print both stages and stop.
@@ -50,7 +56,7 @@ if (args['print-glsl']) {
   try {
     const scene = await readSceneFile(args.scene);
     const mode = args.mode ?? scene.shading;
-    const src = programSource(mode, sceneDefines(scene, mode));
+    const src = programSource(mode, sceneDefines(scene, mode, false, withPitfalls(scene)));
     process.stdout.write(`// ======== ${mode}: vertex shader (${src.vertexFile})\n${src.vertex}\n// ======== ${mode}: fragment shader (${src.fragmentFile})\n${src.fragment}`);
     process.exit(0);
   } catch (err) {
@@ -85,9 +91,11 @@ try {
   const baseDir = path.dirname(path.resolve(args.scene));
   const mesh = await loadSceneMesh(scene, baseDir);
   printWarnings(scene, mesh);
-  const image = await renderScene(scene, { width, height, mode: args.mode ?? scene.shading, baseDir, mesh });
+  const pitfalls = withPitfalls(scene);
+  const image = await renderScene(scene, { width, height, mode: args.mode ?? scene.shading, baseDir, mesh, pitfalls });
   await writeFile(args.out, encodePNG(image));
-  process.stdout.write(`${args.out}: ${width}x${height}, ${args.mode ?? scene.shading}\n`);
+  const on = Object.keys(pitfalls).filter((k) => pitfalls[k]);
+  process.stdout.write(`${args.out}: ${width}x${height}, ${args.mode ?? scene.shading}${on.length ? `, pitfalls: ${on.join(', ')}` : ''}\n`);
 } catch (err) {
   fail(err.message, 1);
 }

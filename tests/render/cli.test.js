@@ -74,3 +74,39 @@ describe('npm run render -- --print-glsl', () => {
     expect(r.stdout).not.toMatch(/PointLight|SpotLight/);
   });
 });
+
+describe('npm run render --pitfall', () => {
+  const sceneFile = path.join(tmp, 'squashed.json');
+  const scene = { mesh: { shape: 'sphere', segments: 24, rings: 12 }, transform: { scale: [1.6, 0.5, 1] }, lights: [{ type: 'point', position: [2, 2, 2] }, { type: 'point', position: [-2, -1, -2] }] };
+  writeFileSync(sceneFile, JSON.stringify(scene));
+  const render = (file, ...extra) => {
+    const out = path.join(tmp, `${path.basename(file, '.json')}-${extra.join('-') || 'none'}.png`);
+    const r = run('--scene', file, '--out', out, '--width', '64', '--height', '64', ...extra);
+    expect(r.status, r.stderr).toBe(0);
+    return { r, img: decodePNG(readFileSync(out)) };
+  };
+  const same = (a, b) => a.data.every((x, k) => x === b.data[k]);
+
+  it('draws each named mistake, as the scene file\'s own pitfalls would, and says so', () => {
+    const clean = render(sceneFile).img;
+    for (const name of ['noMax', 'modelMatrixNormals', 'noSpecularGuard', 'noRenormalize']) {
+      const { r, img } = render(sceneFile, '--pitfall', name);
+      expect(r.stdout).toContain(`pitfalls: ${name}`);
+      expect(same(img, clean), `${name} changes the picture`).toBe(false);
+      const inFile = path.join(tmp, `in-file-${name}.json`);
+      writeFileSync(inFile, JSON.stringify({ ...scene, pitfalls: { [name]: true } }));
+      expect(same(render(inFile).img, img), `${name}: flag and scene file agree`).toBe(true);
+    }
+    // Repeatable: two at once differ from each alone.
+    const both = render(sceneFile, '--pitfall', 'noMax', '--pitfall', 'modelMatrixNormals').img;
+    expect(same(both, render(sceneFile, '--pitfall', 'noMax').img)).toBe(false);
+  });
+
+  it('refuses an unknown pitfall by name, listing the known ones', () => {
+    const r = run('--scene', sceneFile, '--out', path.join(tmp, 'x.png'), '--pitfall', 'noMaxx');
+    expect(r.status).toBe(2);
+    expect(r.stderr).toContain('"noMaxx"');
+    expect(r.stderr).toContain('noSpecularGuard');
+  });
+});
+
