@@ -141,6 +141,17 @@ function lineOf(ctx, pos) {
   return line;
 }
 
+// The line of position `pos`, counted from the start (as lineOf counts, for a message after the
+// whole text is read).
+function lineAt(s, pos) {
+  let line = 1;
+  for (let j = 0; j < pos; j++) {
+    const c = s.charCodeAt(j);
+    if (c === 10 || (c === 13 && s.charCodeAt(j + 1) !== 10)) line++;
+  }
+  return line;
+}
+
 function fail(ctx, reason) {
   throw new OBJError(reason, { line: lineOf(ctx, ctx.stmt), source: ctx.source });
 }
@@ -266,11 +277,11 @@ function readFace(s, i, ctx) {
         ctx.withNormal++;
       } else if (ctx.missingNormal++ === 0) {
         // Not an error: the normals are dropped (all of them) and computed instead.
-        ctx.missingLine = lineOf(ctx, ctx.stmt);
+        ctx.missingAt = ctx.stmt;
         ctx.missingReason = `face vertex ${count} refers to normal ${vn === INDEX_CAP || vn === -INDEX_CAP ? tokenAt(s, t0).split('/')[2] : vn}, but only ${ctx.vnCount} are defined so far`;
       }
     } else if (ctx.withoutNormal++ === 0) {
-      ctx.withoutLine = lineOf(ctx, ctx.stmt);
+      ctx.withoutAt = ctx.stmt;
     }
     if (count > face.length) {
       const g = new Uint32Array(face.length * 2); g.set(face); face = ctx.face = g;
@@ -312,10 +323,11 @@ export function parseOBJ(text, { source = null, limit = OBJ_SIZE_LIMIT, weld = t
     s, source, stmt: 0, countedTo: 0, countedLine: 1,
     vCount: 0, vtCount: 0, vnCount: 0, face: new Uint32Array(64), faceNormal: new Uint32Array(64),
     warnings: [], warningCount: 0, warned: new Set(),
-    // Face vertices with a normal, without one, and naming one never defined (the first line of
-    // each kind, for the one warning each gets); `vn` lines of zero length (the first's line).
-    withNormal: 0, withoutNormal: 0, withoutLine: 0, missingNormal: 0, missingLine: 0, missingReason: '',
-    zeroNormals: 0, zeroLine: 0,
+    // Face vertices with a normal, without one, and naming one never defined (where the first
+    // of each kind starts, for the issue that names its line: counted only if it is reported,
+    // since most files have no vn at all); `vn` lines of zero length (the first's position).
+    withNormal: 0, withoutNormal: 0, withoutAt: 0, missingNormal: 0, missingAt: 0, missingReason: '',
+    zeroNormals: 0, zeroAt: 0,
     // Polygons off their plane by more than OBJ_NONPLANAR_RATIO: how many, the worst, and the
     // slot in `warnings` their one warning takes (where the first of them is).
     nonPlanar: 0, worstRatio: 0, worstLine: 0, worstCount: 0, nonPlanarSlot: -1,
@@ -357,15 +369,16 @@ export function parseOBJ(text, { source = null, limit = OBJ_SIZE_LIMIT, weld = t
         let size = C.length * 2;
         while (size < need) size *= 2;
         const g = new Uint32Array(size); g.set(C); C = g;
-        const h = new Uint32Array(size); h.set(CN); CN = h;
       }
-      const face = ctx.face, fn = ctx.faceNormal;
-      const v0 = face[0], n0 = fn[0];
-      for (let k = 1; k + 1 < count; k++) {
-        CN[cLen] = n0; C[cLen++] = v0;
-        CN[cLen] = fn[k]; C[cLen++] = face[k];
-        CN[cLen] = fn[k + 1]; C[cLen++] = face[k + 1];
+      const face = ctx.face;
+      const v0 = face[0];
+      // The corners' normals, only while every face vertex so far has one (else none are used).
+      if (ctx.withoutNormal === 0 && ctx.missingNormal === 0) {
+        if (CN.length < C.length) { const h = new Uint32Array(C.length); h.set(CN); CN = h; }
+        const fn = ctx.faceNormal, n0 = fn[0];
+        for (let k = 1, c = cLen; k + 1 < count; k++) { CN[c++] = n0; CN[c++] = fn[k]; CN[c++] = fn[k + 1]; }
       }
+      for (let k = 1; k + 1 < count; k++) { C[cLen++] = v0; C[cLen++] = face[k]; C[cLen++] = face[k + 1]; }
       if (count > 3) checkPolygon(P, face, count, ctx);
     } else if (c === 118 && (c1 === 110 || c1 === 116) && atSeparator(s, i + 2)) { // vn x y z, vt u [v [w]]
       const normal = c1 === 110;
@@ -380,7 +393,7 @@ export function parseOBJ(text, { source = null, limit = OBJ_SIZE_LIMIT, weld = t
         if (N.length < (nc + 1) * 3) { const g = new Float32Array(N.length * 2); g.set(N); N = g; }
         const x = Math.fround(NUMBERS[0]), y = Math.fround(NUMBERS[1]), z = Math.fround(NUMBERS[2]);
         N[nc * 3] = x; N[nc * 3 + 1] = y; N[nc * 3 + 2] = z;
-        if (x === 0 && y === 0 && z === 0 && ctx.zeroNormals++ === 0) ctx.zeroLine = lineOf(ctx, ctx.stmt);
+        if (x === 0 && y === 0 && z === 0 && ctx.zeroNormals++ === 0) ctx.zeroAt = ctx.stmt;
         ctx.vnCount = nc + 1;
       } else {
         ctx.vtCount++;
@@ -434,17 +447,17 @@ export function parseOBJ(text, { source = null, limit = OBJ_SIZE_LIMIT, weld = t
 // computes its own. A file with no `vn` references at all has no issue: it gives no normals.
 function readNormals(ctx, N, CN, cLen) {
   const { withNormal, withoutNormal, missingNormal } = ctx;
-  const issue = (line, reason) => ({ fileNormals: null, normalsIssue: { line, reason: `${reason}: the file's normals are not used; normals are computed` } });
+  const issue = (at, reason) => ({ fileNormals: null, normalsIssue: { line: lineAt(ctx.s, at), reason: `${reason}: the file's normals are not used; normals are computed` } });
   if (missingNormal > 0) {
-    return issue(ctx.missingLine, `${ctx.missingReason}${missingNormal > 1 ? ` (${missingNormal} face vertices name undefined normals, this is the first)` : ''}`);
+    return issue(ctx.missingAt, `${ctx.missingReason}${missingNormal > 1 ? ` (${missingNormal} face vertices name undefined normals, this is the first)` : ''}`);
   }
   if (withNormal === 0) return { fileNormals: null, normalsIssue: null };
-  if (withoutNormal > 0) return issue(ctx.withoutLine, `${withoutNormal} face vertices (the first here) name no normal, while ${withNormal} do`);
+  if (withoutNormal > 0) return issue(ctx.withoutAt, `${withoutNormal} face vertices (the first here) name no normal, while ${withNormal} do`);
   if (ctx.zeroNormals > 0) {
     for (let c = 0; c < cLen; c++) {
       const o = CN[c] * 3;
       if (N[o] === 0 && N[o + 1] === 0 && N[o + 2] === 0) {
-        return issue(ctx.zeroLine, `a face uses a normal of zero length, which has no direction (${ctx.zeroNormals} such \`vn\` line${ctx.zeroNormals === 1 ? '' : 's'}, the first here)`);
+        return issue(ctx.zeroAt, `a face uses a normal of zero length, which has no direction (${ctx.zeroNormals} such \`vn\` line${ctx.zeroNormals === 1 ? '' : 's'}, the first here)`);
       }
     }
   }
