@@ -112,6 +112,7 @@ function start() {
     layoutView(state);
     plotsView(state);
     refreshText();
+    $('probe').hidden = !state.view.probe; // its numbers follow with the next frame
     const said = announcement(state, previous);
     if (said && said !== lastSaid) { lastSaid = said; $('status').textContent = said; }
   });
@@ -206,6 +207,8 @@ function start() {
     },
     openFile: (file) => actions.openFile(file),
     get meshNote() { return meshes.current?.notes.join('; ') ?? ''; },
+    /** The CPU mesh on screen: { positions, cells, normals, faceNormals, closed, bounds, ... }. */
+    get mesh() { return meshes.current; },
     runAuto: () => actions.runAuto(),
     /** Resolves when the mesh loads, the difference map and the frame asked for so far are done. */
     async settled() {

@@ -74,6 +74,26 @@ describe('one state in Chromium', () => {
     await commit({ scene: { material: { alpha: 10 } } });
   });
 
+  it('announces a change of mode or layout in the status region, and not every frame', async () => {
+    await page.evaluate(() => document.activeElement?.blur());
+    expect(await page.$eval('#status', (el) => [el.getAttribute('role'), el.getAttribute('aria-live')])).toEqual(['status', 'polite']);
+    await page.keyboard.press('1');
+    expect(await page.$eval('#status', (el) => el.textContent)).toBe('Flat shading.');
+    await page.keyboard.press('v');
+    expect(await page.$eval('#status', (el) => el.textContent)).toMatch(/^views: flat \| Gouraud\.$/);
+    // An orbit redraws many frames and says nothing.
+    const c = await page.evaluate(() => { const b = document.getElementById('view').getBoundingClientRect(); return { x: b.left + b.width / 2, y: b.top + b.height / 2 }; });
+    const changes = await page.evaluate(() => { window.statusChanges = 0; new MutationObserver(() => { window.statusChanges++; }).observe(document.getElementById('status'), { childList: true, characterData: true, subtree: true }); });
+    expect(changes).toBe(undefined);
+    await page.mouse.move(c.x, c.y);
+    await page.mouse.down();
+    await page.mouse.move(c.x + 80, c.y + 10, { steps: 8 });
+    await page.mouse.up();
+    await settled();
+    expect(await page.evaluate(() => window.statusChanges)).toBe(0);
+    await commit({ scene: { shading: 'phong' }, view: { layout: 'single' } });
+  });
+
   it('closes the help, the probe, an error and picture-only mode with Escape, one at a time', async () => {
     await page.evaluate(() => document.activeElement?.blur()); // out of the α field the last test typed in
     await page.keyboard.press('?');
@@ -82,6 +102,7 @@ describe('one state in Chromium', () => {
     expect(await page.$eval('#help', (el) => el.hidden)).toBe(true);
     const c = await page.evaluate(() => { const b = document.getElementById('view').getBoundingClientRect(); return { x: b.left + b.width / 2, y: b.top + b.height / 2 }; });
     await page.mouse.click(c.x, c.y);
+    await settled();
     expect(await page.$eval('#probe', (el) => el.hidden)).toBe(false);
     await page.keyboard.press('f');
     await page.keyboard.press('Escape');
@@ -244,9 +265,10 @@ describe('one state in Chromium', () => {
   });
 
   it('computes the exact difference map in a worker: no long task over 50 ms, progress shown, stale results dropped', async () => {
-    // The teapot has no closed form: its exact reference is a float64 rasterization.
-    await page.evaluate(() => window.lab.loadPreset('teapot'));
-    await page.evaluate(() => window.lab.setSize(400, 300));
+    // The torus's exact reference is a ray cast of its quartic, lit by four lights: heavy work
+    // beside a light draw (SwiftShader draws on the same two cores).
+    await page.evaluate(() => window.lab.loadPreset('several-lights'));
+    await page.evaluate(() => window.lab.setSize(320, 240));
     await settled();
     await page.evaluate(() => {
       window.longTasks = [];
@@ -258,14 +280,29 @@ describe('one state in Chromium', () => {
     const progress = await page.evaluate(() => !document.getElementById('heat-progress').hidden || window.lab.heat !== null);
     expect(progress).toBe(true);
     // Three changes in a row: the first two answers are stale when they come back.
-    for (const alpha of [12, 14, 16]) await commit({ scene: { material: { alpha } } });
+    for (const alpha of [32, 34, 36]) await commit({ scene: { material: { alpha } } });
     await settled();
     const heat = await page.evaluate(() => ({ what: window.lab.heat.what, max: window.lab.heat.max, mean: window.lab.heat.mean, workerMs: window.lab.heat.workerMs, referenceMs: window.lab.heat.referenceMs }));
     const longTasks = await page.evaluate(() => { window.longTaskObserver.disconnect(); return window.longTasks; });
-    console.log(`exact difference map at 400×300: reference ${heat.referenceMs.toFixed(0)} ms and map ${heat.workerMs.toFixed(0)} ms in the worker; long tasks on the page: ${longTasks.length ? longTasks.map((d) => d.toFixed(0)).join(', ') : 'none'} ms`);
-    // The work would have blocked the page: it took longer than 50 ms, in the worker.
-    expect(heat.workerMs).toBeGreaterThan(50);
+    console.log(`exact difference map at 320×240: reference ${heat.referenceMs.toFixed(0)} ms and map ${heat.workerMs.toFixed(0)} ms in the worker; long tasks on the page: ${longTasks.length ? longTasks.map((d) => d.toFixed(0)).join(', ') : 'none'} ms`);
     expect(Math.max(0, ...longTasks)).toBeLessThan(50);
+    // The control: the same reference on the page's own thread is a long task the observer sees.
+    // (A string: vitest would rewrite an import() in a function's source.)
+    const onPage = await page.evaluate(`(async () => {
+      const { referenceImage } = await import('/src/reference/reference.js');
+      const seen = [];
+      const observer = new PerformanceObserver((list) => { for (const e of list.getEntries()) seen.push(e.duration); });
+      observer.observe({ type: 'longtask' });
+      const t0 = performance.now();
+      referenceImage(window.lab.scene, window.lab.mesh, { width: 320, height: 240 });
+      const ms = performance.now() - t0;
+      await new Promise((r) => setTimeout(r, 100));
+      observer.disconnect();
+      return { ms, longest: Math.max(0, ...seen) };
+    })()`);
+    console.log(`the same reference on the page's thread: ${onPage.ms.toFixed(0)} ms, a long task of ${onPage.longest.toFixed(0)} ms`);
+    expect(onPage.ms).toBeGreaterThan(50);
+    expect(onPage.longest).toBeGreaterThan(50);
     expect(heat.what).toBe('|phong − exact|');
     // What is shown is the answer for the last state: asking again for it gives the same map.
     await commit({ view: { difference: 'off' } });
