@@ -381,6 +381,7 @@ export function readScene(input, { source = null } = {}) {
   if (raw.$schema !== undefined && typeof raw.$schema !== 'string') c.fail('$schema', `expected the address of the scene schema (a string), got ${describe(raw.$schema)}`);
   const mesh = readMesh(c, raw.mesh);
   return {
+    ...readDescription(c, raw.description),
     mesh,
     normals: readNormals(c, raw.normals, mesh),
     transform: readTransform(c, raw.transform),
@@ -395,7 +396,23 @@ export function readScene(input, { source = null } = {}) {
 }
 
 /** The keys a scene file may have at its top level. */
-export const SCENE_KEYS = Object.freeze(['$schema', 'mesh', 'normals', 'transform', 'camera', 'material', 'lights', 'shading', 'background', 'pitfalls', 'gouraud']);
+export const SCENE_KEYS = Object.freeze(['$schema', 'description', 'mesh', 'normals', 'transform', 'camera', 'material', 'lights', 'shading', 'background', 'pitfalls', 'gouraud']);
+
+/** The longest `description` accepted: one line for a menu or a caption, not a document. */
+export const MAX_DESCRIPTION_LENGTH = 300;
+
+// `description`: one line on what the scene shows and how it differs from the lab's defaults
+// (the textbook presets say why each switch is set). Kept in the scene when given, for menus
+// and captions; it changes nothing that is drawn.
+function readDescription(c, d) {
+  if (d === undefined) return {};
+  if (typeof d !== 'string') c.fail('description', `expected one line of text (a string), got ${describe(d)}`);
+  if (d.trim() === '') c.fail('description', 'expected one line of text, got an empty string');
+  if (/[\r\n]/.test(d)) c.fail('description', 'expected one line: it contains a line break');
+  const length = [...d].length; // code points, as JSON Schema's maxLength counts
+  if (length > MAX_DESCRIPTION_LENGTH) c.fail('description', `at most ${MAX_DESCRIPTION_LENGTH} characters (one line), got ${length}`);
+  return { description: d };
+}
 
 // The lecture's mistakes, drawn on purpose (src/program-features.js PITFALL_NAMES): all off.
 function readPitfalls(c, p) {
