@@ -51,9 +51,12 @@ function notesOf(mesh, spec, normals) {
   if (truth && !spec.fit) {
     const e = normalError(mesh.normals, mesh.positions, truth);
     const across = faceNormalError(mesh.positions, mesh.cells, mesh.normals, truth);
-    parts.push(`${normals.weighting} normals off the true one: ${e.mean.toFixed(3)}° mean, ${e.max.toFixed(3)}° max at the vertices, ${Math.max(e.max, across).toFixed(3)}° max across the faces`);
+    parts.push(`${normals.source === 'computed' ? `${normals.weighting} normals` : `${normals.source} normals`} off the true one: ${e.mean.toFixed(3)}° mean, ${e.max.toFixed(3)}° max at the vertices, ${Math.max(e.max, across).toFixed(3)}° max across the faces`);
   }
-  if (mesh.warningCount) parts.push(`${mesh.warningCount} warning${mesh.warningCount === 1 ? '' : 's'} (first: line ${mesh.warnings[0].line}: ${mesh.warnings[0].reason})`);
+  if (mesh.warningCount) {
+    const [w] = mesh.warnings;
+    parts.push(`${mesh.warningCount} warning${mesh.warningCount === 1 ? '' : 's'} (first: ${w.line != null ? `line ${w.line}: ` : ''}${w.reason})`);
+  }
   return parts;
 }
 
@@ -85,7 +88,8 @@ export function createMeshes({ readText }) {
         ...m,
         id: nextId++,
         faceNormals: faceNormals(m.positions, m.cells),
-        closed: isClosed(m),
+        // Closed as loaded: splitting at creases or file normals opens the index, not the surface.
+        closed: raw.closed ?? isClosed(raw),
         bounds: boundsOf(m.positions),
         vertexCount: m.positions.length / 3,
         triangleCount: m.cells.length / 3,
