@@ -1,0 +1,2 @@
+  v_position = a_position;
+  v_normal = u_normalMatrix * a_normal;

@@ -1,0 +1,167 @@
+// An exercise's description (exercises/<id>/exercise.json), checked and completed in pure code:
+// the batch grader reads it from disk, the page from its bundle, and both get the same object.
+// A bad field stops with a message that names it, as the scene reader's do.
+//
+// {
+//   "title": "The diffuse term",            shown to the student
+//   "order": 1,                             lecture order (--list sorts by it)
+//   "lecture": "Phong Reflection Model: Diffuse Reflection",   the section it practises
+//   "kind": "glsl" | "js",
+//   "files": ["phong-reflection.glsl"],     what the student writes (names as under shaders/, or the JS module)
+//   "task": "...",                          what to write, in a few sentences
+//   "hints": ["..."],
+//   "points": 10,                           split evenly over the scenes (or cases)
+//   "partialCredit": true,                  a failing scene earns the fraction of it that is right
+//   "tolerance": { "pixel": 3, ... },       see src/grade/images.js (GLSL) or values.js (JS)
+//   GLSL: "scenes": [{ "name", "why", "scene": { a scene file's JSON }, "width", "height" }]
+//   JS:   "function": { "name": "faceNormals", "args": "mesh" | "camera", "item": 3, "per": "triangle" },
+//         "cases": [{ "name", "why", ...see cases.js }]
+//   "mistakes": [{ "id", "name", "slide", "explain", and "pitfall": "noMax" (a pitfall program of the
+//                  renderer) and/or "variant": { "file": "mistakes/x.glsl" } (that region's body) }]
+// }
+import { readScene } from '../scene.js';
+import { PITFALL_NAMES } from '../program-features.js';
+
+const KEYS = ['title', 'order', 'lecture', 'kind', 'files', 'task', 'hints', 'points', 'partialCredit', 'tolerance', 'scenes', 'function', 'cases', 'mistakes'];
+const ID = /^[a-z0-9][a-z0-9-]*$/;
+
+export class ExerciseError extends Error {
+  constructor(source, field, message) {
+    super(`${source}${field ? `: ${field}` : ''}: ${message}`);
+    this.name = 'ExerciseError';
+    this.field = field;
+  }
+}
+
+function suggest(key, allowed) {
+  const k = key.toLowerCase();
+  return allowed.find((a) => a.toLowerCase() === k || a.toLowerCase().startsWith(k.slice(0, 4))) ?? null;
+}
+
+/**
+ * Check and complete an exercise.json object. `id` is its folder's name. Returns a new object
+ * { id, title, order, lecture, kind, files, task, hints, points, partialCredit, tolerance,
+ *   scenes | (fn, cases), mistakes }.
+ */
+export function readExercise(raw, { id, source = `exercises/${id}/exercise.json` } = {}) {
+  const fail = (field, message) => { throw new ExerciseError(source, field, message); };
+  if (!ID.test(id ?? '')) fail(null, `the folder name "${id}" is not an exercise id (lower-case letters, digits and -)`);
+  if (raw === null || typeof raw !== 'object' || Array.isArray(raw)) fail(null, 'expected a JSON object');
+  for (const key of Object.keys(raw)) {
+    if (!KEYS.includes(key)) { const s = suggest(key, KEYS); fail(key, `unknown key${s ? ` (did you mean "${s}"?)` : ''}; allowed: ${KEYS.join(', ')}`); }
+  }
+  const text = (v, field, optional = false) => {
+    if (v === undefined && optional) return '';
+    if (typeof v !== 'string' || !v.trim()) fail(field, 'expected a non-empty string');
+    return v;
+  };
+  const kind = raw.kind;
+  if (kind !== 'glsl' && kind !== 'js') fail('kind', `expected "glsl" or "js", got ${JSON.stringify(kind)}`);
+  if (!Array.isArray(raw.files) || raw.files.length === 0) fail('files', 'expected a list of the file names the student writes');
+  raw.files.forEach((f, k) => {
+    if (typeof f !== 'string' || !/^[A-Za-z0-9][A-Za-z0-9._-]*$/.test(f) || f.includes('..')) fail(`files[${k}]`, `"${f}" is not a plain file name (no folders)`);
+    if (kind === 'js' && !/\.m?js$/.test(f)) fail(`files[${k}]`, `a JS exercise's file ends in .js or .mjs, got "${f}"`);
+  });
+  const points = raw.points === undefined ? 10 : raw.points;
+  if (typeof points !== 'number' || !(points > 0) || !Number.isFinite(points)) fail('points', `expected a positive number, got ${JSON.stringify(raw.points)}`);
+  const order = raw.order === undefined ? 1000 : raw.order;
+  if (typeof order !== 'number' || !Number.isFinite(order)) fail('order', 'expected a number');
+  const tolerance = raw.tolerance ?? {};
+  if (typeof tolerance !== 'object' || Array.isArray(tolerance)) fail('tolerance', 'expected an object');
+  for (const [k, v] of Object.entries(tolerance)) {
+    if (k === 'match') continue;
+    if (typeof v !== 'number' || !(v >= 0)) fail(`tolerance.${k}`, `expected a number >= 0, got ${JSON.stringify(v)}`);
+  }
+  const hints = raw.hints ?? [];
+  if (!Array.isArray(hints) || hints.some((h) => typeof h !== 'string')) fail('hints', 'expected a list of strings');
+
+  const out = {
+    id,
+    title: text(raw.title, 'title'),
+    order,
+    lecture: text(raw.lecture, 'lecture'),
+    kind,
+    files: [...raw.files],
+    task: text(raw.task, 'task'),
+    hints: [...hints],
+    points,
+    partialCredit: raw.partialCredit === undefined ? true : Boolean(raw.partialCredit),
+    tolerance: { ...tolerance },
+  };
+
+  if (kind === 'glsl') {
+    if (!Array.isArray(raw.scenes) || raw.scenes.length < 1) fail('scenes', 'expected a list of the scenes the exercise is graded on');
+    const names = new Set();
+    out.scenes = raw.scenes.map((s, k) => {
+      const f = `scenes[${k}]`;
+      if (s === null || typeof s !== 'object') fail(f, 'expected an object');
+      for (const key of Object.keys(s)) if (!['name', 'why', 'scene', 'width', 'height'].includes(key)) fail(`${f}.${key}`, 'unknown key; allowed: name, why, scene, width, height');
+      const name = text(s.name, `${f}.name`);
+      if (names.has(name)) fail(`${f}.name`, `"${name}" is used twice`);
+      names.add(name);
+      let scene;
+      try {
+        scene = readScene(s.scene, { source: `${source}: ${f}.scene` });
+      } catch (err) {
+        throw new ExerciseError(source, `${f}.scene`, err.reason ? `${err.field}: ${err.reason}` : err.message);
+      }
+      if (scene.mesh.obj) fail(`${f}.scene.mesh`, 'exercise scenes use the lab\'s shapes (sphere, cube, torus, ellipsoid, teapot), not OBJ files');
+      const size = (v, field) => {
+        if (v === undefined) return 96;
+        if (!Number.isInteger(v) || v < 8 || v > 1024) fail(field, `expected an integer from 8 to 1024, got ${JSON.stringify(v)}`);
+        return v;
+      };
+      return { name, why: text(s.why, `${f}.why`, true), scene, width: size(s.width, `${f}.width`), height: size(s.height, `${f}.height`) };
+    });
+  } else {
+    const fn = raw.function;
+    if (!fn || typeof fn !== 'object') fail('function', 'expected { "name", "args": "mesh" | "camera", "item", "per" }');
+    if (typeof fn.name !== 'string' || !/^[A-Za-z_$][\w$]*$/.test(fn.name)) fail('function.name', 'expected the exported function\'s name');
+    if (!['mesh', 'camera'].includes(fn.args)) fail('function.args', `expected "mesh" (called with positions, cells) or "camera" (eye, at, up), got ${JSON.stringify(fn.args)}`);
+    if (!Number.isInteger(fn.item) || fn.item < 1) fail('function.item', 'expected how many numbers make one result (3 for a normal, 16 for a matrix)');
+    out.fn = { name: fn.name, args: fn.args, item: fn.item, per: typeof fn.per === 'string' ? fn.per : 'result' };
+    if (!Array.isArray(raw.cases) || raw.cases.length < 1) fail('cases', 'expected a list of cases');
+    const names = new Set();
+    out.cases = raw.cases.map((c, k) => {
+      const f = `cases[${k}]`;
+      if (c === null || typeof c !== 'object') fail(f, 'expected an object');
+      const name = text(c.name, `${f}.name`);
+      if (names.has(name)) fail(`${f}.name`, `"${name}" is used twice`);
+      names.add(name);
+      if (c.expect !== undefined && c.expect !== 'throws') fail(`${f}.expect`, 'the only expectation to write down is "throws"');
+      return { ...c, why: c.why ?? '' };
+    });
+  }
+
+  const mistakes = raw.mistakes ?? [];
+  if (!Array.isArray(mistakes)) fail('mistakes', 'expected a list');
+  const ids = new Set();
+  out.mistakes = mistakes.map((m, k) => {
+    const f = `mistakes[${k}]`;
+    if (m === null || typeof m !== 'object') fail(f, 'expected an object');
+    for (const key of Object.keys(m)) if (!['id', 'name', 'slide', 'explain', 'pitfall', 'variant'].includes(key)) fail(`${f}.${key}`, 'unknown key; allowed: id, name, slide, explain, pitfall, variant');
+    if (typeof m.id !== 'string' || !/^[A-Za-z][\w-]*$/.test(m.id)) fail(`${f}.id`, 'expected an identifier');
+    if (ids.has(m.id)) fail(`${f}.id`, `"${m.id}" is used twice`);
+    ids.add(m.id);
+    if (m.pitfall !== undefined) {
+      if (kind !== 'glsl') fail(`${f}.pitfall`, 'pitfall programs exist for GLSL exercises only');
+      if (!PITFALL_NAMES.includes(m.pitfall)) fail(`${f}.pitfall`, `expected one of ${PITFALL_NAMES.join(', ')}, got ${JSON.stringify(m.pitfall)}`);
+    }
+    if (m.variant !== undefined) {
+      if (typeof m.variant !== 'object' || Array.isArray(m.variant) || !Object.keys(m.variant).length) fail(`${f}.variant`, 'expected { "<file the student writes>": "mistakes/<file>" }');
+      for (const [file, body] of Object.entries(m.variant)) {
+        if (!out.files.includes(file)) fail(`${f}.variant`, `"${file}" is not one of the exercise's files (${out.files.join(', ')})`);
+        if (typeof body !== 'string' || !/^mistakes\/[A-Za-z0-9._-]+$/.test(body)) fail(`${f}.variant.${file}`, 'expected a path "mistakes/<file>"');
+      }
+    }
+    if (m.pitfall === undefined && m.variant === undefined) fail(f, 'a mistake needs a "pitfall" or a "variant" that draws it');
+    return { id: m.id, name: text(m.name, `${f}.name`), slide: text(m.slide, `${f}.slide`, true), explain: text(m.explain, `${f}.explain`, true), pitfall: m.pitfall ?? null, variant: m.variant ? { ...m.variant } : null };
+  });
+  return out;
+}
+
+/** Points of each scene (or case): the exercise's points split evenly, in hundredths. */
+export function pointsEach(exercise) {
+  const n = exercise.kind === 'glsl' ? exercise.scenes.length : exercise.cases.length;
+  return Math.round((exercise.points / n) * 100) / 100;
+}

@@ -1,0 +1,101 @@
+// A pool of GLSL grade workers (src/node/grade-worker.js), each a child process with its own
+// headless-gl context, serving jobs one at a time. A job that runs past `timeoutMs` (a shader
+// whose loop hangs the draw) has its worker killed and answers { error: { kind: 'timeout' } };
+// a worker that dies under a job (a driver crash) answers { error: { kind: 'crash' } } after one
+// retry in a fresh worker. Either way the pool starts a new worker and goes on: no job can stop,
+// hang or crash the batch.
+//
+// The workers render with Mesa's softpipe unless told otherwise (driver: 'llvmpipe'): for the
+// grader's small pictures it compiles a program 5-10x faster than llvmpipe's JIT, which is what a
+// batch of distinct student programs spends its time on (npm run bench -- grade measures both).
+import { fork } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
+import path from 'node:path';
+
+const WORKER = fileURLToPath(new URL('./grade-worker.js', import.meta.url));
+const RAW_HOOKS = path.resolve(path.dirname(WORKER), '..', '..', 'scripts', 'register-raw.mjs');
+
+export function createPool({ size = 2, timeoutMs = 10_000, driver = 'softpipe', env = {} } = {}) {
+  const queue = [];
+  const workers = [];
+  let closed = false;
+  let nextId = 1;
+  const stats = { jobs: 0, timeouts: 0, crashes: 0, restarts: 0 };
+
+  function spawn() {
+    const child = fork(WORKER, [], {
+      execArgv: ['--import', RAW_HOOKS],
+      serialization: 'advanced',
+      stdio: ['ignore', 'ignore', 'pipe', 'ipc'],
+      env: { ...process.env, ...(driver === 'softpipe' ? { GALLIUM_DRIVER: 'softpipe' } : { GALLIUM_DRIVER: 'llvmpipe' }), ...env },
+    });
+    const w = { child, ready: false, job: null, timer: null, stderr: '' };
+    child.stderr.on('data', (d) => { if (w.stderr.length < 4096) w.stderr += d; });
+    child.on('message', (m) => {
+      if (m.ready) { w.ready = true; pump(); return; }
+      const job = w.job;
+      if (!job || m.id !== job.id) return;
+      clearTimeout(w.timer);
+      w.job = null;
+      stats.jobs++;
+      job.resolve(m);
+      pump();
+    });
+    child.on('exit', (code, signal) => {
+      const i = workers.indexOf(w);
+      if (i >= 0) workers.splice(i, 1);
+      clearTimeout(w.timer);
+      const job = w.job;
+      w.job = null;
+      if (job && !job.killed) {
+        if (!job.retried) { job.retried = true; queue.unshift(job); } else {
+          stats.crashes++;
+          job.resolve({ id: job.id, error: { kind: 'crash', message: `the renderer process died (${signal ?? `exit code ${code}`})${w.stderr ? `: ${w.stderr.trim().split('\n').slice(-3).join(' / ')}` : ''}` } });
+        }
+      }
+      if (!closed && !w.ready && !job) {
+        // Died before it could serve: a broken setup (no display, no headless-gl). Fail what waits.
+        const why = w.stderr.trim().split('\n').filter(Boolean).slice(-4).join('\n') || `exit code ${code}`;
+        for (const j of queue.splice(0)) j.reject(new Error(`the GLSL grader's renderer could not start:\n${why}`));
+        return;
+      }
+      if (!closed) { stats.restarts++; workers.push(spawn()); }
+      pump();
+    });
+    return w;
+  }
+
+  function pump() {
+    for (const w of workers) {
+      if (!w.ready || w.job || !queue.length) continue;
+      const job = queue.shift();
+      w.job = job;
+      w.timer = setTimeout(() => {
+        job.killed = true;
+        stats.timeouts++;
+        job.resolve({ id: job.id, error: { kind: 'timeout', message: `drawing took longer than ${timeoutMs / 1000} s and was stopped` } });
+        w.child.kill('SIGKILL');
+      }, timeoutMs);
+      w.child.send({ id: job.id, files: job.files, scenes: job.scenes });
+    }
+  }
+
+  for (let k = 0; k < size; k++) workers.push(spawn());
+
+  return {
+    /** Draw `scenes` with the lab's shader files, `files` replacing those of the same names. */
+    render(files, scenes) {
+      if (closed) return Promise.reject(new Error('the pool is closed'));
+      return new Promise((resolve, reject) => {
+        queue.push({ id: nextId++, files, scenes, resolve, reject });
+        pump();
+      });
+    },
+    stats,
+    close() {
+      closed = true;
+      for (const w of workers) w.child.kill('SIGKILL');
+      workers.length = 0;
+    },
+  };
+}

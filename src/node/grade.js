@@ -1,0 +1,324 @@
+// The batch grader (Node only): submissions from disk, each exercise's references drawn once,
+// GLSL drawn by a pool of headless-gl workers with a time limit per job, JavaScript run in the
+// permission-model sandbox, one child per submission; every verdict from the pure core
+// (src/grade). Nothing a submission does stops the batch: a broken, hostile or hanging file
+// gets a score of 0 and a reason, and the next one is graded.
+//
+//   const grader = await createGrader({ exercises });            // references drawn here
+//   const graded = await grader.grade([{ name, path }, ...]);    // [{ name, exercises: [...] }]
+//   grader.close();
+import { createHash } from 'node:crypto';
+import { lstat, readFile } from 'node:fs/promises';
+import os from 'node:os';
+import path from 'node:path';
+import { SHADER_FILES } from '../shaders.js';
+import { faceNormals, vertexNormals } from '../normals.js';
+import { lookAtInverse } from '../camera.js';
+import { gradeImages } from '../grade/images.js';
+import { gradeValues } from '../grade/values.js';
+import { caseCalls, encodeArgs, outcomeOf, decodeNumbers } from '../grade/cases.js';
+import { checkShaderFile, stageOf, tagFiles, explainLog, formatMessages, untag, SHADER_SIZE_LIMIT } from '../grade/glsl.js';
+import { pointsEach } from '../grade/exercise.js';
+import { createPool } from './grade-pool.js';
+import { runSandboxed } from './grade-sandbox.js';
+
+/** The lab's own implementations: what a JS exercise's results are held against. */
+export const LAB_FUNCTIONS = Object.freeze({ faceNormals, vertexNormals, lookAtInverse });
+
+const JS_SIZE_LIMIT = 256 * 1024;
+const JSON_SUBMISSION_LIMIT = 4 * 1024 * 1024;
+
+const hash = (x) => createHash('sha256').update(JSON.stringify(x)).digest('hex');
+
+/**
+ * Read the files a submission may hold: `where` is a folder, or a .json file
+ * { "files": { "name": "text" } } (what the page's Practice mode will download). Only `names`
+ * are read; each is { text } or { problem } (missing, a link, too large, not text).
+ */
+export async function readSubmission(where, names) {
+  const files = {};
+  const s = await lstat(where).catch(() => null);
+  if (!s) throw new Error(`no submission at ${where}`);
+  if (s.isFile() && where.endsWith('.json')) {
+    if (s.size > JSON_SUBMISSION_LIMIT) throw new Error(`${where} is ${s.size} bytes; a submission file may have at most ${JSON_SUBMISSION_LIMIT}`);
+    let doc;
+    try { doc = JSON.parse(await readFile(where, 'utf8')); } catch (err) { throw new Error(`${where}: not valid JSON: ${err.message}`); }
+    const given = doc?.files;
+    if (!given || typeof given !== 'object') throw new Error(`${where}: expected { "files": { "<name>": "<text>" } }`);
+    for (const n of names) {
+      if (!(n in given)) files[n] = { problem: 'missing' };
+      else if (typeof given[n] !== 'string') files[n] = { problem: `${n} is not text` };
+      else files[n] = { text: given[n].replace(/\r\n/g, '\n') };
+    }
+    return files;
+  }
+  if (!s.isDirectory()) throw new Error(`${where} is neither a folder nor a .json submission file`);
+  for (const n of names) {
+    const file = path.join(where, n);
+    const f = await lstat(file).catch(() => null);
+    const limit = n.endsWith('.js') || n.endsWith('.mjs') ? JS_SIZE_LIMIT : SHADER_SIZE_LIMIT;
+    if (!f) files[n] = { problem: 'missing' };
+    else if (f.isSymbolicLink()) files[n] = { problem: `${n} is a symbolic link; submit the file itself` };
+    else if (!f.isFile()) files[n] = { problem: `${n} is not a file` };
+    else if (f.size > limit) files[n] = { problem: `${n} is ${f.size.toLocaleString('en-US')} bytes; a submitted file may have at most ${limit.toLocaleString('en-US')}` };
+    else {
+      const buf = await readFile(file);
+      const t = buf.toString('utf8');
+      files[n] = t.includes('\uFFFD') && !buf.includes(Buffer.from('\uFFFD')) ? { problem: `${n} is not UTF-8 text` } : { text: t.replace(/\r\n/g, '\n') };
+    }
+  }
+  return files;
+}
+
+// One scene's (or case's) test result: what results.json, grades.csv and the report show.
+function entry(exercise, name, max, verdict, extra = {}) {
+  const score = Math.round(verdict.score * max * 100) / 100;
+  return { exercise: exercise.id, name, score, max, pass: verdict.pass, verdict, ...extra };
+}
+
+function failAll(exercise, names, reason, message) {
+  const max = pointsEach(exercise);
+  return names.map((n) => entry(exercise, n, max, { pass: false, score: 0, reason, diagnosis: null, message }));
+}
+
+/**
+ * Set up grading for `exercises` (loaded by grade-exercises.js): starts the GLSL workers and
+ * draws every GLSL exercise's references and mistakes once. options: workers (default: the
+ * CPU count, at most 4), timeoutMs (per GLSL job and per JS submission, default 10 s), driver
+ * ('softpipe' | 'llvmpipe'), memoryMb (the JS sandbox's heap).
+ */
+export async function createGrader({ exercises, workers = Math.min(4, Math.max(1, os.cpus().length)), timeoutMs = 10_000, driver = 'softpipe', memoryMb = 256 } = {}) {
+  const glsl = exercises.filter((e) => e.kind === 'glsl');
+  const js = exercises.filter((e) => e.kind === 'js');
+  const pool = glsl.length ? createPool({ size: workers, timeoutMs, driver }) : null;
+  const scenesOf = (ex, extra = {}) => ex.scenes.map((s) => ({ scene: s.scene, width: s.width, height: s.height, ...extra }));
+  const stats = { glslJobs: 0, glslCached: 0, jsChildren: 0, referenceMs: 0, timeouts: 0 };
+
+  // References: the lab's own program on each scene (with coverage), and each mistake's picture.
+  const t0 = performance.now();
+  const refs = new Map();
+  try {
+    await Promise.all(glsl.map(async (ex) => {
+      const lab = await pool.render({}, scenesOf(ex, { coverage: true }));
+      if (lab.error) throw new Error(`exercise ${ex.id}: the lab's own shaders did not draw its scenes: ${lab.error.message ?? lab.error.log}`);
+      lab.images.forEach((img, k) => {
+        if (img.nonFinite) throw new Error(`exercise ${ex.id}, scene "${ex.scenes[k].name}": the reference has NaN pixels`);
+        if (!img.coverage.some((c) => c)) throw new Error(`exercise ${ex.id}, scene "${ex.scenes[k].name}": the surface covers no pixel`);
+      });
+      const mistakes = await Promise.all(ex.mistakes.map(async (m) => {
+        const r = await pool.render(m.variant ? m.files : {}, scenesOf(ex, m.pitfall ? { pitfalls: { [m.pitfall]: true } } : {}));
+        if (r.error) throw new Error(`exercise ${ex.id}: mistake ${m.id} did not draw: ${r.error.message ?? formatMessages(explainLog(r.error.log, r.error.source, Object.keys(m.files)))}`);
+        return { ...m, images: r.images };
+      }));
+      refs.set(ex.id, { images: lab.images, mistakes });
+    }));
+  } catch (err) {
+    pool?.close();
+    throw err;
+  }
+  stats.referenceMs = performance.now() - t0;
+
+  // JS references: the lab's functions in this process, and the mistakes in one sandbox run.
+  const jsRefs = new Map();
+  for (const ex of js) {
+    const fn = LAB_FUNCTIONS[ex.fn.name];
+    if (!fn) throw new Error(`exercise ${ex.id}: the lab has no function ${ex.fn.name} to grade against (${Object.keys(LAB_FUNCTIONS).join(', ')})`);
+    const cases = ex.cases.map((c) => {
+      const { calls, expect } = caseCalls(c, { args: ex.fn.args });
+      const outcomes = calls.map((args) => {
+        try {
+          const o = outcomeOf(fn(...args));
+          return expect === 'throws' ? { error: 'returned', values: o.values } : o;
+        } catch (err) {
+          return expect === 'throws' ? { throws: true } : { error: err.message };
+        }
+      });
+      if (outcomes.some((o) => o.error !== undefined)) throw new Error(`exercise ${ex.id}, case "${c.name}": the lab's ${ex.fn.name} ${expect === 'throws' ? 'does not throw' : 'throws'} on it`);
+      return { spec: c, calls: calls.map(encodeArgs), expect, reference: concat(outcomes) };
+    });
+    jsRefs.set(ex.id, { cases, mistakes: [] });
+  }
+  if (js.some((ex) => ex.mistakes.length)) {
+    const modules = {}, calls = [], where = [];
+    for (const ex of js) {
+      for (const m of ex.mistakes) {
+        for (const [f, t] of Object.entries(m.files)) modules[`${ex.id}/${m.id}/${f}`] = t;
+        jsRefs.get(ex.id).cases.forEach((c, ci) => c.calls.forEach((args, k) => { calls.push({ file: `${ex.id}/${m.id}/${ex.files[0]}`, name: ex.fn.name, args }); where.push([ex, m, ci, k]); }));
+      }
+    }
+    const run = await runSandboxed(modules, calls, { timeoutMs: Math.max(timeoutMs, 30_000), memoryMb });
+    if (run.failure) throw new Error(`the JS exercises' mistakes did not run: ${run.failure.message}`);
+    const got = new Map();
+    run.outcomes.forEach((o, i) => {
+      const [ex, m, ci, k] = where[i];
+      const key = `${ex.id}|${m.id}|${ci}`;
+      if (!got.has(key)) got.set(key, []);
+      got.get(key)[k] = o;
+    });
+    for (const ex of js) {
+      jsRefs.get(ex.id).mistakes = ex.mistakes.map((m) => ({ ...m, outcomes: ex.cases.map((_, ci) => concat(got.get(`${ex.id}|${m.id}|${ci}`).map(decodeOutcome))) }));
+    }
+  }
+
+  const glslCache = new Map();
+
+  async function gradeGlsl(ex, files) {
+    const names = ex.scenes.map((s) => s.name);
+    for (const f of ex.files) {
+      const got = files[f];
+      if (got.problem === 'missing') return failAll(ex, names, 'missing', `no ${f} in the submission: this exercise grades ${ex.files.join(' and ')}`);
+      if (got.problem) return failAll(ex, names, 'file', got.problem);
+      const bad = checkShaderFile(f, got.text, { stage: stageOf(f) });
+      if (bad) return failAll(ex, names, 'rejected', bad.reason);
+    }
+    const student = Object.fromEntries(ex.files.map((f) => [f, files[f].text]));
+    const key = hash([ex.id, student]);
+    let result = glslCache.get(key);
+    if (result) stats.glslCached++;
+    else {
+      const tagged = tagFiles({ ...SHADER_FILES, ...student });
+      stats.glslJobs++;
+      result = await pool.render(tagged.files, scenesOf(ex));
+      result.names = tagged.names;
+      glslCache.set(key, result);
+    }
+    if (result.error) {
+      const e = result.error;
+      if (e.kind === 'compile') {
+        const messages = explainLog(e.log, e.source, result.names);
+        const mine = messages.filter((m) => ex.files.includes(m.file));
+        const shown = (mine.length ? mine : messages).slice(0, 8);
+        const lead = mine.length ? '' : `the lab's ${shown[0]?.file ?? 'shader'} no longer compiles with your ${ex.files.join(', ')} (a declaration it needs was renamed, removed or redefined):\n`;
+        return failAll(ex, names, 'compile', `does not compile (${e.stage} shader${e.stage === 'link' ? '' : ` ${e.file}`}):\n${lead}${formatMessages(shown)}`);
+      }
+      if (e.kind === 'preprocess') return failAll(ex, names, 'compile', untag(e.message));
+      if (e.kind === 'timeout') { stats.timeouts++; return failAll(ex, names, 'timeout', `${e.message}: a loop that runs too long (the GPU runs the fragment shader once per pixel), or one that never ends`); }
+      return failAll(ex, names, e.kind, e.message);
+    }
+    const ref = refs.get(ex.id);
+    const max = pointsEach(ex);
+    return ex.scenes.map((s, k) => {
+      const mistakes = ref.mistakes.map((m) => ({ ...m, image: m.images[k] }));
+      const verdict = gradeImages(result.images[k], ref.images[k], mistakes, { tolerance: ex.tolerance, partialCredit: ex.partialCredit });
+      return entry(ex, s.name, max, verdict, { image: result.images[k], reference: ref.images[k] });
+    });
+  }
+
+  async function gradeJs(exs, files) {
+    const out = new Map();
+    const modules = {};
+    const calls = [];
+    for (const ex of exs) {
+      const names = ex.cases.map((c) => c.name);
+      const f = ex.files[0];
+      const got = files[f];
+      if (got.problem) { out.set(ex.id, failAll(ex, names, got.problem === 'missing' ? 'missing' : 'file', got.problem === 'missing' ? `no ${f} in the submission: this exercise grades ${f}` : got.problem)); continue; }
+      modules[f] = got.text;
+      jsRefs.get(ex.id).cases.forEach((c, ci) => c.calls.forEach((args, k) => calls.push({ file: f, name: ex.fn.name, args, ex, ci, k })));
+    }
+    // One child runs everything; a call that hangs or crashes it is charged to its function,
+    // whose later calls are not run, and the rest goes to a fresh child.
+    const outcomes = new Map();
+    let pending = calls;
+    while (pending.length) {
+      stats.jsChildren++;
+      const run = await runSandboxed(modules, pending.map(({ file, name, args }) => ({ file, name, args })), { timeoutMs, memoryMb });
+      run.outcomes.forEach((o, i) => { if (o) outcomes.set(pending[i], decodeOutcome(o)); });
+      if (!run.failure) break;
+      const at = run.failure.call;
+      const culprit = at !== null && at !== undefined ? pending[at] : null;
+      const what = culprit ? `${culprit.name} on the case "${culprit.ex.cases[culprit.ci].name}"` : `loading ${run.failure.loading ?? 'the module'}`;
+      const failed = { error: `${what} ${run.failure.message}`, code: run.failure.kind, harness: true };
+      const next = [];
+      for (const c of pending) {
+        if (outcomes.has(c)) continue;
+        if (c === culprit || (culprit && c.name === culprit.name && c.file === culprit.file) || (!culprit && c.file === (run.failure.loading ?? c.file))) outcomes.set(c, { ...failed, error: c === culprit || !culprit ? failed.error : `not run: ${failed.error}` });
+        else next.push(c);
+      }
+      if (next.length === pending.length) { for (const c of next) outcomes.set(c, failed); break; }
+      pending = next;
+    }
+    for (const ex of exs) {
+      if (out.has(ex.id)) continue;
+      const ref = jsRefs.get(ex.id);
+      const max = pointsEach(ex);
+      out.set(ex.id, ref.cases.map((c, ci) => {
+        const mine = calls.filter((x) => x.ex === ex && x.ci === ci).sort((a, b) => a.k - b.k).map((x) => outcomes.get(x) ?? { error: 'not run' });
+        const student = concat(mine);
+        const mistakes = ref.mistakes.map((m) => ({ ...m, outcome: m.outcomes[ci] }));
+        const verdict = c.expect === 'throws'
+          ? gradeValues(student, { throws: true }, [], {})
+          : gradeValues(student, c.reference, mistakes, { tolerance: ex.tolerance, item: ex.fn.item, label: labelOf(ex, c), partialCredit: ex.partialCredit });
+        return entry(ex, c.spec.name, max, verdict);
+      }));
+    }
+    return out;
+  }
+
+  return {
+    exercises,
+    stats,
+    pool,
+    references: refs,
+    /** Grade submissions [{ name, path }]: [{ name, path, exercises: [{ id, title, score, max, tests }] }]. */
+    async grade(submissions, { onProgress } = {}) {
+      const needed = [...new Set(exercises.flatMap((e) => e.files))];
+      let done = 0;
+      return Promise.all(submissions.map(async (sub) => {
+        let files, problem = null;
+        try { files = await readSubmission(sub.path, needed); } catch (err) { problem = err.message; }
+        const results = new Map();
+        if (problem) for (const ex of exercises) results.set(ex.id, failAll(ex, ex.kind === 'glsl' ? ex.scenes.map((s) => s.name) : ex.cases.map((c) => c.name), 'submission', problem));
+        else {
+          const jsPart = js.length ? gradeJs(js, files) : Promise.resolve(new Map());
+          const glslPart = Promise.all(glsl.map(async (ex) => results.set(ex.id, await gradeGlsl(ex, files))));
+          const [jsResults] = await Promise.all([jsPart, glslPart]);
+          for (const [id, r] of jsResults) results.set(id, r);
+        }
+        onProgress?.(++done, submissions.length);
+        return {
+          name: sub.name,
+          path: sub.path,
+          exercises: exercises.map((ex) => {
+            const tests = results.get(ex.id);
+            return { id: ex.id, title: ex.title, kind: ex.kind, score: Math.round(tests.reduce((a, t) => a + t.score, 0) * 100) / 100, max: Math.round(tests.reduce((a, t) => a + t.max, 0) * 100) / 100, tests };
+          }),
+        };
+      }));
+    },
+    close() { pool?.close(); },
+  };
+}
+
+function decodeOutcome(o) {
+  if (!o) return { error: 'no result' };
+  return o.values ? { values: decodeNumbers(o.values) } : o;
+}
+
+// The outcomes of a case's calls as one: their numbers in order, or the first failure.
+function concat(outcomes) {
+  const bad = outcomes.find((o) => o.values === undefined);
+  if (bad) return bad;
+  return { values: outcomes.flatMap((o) => o.values) };
+}
+
+function labelOf(ex, c) {
+  const per = ex.fn.per;
+  if (ex.fn.args === 'camera') {
+    const calls = caseCalls(c.spec, { args: 'camera' }).calls;
+    const v = (a) => `(${a.map((x) => Number(x.toFixed(3))).join(', ')})`;
+    return (k) => `${per} ${k} (eye ${v(calls[k][0])}, at ${v(calls[k][1])}, up ${v(calls[k][2])})`;
+  }
+  return (k) => `${per} ${k}`;
+}
+
+/** Submissions from paths: names from the folder (or file) names, made unique. */
+export function submissionsFrom(paths) {
+  const seen = new Map();
+  return paths.map((p) => {
+    const base = path.basename(path.resolve(p)).replace(/\.json$/, '') || 'submission';
+    const n = (seen.get(base) ?? 0) + 1;
+    seen.set(base, n);
+    return { name: n === 1 ? base : `${base}-${n}`, path: path.resolve(p) };
+  });
+}
