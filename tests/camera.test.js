@@ -46,9 +46,16 @@ describe('lookAt (the lecture\'s u, v, n and -e.u terms)', () => {
     expectClose(a, [0, 0, -vec3.distance(eye, at)], 1e-5);
   });
 
-  it('writes into `out` when given one, allocating nothing', () => {
-    const out = new Float32Array(16);
-    expect(lookAt([0, 0, 3], [0, 0, 0], [0, 1, 0], out)).toBe(out);
+  it('writes into `out` when given one, allocating nothing: every element, gl-matrix\'s values', () => {
+    for (const [eye, at, up] of cameras.slice(0, 10)) {
+      const out = new Float32Array(16).fill(NaN); // any element left unwritten stays NaN
+      expect(lookAt(eye, at, up, out)).toBe(out);
+      expectClose(out, mat4.lookAt(mat4.create(), eye, at, up), 1e-5);
+      // A float64 out keeps float64: the same matrix, written into the caller's own array.
+      const out64 = new Float64Array(16).fill(NaN);
+      expect(lookAt(eye, at, up, out64)).toBe(out64);
+      expectClose(out64, mat4.lookAt(new Float64Array(16), eye, at, up), 1e-12);
+    }
   });
 
   it.each([

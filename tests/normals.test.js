@@ -325,10 +325,15 @@ describe('vertex-normal weightings', () => {
     expect(worstAngle(vertexNormals(m.positions, m.cells, { faceNormals: fn }), vertexNormals(m.positions, m.cells))).toBeLessThan(1e-5);
   });
 
-  it('fills `out` when given and returns it', () => {
-    const m = cube();
-    const out = new Float32Array(24);
-    for (const weighting of WEIGHTINGS) expect(vertexNormals(m.positions, m.cells, { weighting, out })).toBe(out);
+  it('fills `out` when given and returns it: every vertex, the per-corner reference\'s normal', () => {
+    for (const m of [cube(), sphere({ segments: 12, rings: 6 })]) {
+      for (const weighting of WEIGHTINGS) {
+        const out = new Float32Array(m.positions.length).fill(NaN); // a vertex left unwritten stays NaN
+        expect(vertexNormals(m.positions, m.cells, { weighting, out })).toBe(out);
+        expect(out.every(Number.isFinite)).toBe(true);
+        expect(worstAngle(out, referenceNormals(m.positions, m.cells, weighting))).toBeLessThan(1e-4);
+      }
+    }
   });
 });
 

@@ -7,6 +7,7 @@ import { FLOAT64, FLOAT32, MEDIUMP, FP16, roundHalf, roundMediump, precisionStag
 import { phongReflection, lighting, halfway, attenuation } from '../../src/lighting.js';
 import { referenceImage, errorMeasures } from '../../src/reference/index.js';
 import { readScene } from '../../src/scene.js';
+import { rng } from '../helpers/rng.js';
 
 // Round to nearest on 11 significant bits, ties to even, by finding the exponent with a loop
 // and working on the integer significand: slow and plain.
@@ -94,18 +95,76 @@ describe('the lighting twin\'s arithmetic argument', () => {
   const rnd = () => Math.random() * 2 - 1;
   const unit = () => { const v = [rnd(), rnd(), rnd()]; const l = Math.hypot(...v); return v.map((x) => x / l); };
 
-  it('changes nothing when it is FLOAT64, bit for bit', () => {
+  // The lecture's equation written out again, plainly, in float64 and with none of the twin's
+  // code: d^2 spelt out (not Horner's form), the spot's cone by the angle, h and r by hand.
+  // lighting(..., FLOAT64) must be this, to the last few bits; FLOAT32 must not be (the argument
+  // is really used).
+  const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+  const dot3 = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const unit3 = (a) => { const l = Math.hypot(a[0], a[1], a[2]); return [a[0] / l, a[1] / l, a[2] / l]; };
+  function textbook(lights, m, p, n, v) {
+    const out = [0, 0, 0];
+    for (const L of lights) {
+      if (L.type === 'ambient') { for (let c = 0; c < 3; c++) out[c] += m.ka[c] * L.Ia[c]; continue; }
+      let i, f = 1, Ia = [0, 0, 0];
+      if (L.type === 'directional') {
+        i = unit3(L.direction.map((x) => -x));
+      } else {
+        const t = sub(L.position, p), d = Math.hypot(t[0], t[1], t[2]);
+        i = [t[0] / d, t[1] / d, t[2] / d];
+        const [a, b, cq] = L.attenuation;
+        f = Math.min(1 / (a + b * d + cq * d * d), 1e4);
+        if (L.type === 'spot') {
+          const angle = (Math.acos(Math.min(1, dot3(unit3(L.direction), i.map((x) => -x)))) * 180) / Math.PI;
+          f *= angle <= L.cutoff ? Math.cos((angle * Math.PI) / 180) ** L.exponent : 0;
+        }
+        Ia = L.Ia;
+      }
+      const costheta = dot3(i, n);
+      let cosphi;
+      if (m.specular === 'blinn-phong') cosphi = dot3(n, unit3([i[0] + v[0], i[1] + v[1], i[2] + v[2]]));
+      else cosphi = dot3([2 * costheta * n[0] - i[0], 2 * costheta * n[1] - i[1], 2 * costheta * n[2] - i[2]], v);
+      const spec = costheta > 0 && cosphi > 0 ? cosphi ** m.alpha : 0;
+      for (let c = 0; c < 3; c++) out[c] += f * (m.ka[c] * Ia[c] + m.kd[c] * L.Id[c] * Math.max(costheta, 0) + m.ks[c] * L.Is[c] * spec);
+    }
+    return out;
+  }
+
+  it('is plain float64 arithmetic when it is FLOAT64: the textbook equation written out apart, to 1e-12; FLOAT32 rounds', () => {
+    const r = rng(1107);
+    const rn = () => r() * 2 - 1;
+    const u = () => unit3([rn(), rn(), rn()]);
     const lights = [
       { type: 'ambient', Ia: [0.1, 0.2, 0.3] },
       { type: 'point', position: [1, 2, 3], Ia: [0.1, 0.1, 0.1], Id: [0.7, 0.6, 0.5], Is: [0.8, 0.8, 0.8], attenuation: [1, 0.1, 0.05] },
-      { type: 'spot', position: [-1, 1, 2], direction: [0.3, -0.2, -1], exponent: 7, cutoff: 40, Ia: [0, 0, 0], Id: [0.5, 0.5, 0.5], Is: [0.3, 0.3, 0.3], attenuation: [1, 0, 0.2] },
+      { type: 'spot', position: [-1, 1, 2], direction: [0.3, -0.2, -1], exponent: 7, cutoff: 15, Ia: [0.05, 0, 0], Id: [0.5, 0.5, 0.5], Is: [0.3, 0.3, 0.3], attenuation: [1, 0, 0.2] },
       { type: 'directional', direction: [-1, -1, -1], Id: [0.2, 0.2, 0.2], Is: [0.4, 0.4, 0.4] },
     ];
+    let compared = 0, rounded = 0, inCone = 0, guarded = 0;
     for (let k = 0; k < 2000; k++) {
-      const m = { ka: [0.3, 0.2, 0.1], kd: [0.6, 0.5, 0.4], ks: [0.9, 0.9, 0.9], alpha: 1 + k % 300, specular: k % 2 ? 'phong' : 'blinn-phong' };
-      const p = [rnd(), rnd(), rnd() - 2], n = unit(), v = unit();
-      expect(lighting([], lights, m, p, n, v, FLOAT64)).toEqual(lighting([], lights, m, p, n, v));
+      const m = { ka: [0.3, 0.2, 0.1], kd: [0.6, 0.5, 0.4], ks: [0.9, 0.9, 0.9], alpha: 1 + (k % 300), specular: k % 2 ? 'phong' : 'blinn-phong' };
+      const p = [rn(), rn(), rn() - 2], n = u(), v = u();
+      // Skip the knife edges, where a rounding may fall either side of a comparison.
+      const spot = lights[2];
+      const cosS = dot3(unit3(spot.direction), unit3(sub(p, spot.position)));
+      if (Math.abs(cosS - Math.cos((spot.cutoff * Math.PI) / 180)) < 1e-9) continue;
+      if (lights.slice(1).some((L) => Math.abs(dot3(L.position ? unit3(sub(L.position, p)) : unit3(L.direction.map((x) => -x)), n)) < 1e-9)) continue;
+      const want = textbook(lights, m, p, n, v);
+      const got = lighting([], lights, m, p, n, v, FLOAT64);
+      for (let c = 0; c < 3; c++) expect(Math.abs(got[c] - want[c]), `case ${k}, channel ${c}`).toBeLessThan(1e-12 * Math.max(1, Math.abs(want[c])));
+      compared++;
+      if (cosS > Math.cos((spot.cutoff * Math.PI) / 180)) inCone++;
+      if (dot3(unit3(sub(lights[1].position, p)), n) <= 0) guarded++;
+      const f32 = lighting([], lights, m, p, n, v, FLOAT32);
+      if (f32.some((x, c) => x !== got[c])) rounded++;
     }
+    // The cases cover what the textbook's branches do: inside and outside the cone, in front of
+    // and behind the surface; and float32 rounds nearly every one of them.
+    expect(compared).toBeGreaterThan(1990);
+    expect(inCone).toBeGreaterThan(50);
+    expect(compared - inCone).toBeGreaterThan(50);
+    expect(guarded).toBeGreaterThan(200);
+    expect(rounded).toBeGreaterThan(0.9 * compared);
   });
 
   it('rounds every step in float32: phongReflection against the same equation written with Math.fround', () => {

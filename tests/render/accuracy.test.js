@@ -10,6 +10,7 @@ import { readSceneFile, renderScene, loadSceneMesh } from '../../src/node/render
 import { readScene, DEFAULT_SCENE } from '../../src/scene.js';
 import { sphere } from '../../src/mesh/sphere.js';
 import { referenceImage, errorMeasures, pixelDelta, silhouetteMask, heatMap, gouraudBoundScene, gouraudPeakBound } from '../../src/reference/index.js';
+import { pixelRay, hitSphere } from '../helpers/rays.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const SCENES = path.join(here, '..', 'scenes');
@@ -45,6 +46,87 @@ describe('the reference against GPU Phong', () => {
     expect(e.interior.pixels).toBeGreaterThan(30000);
     expect(within / e.interior.pixels).toBeGreaterThanOrEqual(0.999);
     expect(e.peak.ratio).toBeGreaterThan(0.99);
+
+    // A bound for each pixel from the geometry alone (not from either image), where the surface
+    // faces the eye within 60 degrees (cos gamma >= 1/2, gamma between the ray and the normal):
+    //  - the GPU shades the flat triangle at p' with the renormalized interpolation of vertex
+    //    normals; the reference, the sphere at p on the same ray, with p / |p|. Were the vertex
+    //    normals radial, the interpolation at p' would be p' / |p'| exactly (barycentrics of
+    //    points on the unit sphere); they are off by eps_v at most, measured here per band of
+    //    latitude against p / |p|. p' lies within the sagitta s = r (1 - cos(delta / sqrt 3))
+    //    of the sphere (delta: the longest edge's angle; every point of a triangle is within
+    //    delta / sqrt 3 of a vertex), so |p - p'| <= s / cos gamma and the two normals differ by
+    //    dn <= eps_v + s tan gamma / r;
+    //  - moving p by t turns i and v by t / d_light and t / d_eye at most, and changes f by
+    //    |df/dd| t; so cos theta moves by dn + t / d_light and r . v (r turns twice as fast as n
+    //    and i) by 2 dn + 2 t / d_light + t / d_eye, and the colour by kd Id f dcos + ks Is f
+    //    alpha (r . v + drv)^(alpha - 1) drv + |df/dd| t (ka Ia + kd Id + ks Is);
+    //  - each image rounds once to 8 bits: one level between them at most on top.
+    const R = 1, L = scene.lights[0], m = scene.material;
+    const P = mesh.positions, C = mesh.cells, N = mesh.normals;
+    let edgeAngle = 0;
+    for (let c = 0; c < C.length; c += 3) {
+      for (let k = 0; k < 3; k++) {
+        const a = C[c + k] * 3, b = C[c + ((k + 1) % 3)] * 3;
+        const cos = (P[a] * P[b] + P[a + 1] * P[b + 1] + P[a + 2] * P[b + 2]) / (Math.hypot(P[a], P[a + 1], P[a + 2]) * Math.hypot(P[b], P[b + 1], P[b + 2]));
+        edgeAngle = Math.max(edgeAngle, Math.acos(Math.min(1, cos)));
+      }
+    }
+    const sag = R * (1 - Math.cos(edgeAngle / Math.sqrt(3)));
+    // The vertex normals' error, the worst in each band of latitude 1 degree wide.
+    const bands = new Float64Array(181);
+    for (let v = 0; v < P.length; v += 3) {
+      const l = Math.hypot(P[v], P[v + 1], P[v + 2]), ln = Math.hypot(N[v], N[v + 1], N[v + 2]);
+      const err = Math.acos(Math.min(1, (P[v] * N[v] + P[v + 1] * N[v + 1] + P[v + 2] * N[v + 2]) / (l * ln)));
+      const band = Math.round((Math.acos(P[v + 1] / l) * 180) / Math.PI);
+      bands[band] = Math.max(bands[band], err);
+    }
+    // A point's nearest vertices are within delta of it: look 3 bands either side.
+    const epsV = (lat) => { const b = Math.round((lat * 180) / Math.PI); let e = 0; for (let k = Math.max(0, b - 3); k <= Math.min(180, b + 3); k++) e = Math.max(e, bands[k]); return e; };
+    const [a, b, cq] = L.attenuation;
+    const dL = Math.hypot(...L.position) - R, dE = Math.hypot(...scene.camera.eye) - R; // the nearest either gets
+    const fMax = 1 / (a + b * dL + cq * dL * dL);
+    const dfMax = (b + 2 * cq * (dL + 2 * R)) * fMax * fMax; // |f'| = (b + 2 c d) f^2, d <= dL + 2R
+    const cosG = 0.5;
+    let worst = 0, worstBound = 0, counted = 0, tight = 0;
+    for (let py = 0; py < SIZE; py++) {
+      for (let px = 0; px < SIZE; px++) {
+        const ray = pixelRay(scene, SIZE, SIZE, px, py);
+        const p = hitSphere(ray, [0, 0, 0], R);
+        if (!p) continue;
+        const n = p.map((x) => x / R);
+        const cosGamma = -(ray.dir[0] * n[0] + ray.dir[1] * n[1] + ray.dir[2] * n[2]);
+        if (cosGamma < cosG) continue;
+        const dn = epsV(Math.acos(n[1])) + (sag * Math.sqrt(1 - cosGamma * cosGamma)) / cosGamma / R;
+        const toL = L.position.map((x, k) => x - p[k]), d = Math.hypot(...toL), i = toL.map((x) => x / d);
+        const toE = scene.camera.eye.map((x, k) => x - p[k]), v = toE.map((x) => x / Math.hypot(...toE));
+        const ct = i[0] * n[0] + i[1] * n[1] + i[2] * n[2];
+        const rv = (2 * ct * n[0] - i[0]) * v[0] + (2 * ct * n[1] - i[1]) * v[1] + (2 * ct * n[2] - i[2]) * v[2];
+        const f = 1 / (a + b * d + cq * d * d);
+        // p' is within t of p: i and v turn by at most t / d_light and t / d_eye.
+        const t = sag / cosGamma;
+        const dcos = dn + t / dL, drv = 2 * dn + 2 * t / dL + t / dE;
+        const fNear = f + dfMax * t;
+        let bound = 0;
+        for (let c = 0; c < 3; c++) {
+          // (x + y)^alpha - x^alpha <= alpha (x + y)^(alpha - 1) y for x, y >= 0.
+          const spec = m.alpha * Math.min(1, Math.max(rv + drv, 0)) ** (m.alpha - 1) * drv;
+          const dC = fNear * (m.kd[c] * L.Id[c] * dcos + m.ks[c] * L.Is[c] * spec) + dfMax * t * (m.ka[c] * L.Ia[c] + m.kd[c] * L.Id[c] + m.ks[c] * L.Is[c]);
+          bound = Math.max(bound, 255 * dC + 1);
+        }
+        counted++;
+        if (bound < 2) tight++;
+        const got = delta[py * SIZE + px];
+        worst = Math.max(worst, got);
+        worstBound = Math.max(worstBound, bound);
+        expect(got, `pixel (${px}, ${py}): ${got} levels against a bound of ${bound.toFixed(2)}`).toBeLessThanOrEqual(Math.floor(bound));
+      }
+    }
+    console.log(`  geometric bound (cos gamma >= ${cosG}, ${counted} px): under 2 levels on ${((100 * tight) / counted).toFixed(1)}%, ${worstBound.toFixed(2)} at most (longest edge ${edgeAngle.toFixed(4)} rad, sagitta ${sag.toExponential(2)}); measured max ${worst}`);
+    expect(counted).toBeGreaterThan(0.6 * e.interior.pixels);
+    // A bound worth having: below 2 levels (so 1 at most) on nearly all of the disc (measured:
+    // 97% of it; 3 levels at most, in the highlight, where the slope is steepest).
+    expect(tight / counted).toBeGreaterThan(0.9);
   });
 });
 

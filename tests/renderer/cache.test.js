@@ -3,11 +3,16 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { createHeadlessContext, destroyHeadless } from '../../src/node/headless.js';
-import { readSceneFile, loadSceneMesh } from '../../src/node/render.js';
+import { vec3 } from 'gl-matrix';
+import { createHeadlessContext, destroyHeadless, readImage } from '../../src/node/headless.js';
+import { readSceneFile, loadSceneMesh, renderScene } from '../../src/node/render.js';
 import { createRenderer } from '../../src/renderer.js';
+import { frameOf } from '../../src/frame.js';
 import { readScene } from '../../src/scene.js';
+import { lighting, clamp01 } from '../../src/lighting.js';
 import { LIGHTS } from '../helpers/lights.js';
+import { pixel } from '../helpers/baseline.js';
+import { pixelRay, hitPlaneZ0, barycentric2 } from '../helpers/rays.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const SCENES = path.join(here, '..', 'scenes');
@@ -26,30 +31,69 @@ function sceneWith(lights, material = {}) {
 }
 
 describe('programs generated for the scene', () => {
-  it('compiles no point, spot or attenuation code for one directional light', () => {
+  // What the linked program takes (gl.getActiveUniform), not what its source text says.
+  const activeUniforms = (p) => {
+    const names = [];
+    for (let k = 0; k < gl.getProgramParameter(p.program, gl.ACTIVE_UNIFORMS); k++) names.push(gl.getActiveUniform(p.program, k).name);
+    return names;
+  };
+
+  it('links no point, spot or attenuation inputs for one directional light (and does for the lights that need them)', () => {
     const renderer = createRenderer(gl);
-    const scene = sceneWith(LIGHTS.directional);
     for (const mode of ['flat', 'gouraud', 'phong']) {
-      const p = renderer.programFor(mode, scene);
-      const src = p.source.vertex + p.source.fragment;
-      expect(src).toMatch(/DirectionalLight/);
-      expect(src).not.toMatch(/PointLight|SpotLight|u_pointLights|u_spotLights|attenuation\(|cosCutoff|u_lights\b/);
-      expect(src).not.toMatch(/#if\s+(NUM_|ATTENUATION|SPECULAR|BLINN|HALFWAY|GENERIC|HAS_)/); // decided, not left to the GPU
+      const one = activeUniforms(renderer.programFor(mode, sceneWith(LIGHTS.directional)));
+      expect(one).toContain('u_directionalLights[0].direction');
+      expect(one.filter((n) => /point|spot|u_lights|attenuation|cosCutoff|exponent/i.test(n))).toEqual([]);
+      // The same question of a program that has them, so the question can tell.
+      const all = activeUniforms(renderer.programFor(mode, sceneWith(LIGHTS.multi)));
+      expect(all).toContain('u_pointLights[1].attenuation');
+      expect(all).toContain('u_spotLights[0].cosCutoff');
+      expect(all).toContain('u_directionalLights[0].direction');
+      // Decided when generated, not left to the GPU: no lab switch survives in the source.
+      const p = renderer.programFor(mode, sceneWith(LIGHTS.directional));
+      expect(p.source.vertex + p.source.fragment).not.toMatch(/#if\s+(NUM_|ATTENUATION|SPECULAR|BLINN|HALFWAY|GENERIC|HAS_)/);
     }
     renderer.dispose();
   });
 
-  it('compiles no specular code when every ks is 0, and r . v or n . h as the material says', () => {
+  it('generates no specular term when every ks is 0 (a ks uploaded by hand changes nothing), and r . v or n . h as the material says', async () => {
+    // Flat shading lights the whole triangle by the equation at its centroid: one colour per
+    // frame, worked out here with the twin.
+    const verts = [0, 1, 2].map((k) => [...mesh.positions.subarray(k * 3, k * 3 + 3)]);
+    const centroid = [0, 1, 2].map((c) => (verts[0][c] + verts[1][c] + verts[2][c]) / 3);
+    const at = hitPlaneZ0(pixelRay(sceneWith(LIGHTS.point), SIZE, SIZE, 64, 70));
+    expect(Math.min(...barycentric2(at, ...verts))).toBeGreaterThan(0.1); // pixel (64, 70) is well inside
+    const twin = (scene) => clamp01([], lighting([], scene.lights, scene.material, centroid, [0, 0, 1], vec3.normalize([], vec3.sub([], scene.camera.eye, centroid))));
+    const shiny = sceneWith(LIGHTS.point, { ks: [1, 1, 1], alpha: 2 }), matte = sceneWith(LIGHTS.point, { ks: [0, 0, 0], alpha: 2 });
+    const highlight = twin(shiny), none = twin(matte);
+    expect(Math.max(...[0, 1, 2].map((c) => highlight[c] - none[c]))).toBeGreaterThan(20 / 255);
     const renderer = createRenderer(gl);
-    const matte = renderer.programFor('phong', sceneWith(LIGHTS.point, { ks: [0, 0, 0] })).source.fragment;
-    expect(matte).not.toMatch(/pow\(|cosphi/);
-    const phong = renderer.programFor('phong', sceneWith(LIGHTS.point)).source.fragment;
-    expect(phong).toMatch(/vec3 r = 2\.0 \* costheta \* n - i;/);
-    expect(phong).not.toMatch(/dot\(n, h\)/);
-    const blinn = renderer.programFor('phong', sceneWith(LIGHTS.point, { specular: 'blinn-phong' }));
-    expect(blinn.source.fragment).toMatch(/dot\(n, h\)/);
-    expect(blinn.source.vertex).toMatch(/v_halfway\[0\] = normalize\(i \+ v\)/);
+    const gpu = renderer.upload(mesh);
+    const drawn = (frame) => { renderer.drawFrame(gpu, frame); return pixel(readImage(gl, SIZE, SIZE), 64, 70); };
+    const close = (got, want) => { for (let c = 0; c < 3; c++) expect(Math.abs(got[c] - want[c]), `${got} vs ${want}`).toBeLessThanOrEqual(1 / 255); };
+    // The matte scene's program, handed a frame whose material has ks = 1: it has no term to
+    // use it in, so it draws the matte colour; the shiny scene's program draws the highlight.
+    const matteFrame = frameOf(matte, { width: SIZE, height: SIZE, mode: 'flat' });
+    matteFrame.material = shiny.material;
+    close(drawn(matteFrame), none);
+    close(drawn(frameOf(shiny, { width: SIZE, height: SIZE, mode: 'flat' })), highlight);
+    renderer.release(gpu);
     renderer.dispose();
+
+    // Flat shading lights the whole triangle by the equation at its centroid, so each specular
+    // model is one colour, worked out here with the twin: they differ, and each is what is drawn.
+    const drawnBy = {}, want = {};
+    for (const specular of ['phong', 'blinn-phong']) {
+      const scene = sceneWith(LIGHTS.point, { specular });
+      const v = vec3.normalize([], vec3.sub([], scene.camera.eye, centroid));
+      want[specular] = clamp01([], lighting([], scene.lights, scene.material, centroid, [0, 0, 1], v));
+      const image = await renderScene(scene, { width: SIZE, height: SIZE, mode: 'flat', gl, mesh });
+      drawnBy[specular] = pixel(image, 64, 70);
+    }
+    expect(Math.max(...[0, 1, 2].map((c) => Math.abs(want.phong[c] - want['blinn-phong'][c])))).toBeGreaterThan(10 / 255);
+    for (const specular of ['phong', 'blinn-phong']) {
+      close(drawnBy[specular], want[specular]);
+    }
   });
 
   it('hits the cache when a mode is toggled back, and on every frame in between', () => {
@@ -104,7 +148,8 @@ describe('a shader that stops compiling', () => {
     const read = () => { const px = new Uint8Array(SIZE * SIZE * 4); gl.readPixels(0, 0, SIZE, SIZE, gl.RGBA, gl.UNSIGNED_BYTE, px); return px; };
     renderer.draw(gpu, scene, { width: SIZE, height: SIZE, mode: 'phong' });
     const good = read();
-    renderer.setShaderFiles({ ...SHADER_FILES, 'phong.frag': SHADER_FILES['phong.frag'].replace('vec3 n = normalize(v_normal);', 'vec3 n = normalize(v_normal) + undefinedThing;') });
+    // Broken by an added line (not by editing one the test would have to know): any shader text.
+    renderer.setShaderFiles({ ...SHADER_FILES, 'phong.frag': `${SHADER_FILES['phong.frag']}\nfloat brokenHelper() { return undefinedThing; }\n` });
     let err;
     gl.clearColor(0, 0, 0, 1); gl.clear(gl.COLOR_BUFFER_BIT);
     try { renderer.draw(gpu, scene, { width: SIZE, height: SIZE, mode: 'phong' }); } catch (e) { err = e; }
