@@ -14,7 +14,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
-const APT_PACKAGES = ['libxi-dev', 'libxext-dev', 'libx11-dev', 'pkg-config', 'build-essential', 'python3', 'xvfb', 'xauth', 'chromium'];
+const APT_PACKAGES = ['libxi-dev', 'libxext-dev', 'libx11-dev', 'pkg-config', 'build-essential', 'python3', 'xvfb', 'xauth', 'chromium', 'glslang-tools'];
 
 const say = (msg) => process.stdout.write(`[test] ${msg}\n`);
 const run = (cmd, args, opts = {}) => spawnSync(cmd, args, { stdio: 'inherit', cwd: root, ...opts });
