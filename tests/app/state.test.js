@@ -1,0 +1,208 @@
+// What the state means for the picture (src/app/state.js): the drawn scene, why it is dark, the
+// panes of each layout (scene, mode, pitfalls, rectangle), a tall pane's field of view, glare.
+import { describe, it, expect } from 'vitest';
+import {
+  VIEW_DEFAULTS, VIEW_LAYOUTS, LINK_VIEW_KEYS, NO_PITFALL_SET, DIFFERENCES, DIFFERENCE_PAIRS,
+  drawPitfalls, anyPitfall, drawnScene, darkness, fitView, panes, paneRect, glare,
+} from '../../src/app/state.js';
+import { readScene } from '../../src/scene.js';
+import { PITFALL_NAMES, SHADING_MODES } from '../../src/program-features.js';
+
+const deg = (r) => (r * 180) / Math.PI;
+const rad = (d) => (d * Math.PI) / 180;
+
+const scene = (over = {}) => readScene({
+  lights: [
+    { type: 'ambient', Ia: [0.1, 0.1, 0.1] },
+    { type: 'point', position: [2, 2, 3] },
+    { type: 'directional', direction: [0, -1, 0] },
+  ],
+  material: { alpha: 12 },
+  shading: 'gouraud',
+  ...over,
+});
+const state = (view = {}, s = scene()) => ({ scene: s, view: { ...VIEW_DEFAULTS, ...view } });
+
+describe('the view defaults', () => {
+  it('name every link key, with every pitfall off and every light on', () => {
+    for (const key of LINK_VIEW_KEYS) expect(VIEW_DEFAULTS, key).toHaveProperty(key);
+    expect(Object.keys(NO_PITFALL_SET).sort()).toEqual([...PITFALL_NAMES].sort());
+    expect(Object.values(VIEW_DEFAULTS.pitfalls).every((v) => v === false)).toBe(true);
+    expect(VIEW_DEFAULTS.lightsOff).toEqual([]);
+    expect(VIEW_DEFAULTS.layout in VIEW_LAYOUTS).toBe(true);
+    expect(DIFFERENCES[0]).toBe('off');
+    for (const [name, pair] of Object.entries(DIFFERENCE_PAIRS)) {
+      expect(DIFFERENCES).toContain(name);
+      for (const m of pair) expect(SHADING_MODES).toContain(m);
+    }
+  });
+
+  it('drawPitfalls gives the renderer every pitfall, debugNaN off; anyPitfall sees each one', () => {
+    expect(drawPitfalls(NO_PITFALL_SET)).toEqual({ noRenormalize: false, modelMatrixNormals: false, noMax: false, noSpecularGuard: false, debugNaN: false });
+    expect(drawPitfalls({ noMax: true }).noMax).toBe(true);
+    expect(anyPitfall(NO_PITFALL_SET)).toBe(false);
+    for (const p of PITFALL_NAMES) expect(anyPitfall({ ...NO_PITFALL_SET, [p]: true }), p).toBe(true);
+  });
+});
+
+describe('drawnScene and darkness', () => {
+  it('drop the switched-off lights by index and leave the scene itself alone', () => {
+    const s = scene();
+    expect(drawnScene(s, { lightsOff: [] })).toBe(s);
+    const d = drawnScene(s, { lightsOff: [0, 2] });
+    expect(d.lights.map((L) => L.type)).toEqual(['point']);
+    expect(s.lights).toHaveLength(3);
+    expect(d.material).toBe(s.material);
+  });
+
+  it('say why the picture has no shading: no light, all off, ambient only; null when lit', () => {
+    expect(darkness(scene({ lights: [] }), { lightsOff: [] })).toMatch(/^No lights/);
+    const all = darkness(scene(), { lightsOff: [0, 1, 2] });
+    expect(all).toMatch(/All 3 lights are switched off/);
+    expect(darkness(scene(), { lightsOff: [1, 2] })).toMatch(/^Ambient light only/);
+    expect(darkness(scene({ lights: [{ type: 'ambient' }] }), { lightsOff: [] })).toMatch(/^Ambient light only/);
+    expect(darkness(scene(), { lightsOff: [] })).toBe(null);
+    expect(darkness(scene(), { lightsOff: [0, 1] })).toBe(null); // the directional light still shades
+    expect(darkness(scene(), { lightsOff: [0, 2] })).toBe(null);
+  });
+});
+
+describe('fitView', () => {
+  it('keeps the scene as it is in a pane at least as wide as tall, and orthographic cameras', () => {
+    const s = scene();
+    expect(fitView(s, 1)).toBe(s);
+    expect(fitView(s, 2.5)).toBe(s);
+    const o = scene({ camera: { eye: [0, 0, 3], at: [0, 0, 0], up: [0, 1, 0], projection: { type: 'orthographic' } } });
+    expect(fitView(o, 0.4)).toBe(o);
+  });
+
+  it('in a tall pane keeps the horizontal field of view the scene has vertically', () => {
+    for (const aspect of [0.9, 0.5, 0.3]) {
+      const s = scene();
+      const f = fitView(s, aspect).camera.projection;
+      // Half-width of the view at unit distance is tan(fovy'/2)·aspect: it must be tan(45°/2).
+      expect(Math.tan(rad(f.fovy / 2)) * aspect, `aspect ${aspect}`).toBeCloseTo(Math.tan(rad(22.5)), 12);
+      expect(f.near).toBe(s.camera.projection.near);
+      expect(s.camera.projection.fovy).toBe(45); // the input untouched
+    }
+    // Never past 170° however thin the pane.
+    expect(fitView(scene(), 0.01).camera.projection.fovy).toBe(170);
+  });
+});
+
+describe('panes', () => {
+  it('has one pane per view of each layout, each drawing its own mode', () => {
+    const expected = {
+      single: ['gouraud'],
+      'flat | Gouraud': ['flat', 'gouraud'],
+      'Gouraud | Phong': ['gouraud', 'phong'],
+      'flat | Gouraud | Phong': ['flat', 'gouraud', 'phong'],
+      'Phong | Blinn-Phong (4α)': ['gouraud', 'gouraud'], // the scene's mode, two specular models
+      'correct | with pitfalls': ['gouraud', 'gouraud'],
+    };
+    expect(Object.keys(VIEW_LAYOUTS).sort()).toEqual(Object.keys(expected).sort());
+    for (const [layout, modes] of Object.entries(expected)) {
+      const ps = panes(state({ layout }));
+      expect(ps.map((p) => p.mode), layout).toEqual(modes);
+      for (const p of ps) expect(p.caption.name, layout).toMatch(/^(Flat|Gouraud|Phong)/);
+    }
+    // An unknown layout (an old link) is the single view.
+    expect(panes(state({ layout: 'quad' })).map((p) => p.kind)).toEqual(['scene']);
+  });
+
+  it('draws Phong against Blinn-Phong with four times the exponent, whatever the scene says', () => {
+    for (const specular of ['phong', 'blinn-phong']) {
+      const [a, b] = panes(state({ layout: 'Phong | Blinn-Phong (4α)' }, scene({ material: { alpha: 12, specular } })));
+      expect(a.scene.material).toMatchObject({ specular: 'phong', alpha: 12 });
+      expect(b.scene.material).toMatchObject({ specular: 'blinn-phong', alpha: 48 });
+      expect(a.caption.name).toBe('Gouraud, Phong specular');
+      expect(b.caption.name).toBe('Gouraud, Blinn-Phong specular (4α)');
+      expect(b.caption.formula).toMatch(/\^48\b/);
+    }
+  });
+
+  it('gives every pane the view\'s pitfalls but the "correct" one, which has none', () => {
+    const on = { ...NO_PITFALL_SET, noMax: true, modelMatrixNormals: true };
+    for (const layout of Object.keys(VIEW_LAYOUTS)) {
+      for (const p of panes(state({ layout, pitfalls: on }))) {
+        if (p.kind === 'correct') expect(anyPitfall(p.pitfalls), layout).toBe(false);
+        else expect(p.pitfalls, `${layout} ${p.kind}`).toMatchObject({ noMax: true, modelMatrixNormals: true, noRenormalize: false, noSpecularGuard: false, debugNaN: false });
+      }
+    }
+    const [correct, withPit] = panes(state({ layout: 'correct | with pitfalls', pitfalls: on }));
+    expect([correct.kind, withPit.kind]).toEqual(['correct', 'scene']);
+    expect(correct.caption.name).toBe('Gouraud, correct');
+    expect(withPit.caption.name).toBe('Gouraud, with the pitfalls');
+    expect(correct.caption.formula).not.toMatch(/pitfall/);
+    expect(withPit.caption.formula).toMatch(/pitfall: no max/);
+  });
+
+  it('draws every pane without the switched-off lights', () => {
+    for (const p of panes(state({ layout: 'flat | Gouraud | Phong', lightsOff: [1] }))) {
+      expect(p.scene.lights.map((L) => L.type)).toEqual(['ambient', 'directional']);
+    }
+  });
+
+  it('with a size, splits the width into adjacent panes and fits each tall pane\'s view', () => {
+    const size = { width: 1001, height: 600 };
+    const ps = panes(state({ layout: 'flat | Gouraud | Phong' }), size);
+    let x = 0;
+    for (const p of ps) {
+      expect(p.rect.x).toBe(x);
+      x += p.rect.width;
+      // 333 or 334 px wide, 600 tall: aspect < 1, so the vertical field of view grows.
+      expect(p.scene.camera.projection.fovy).toBeCloseTo(deg(2 * Math.atan(Math.tan(rad(22.5)) / (p.rect.width / 600))), 10);
+    }
+    expect(x).toBe(1001);
+    const [wide] = panes(state(), { width: 800, height: 600 });
+    expect(wide.rect).toEqual({ x: 0, width: 800 });
+    expect(wide.scene.camera.projection.fovy).toBe(45);
+  });
+});
+
+describe('paneRect', () => {
+  it('tiles any width with no gap, no overlap and widths that differ by at most 1', () => {
+    for (const n of [1, 2, 3]) {
+      for (const width of [1, 2, 99, 100, 101, 1280, 1919]) {
+        const rects = Array.from({ length: n }, (_, k) => paneRect(k, n, width));
+        expect(rects[0].x).toBe(0);
+        for (let k = 1; k < n; k++) expect(rects[k].x).toBe(rects[k - 1].x + rects[k - 1].width);
+        expect(rects.reduce((s, r) => s + r.width, 0)).toBe(width);
+        const ws = rects.map((r) => r.width);
+        expect(Math.max(...ws) - Math.min(...ws)).toBeLessThanOrEqual(1);
+      }
+    }
+  });
+});
+
+describe('glare', () => {
+  // Vertices on the unit sphere's axes.
+  const P = new Float32Array([1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1]);
+  const withLights = (lights) => scene({ lights });
+
+  it('reports the light whose falloff multiplies it most, over 2, at its nearest vertex', () => {
+    // 1/d² at 0.5 from (0, 0, 1): factor 4. 1/(d) at 0.2 from (1, 0, 0): factor 5.
+    const s = withLights([
+      { type: 'point', position: [0, 0, 1.5], attenuation: [0, 0, 1] },
+      { type: 'point', position: [1.2, 0, 0], attenuation: [0, 1, 0] },
+    ]);
+    const g = glare(s, { lightsOff: [] }, P);
+    expect(g.k).toBe(1);
+    expect(g.distance).toBeCloseTo(0.2, 6);
+    expect(g.factor).toBeCloseTo(5, 5);
+    // With light 1 off, light 0 is the one.
+    const g0 = glare(s, { lightsOff: [1] }, P);
+    expect(g0.k).toBe(0);
+    expect(g0.distance).toBeCloseTo(0.5, 6);
+    expect(g0.factor).toBeCloseTo(4, 5);
+  });
+
+  it('says nothing of lights without falloff, far lights, directional and ambient lights', () => {
+    expect(glare(withLights([{ type: 'point', position: [0, 0, 1.01] }]), { lightsOff: [] }, P)).toBe(null); // [1, 0, 0]
+    expect(glare(withLights([{ type: 'point', position: [0, 0, 1.8], attenuation: [0, 0, 1] }]), { lightsOff: [] }, P)).toBe(null); // 1/0.64 < 2
+    expect(glare(withLights([{ type: 'directional', direction: [0, 0, -1] }, { type: 'ambient' }]), { lightsOff: [] }, P)).toBe(null);
+    // A spot light falls off too.
+    const spot = glare(withLights([{ type: 'spot', position: [0, 1.1, 0], direction: [0, -1, 0], attenuation: [0, 0, 1] }]), { lightsOff: [] }, P);
+    expect(spot.factor).toBeCloseTo(100, 3);
+  });
+});
