@@ -34,7 +34,7 @@ import { compileProgram } from '../../src/program.js';
 import { createHeadlessContext, destroyHeadless } from '../../src/node/headless.js';
 
 const EXHAUSTIVE = process.env.SHADER_VARIANTS === 'all';
-const LONG = EXHAUSTIVE ? 3_600_000 : 120_000;
+const LONG = EXHAUSTIVE ? 4 * 3_600_000 : 120_000;
 const log = (msg) => process.stdout.write(`[variants] ${msg}\n`);
 
 // ---- the generator's output ----------------------------------------------------------------
@@ -413,7 +413,8 @@ describe('every program variant the generator produces', () => {
 
       const t0 = performance.now();
       const failures = [];
-      for (const p of checked) {
+      for (const [k, p] of checked.entries()) {
+        if (EXHAUSTIVE && k % 5000 === 0) log(`headless-gl: ${k} of ${checked.length} (${((performance.now() - t0) / 1000).toFixed(0)} s)`);
         try {
           const { program } = compileProgram(gl, p.source);
           if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error('LINK_STATUS is false');
