@@ -34,9 +34,10 @@ export function paneCaption({ scene, mode, pitfalls }, { title = null } = {}) {
   const guard = pitfalls.noSpecularGuard ? ' (no i·n > 0 guard)' : ` (0 where ${cos} ≤ 0)`;
   const specular = hasSpecular ? ` + ks·Is·${spec}${guard}` : '';
   const falloff = scene.lights.some((L) => L.attenuation && !(L.attenuation[0] === 1 && L.attenuation[1] === 0 && L.attenuation[2] === 0));
-  const sum = `R = ka·Ia + Σ ${falloff ? 'f(d)·' : ''}(${diffuse}${specular})`;
+  // A light that falls off carries its ambient part down with it (the lecture's Ia / d²).
+  const sum = falloff ? `R = Σ f(d)·(ka·Ia + ${diffuse}${specular})` : `R = ka·Ia + Σ (${diffuse}${specular})`;
   const parts = [where, `${sum}`];
-  if (blinn) parts.push('h = (i + v)/|i + v| (Blinn-Phong)');
+  if (blinn && hasSpecular) parts.push('h = (i + v)/|i + v| (Blinn-Phong)');
   if (falloff) parts.push('f(d) = 1/(a + b·d + c·d²)');
   if (pitfalls.modelMatrixNormals) parts.push(PITFALL_CAPTIONS.modelMatrixNormals);
   if (noRenorm) parts.push(PITFALL_CAPTIONS.noRenormalize);
