@@ -22,6 +22,7 @@
 // lab's pitfall programs, or a mistake variant of the solution). A failing student image that
 // is within tolerance.match of a mistake's image is diagnosed as that mistake.
 import { pixelDelta, silhouetteMask } from '../reference/errors.js';
+import { withDiagnosis } from './diagnosis.js';
 
 export const DEFAULT_TOLERANCE = Object.freeze({
   pixel: 3,          // 8-bit levels a pixel may be off: float rounding, operation order, interpolation
@@ -191,8 +192,9 @@ export function gradeImages(student, reference, mistakes = [], { tolerance, part
     };
   }
 
-  // Diagnosis: the closest known mistake whose picture the student's matches.
-  let diagnosis = null;
+  // The known mistakes whose pictures the student's matches: within tolerance.match of it, and
+  // explaining (matching there too) nearly all of the pixels where the student is wrong.
+  const matches = [];
   for (const m of mistakes) {
     if (!m.image) continue;
     const mc = compare(student, m.image.coverage ? m.image : { ...m.image, coverage: reference.coverage }, sc, t.match.pixel, edge);
@@ -200,27 +202,36 @@ export function gradeImages(student, reference, mistakes = [], { tolerance, part
     const ms = summarize(mc.delta, mc.silhouette, mc.wrong);
     const fraction = (mi.wrong + ms.wrong) / Math.max(1, mi.pixels + ms.pixels);
     if (fraction > t.match.fraction) continue;
+    let unexplained = 0;
+    for (let k = 0; k < c.wrong.length; k++) if (c.wrong[k] && mc.wrong[k]) unexplained++;
+    if (unexplained > 0.1 * wrong) continue;
     const mean = (mi.mean * mi.pixels + ms.mean * ms.pixels) / Math.max(1, mi.pixels + ms.pixels);
-    if (!diagnosis || fraction < diagnosis.fraction || (fraction === diagnosis.fraction && mean < diagnosis.mean)) {
-      diagnosis = { id: m.id, name: m.name, slide: m.slide ?? null, explain: m.explain ?? null, fraction, mean };
-    }
+    matches.push({ id: m.id, name: m.name, slide: m.slide ?? null, explain: m.explain ?? null, fraction, mean });
   }
+  matches.sort((a, b) => a.fraction - b.fraction || a.mean - b.mean);
 
   const where = describeWhere(c, student, reference, depthInside(reference.coverage, width, height));
-  const coverageNote = c.uncovered > 0.5 * (reference.coverage.reduce((a, b) => a + b, 0))
-    ? ` Your shader leaves ${pct(c.uncovered / Math.max(1, surface))} of the surface undrawn (a discard, or a gl_Position off the screen).`
+  const covered = reference.coverage.reduce((a, b) => a + b, 0);
+  const coverageNote = c.uncovered > 0.5 * covered
+    ? ` Your shader leaves ${pct(c.uncovered / Math.max(1, covered))} of the surface undrawn (a discard, or a gl_Position off the screen).`
     : c.uncovered ? ` ${c.uncovered} pixel${c.uncovered === 1 ? '' : 's'} of the surface ${c.uncovered === 1 ? 'is' : 'are'} not drawn.` : '';
   const extraNote = c.extra ? ` ${c.extra} pixel${c.extra === 1 ? '' : 's'} outside the surface ${c.extra === 1 ? 'is' : 'are'} drawn.` : '';
   const what = `Wrong on ${pct(measures.wrongFraction)} of the surface (${wrong} of ${surface} pixels off by more than ${t.pixel}/255), ${where.text}.${coverageNote}${extraNote}`;
-  const message = diagnosis
-    ? `Looks like a known mistake: ${diagnosis.name}.${diagnosis.slide ? ` Lecture: ${diagnosis.slide}.` : ''}${diagnosis.explain ? ` ${diagnosis.explain}` : ''} ${what}`
-    : what;
-  return {
+  return withDiagnosis({
     pass: false,
     score: partialCredit ? Math.min(Math.floor(right * 100) / 100, 0.99) : 0,
-    reason: diagnosis ? 'mistake' : 'differs',
-    diagnosis, where, measures, message,
-  };
+    reason: 'differs',
+    diagnosis: null, matches, where, measures, what,
+  }, matches[0] ?? null);
+}
+
+/**
+ * The ids of the mistakes whose picture would pass as the reference on this scene (where a
+ * mistake does not show): for nameMistakes on the scenes a student passes.
+ */
+export function invisibleMistakes(reference, mistakes, { tolerance } = {}) {
+  const t = toleranceOf(tolerance);
+  return mistakes.filter((m) => m.image && gradeImages(m.image, reference, [], { tolerance: t }).pass).map((m) => m.id);
 }
 
 /**

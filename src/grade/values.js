@@ -11,6 +11,8 @@
 // An item is right when each of its numbers is within tolerance.abs + tolerance.rel * |x| of the
 // reference's; NaN is never right (unless the reference is NaN too).
 
+import { withDiagnosis } from './diagnosis.js';
+
 export const DEFAULT_VALUE_TOLERANCE = Object.freeze({ abs: 1e-5, rel: 1e-5, items: 0 });
 
 const close = (a, b, t) => (Number.isNaN(b) ? Number.isNaN(a) : Math.abs(a - b) <= t.abs + t.rel * Math.abs(b));
@@ -25,10 +27,16 @@ function listOf(indices, label) {
   return more > 0 ? `${shown.join(', ')} and ${more} more` : shown.length > 1 ? `${shown.slice(0, -1).join(', ')} and ${shown[shown.length - 1]}` : shown[0];
 }
 
-function matches(values, reference, t) {
+function matches_(values, reference, t) {
   if (!values || values.length !== reference.length) return false;
   for (let k = 0; k < values.length; k++) if (!close(values[k], reference[k], t)) return false;
   return true;
+}
+
+/** Whether `outcome` (a mistake's) passes as `reference`: the mistake does not show on this case. */
+export function sameValues(outcome, reference, tolerance) {
+  const t = { ...DEFAULT_VALUE_TOLERANCE, ...tolerance };
+  return Boolean(outcome?.values && reference?.values) && matches_(outcome.values, reference.values, t);
 }
 
 /**
@@ -81,18 +89,14 @@ export function gradeValues(student, reference, mistakes = [], { tolerance, item
   if (wrong.length <= t.items) {
     return { pass: true, score: 1, reason: null, diagnosis: null, measures, message: `all ${items} ${items === 1 ? 'result is' : 'results are'} right (within ${t.abs} + ${t.rel}·|x|)` };
   }
-  let diagnosis = null;
-  for (const m of mistakes) {
-    if (m.outcome?.values && matches(got, m.outcome.values, t)) { diagnosis = { id: m.id, name: m.name, slide: m.slide ?? null, explain: m.explain ?? null }; break; }
-  }
+  const matches = mistakes.filter((m) => m.outcome?.values && matches_(got, m.outcome.values, t)).map((m) => ({ id: m.id, name: m.name, slide: m.slide ?? null, explain: m.explain ?? null }));
   const first = wrong[0];
   const example = `${label(first)}: got ${vec(got.slice(first * item, (first + 1) * item))}, expected ${vec(want.slice(first * item, (first + 1) * item))}`;
   const what = `${wrong.length} of ${items} wrong (${listOf(wrong, label)}); ${example}${nan ? `. ${nan} number${nan === 1 ? ' is' : 's are'} NaN` : ''}.`;
-  return {
+  return withDiagnosis({
     pass: false,
     score: partialCredit ? Math.min(Math.floor((1 - wrong.length / items) * 100) / 100, 0.99) : 0,
-    reason: diagnosis ? 'mistake' : 'differs',
-    diagnosis, measures,
-    message: diagnosis ? `Looks like a known mistake: ${diagnosis.name}.${diagnosis.slide ? ` Lecture: ${diagnosis.slide}.` : ''}${diagnosis.explain ? ` ${diagnosis.explain}` : ''} ${what}` : what,
-  };
+    reason: 'differs',
+    diagnosis: null, matches, measures, what,
+  }, matches[0] ?? null);
 }

@@ -14,8 +14,9 @@ import path from 'node:path';
 import { SHADER_FILES } from '../shaders.js';
 import { faceNormals, vertexNormals } from '../normals.js';
 import { lookAtInverse } from '../camera.js';
-import { gradeImages } from '../grade/images.js';
-import { gradeValues } from '../grade/values.js';
+import { gradeImages, invisibleMistakes } from '../grade/images.js';
+import { gradeValues, sameValues } from '../grade/values.js';
+import { nameMistakes } from '../grade/diagnosis.js';
 import { caseCalls, encodeArgs, outcomeOf, decodeNumbers } from '../grade/cases.js';
 import { checkShaderFile, stageOf, tagFiles, explainLog, formatMessages, untag, SHADER_SIZE_LIMIT } from '../grade/glsl.js';
 import { pointsEach } from '../grade/exercise.js';
@@ -110,7 +111,9 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
         if (r.error) throw new Error(`exercise ${ex.id}: mistake ${m.id} did not draw: ${r.error.message ?? formatMessages(explainLog(r.error.log, r.error.source, Object.keys(m.files)))}`);
         return { ...m, images: r.images };
       }));
-      refs.set(ex.id, { images: lab.images, mistakes });
+      // Per scene, the mistakes that do not show there (their picture passes as the reference).
+      const invisible = lab.images.map((img, k) => invisibleMistakes(img, mistakes.map((m) => ({ id: m.id, image: m.images[k] })), { tolerance: ex.tolerance }));
+      refs.set(ex.id, { images: lab.images, mistakes, invisible });
     }));
   } catch (err) {
     pool?.close();
@@ -156,7 +159,9 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
       got.get(key)[k] = o;
     });
     for (const ex of js) {
-      jsRefs.get(ex.id).mistakes = ex.mistakes.map((m) => ({ ...m, outcomes: ex.cases.map((_, ci) => concat(got.get(`${ex.id}|${m.id}|${ci}`).map(decodeOutcome))) }));
+      const r = jsRefs.get(ex.id);
+      r.mistakes = ex.mistakes.map((m) => ({ ...m, outcomes: ex.cases.map((_, ci) => concat(got.get(`${ex.id}|${m.id}|${ci}`).map(decodeOutcome))) }));
+      r.invisible = r.cases.map((c, ci) => r.mistakes.filter((m) => (c.expect === 'throws' ? m.outcomes[ci].error !== undefined : sameValues(m.outcomes[ci], c.reference, ex.tolerance))).map((m) => m.id));
     }
   }
 
@@ -197,11 +202,11 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
     }
     const ref = refs.get(ex.id);
     const max = pointsEach(ex);
-    return ex.scenes.map((s, k) => {
+    const verdicts = nameMistakes(ex.scenes.map((s, k) => {
       const mistakes = ref.mistakes.map((m) => ({ ...m, image: m.images[k] }));
-      const verdict = gradeImages(result.images[k], ref.images[k], mistakes, { tolerance: ex.tolerance, partialCredit: ex.partialCredit });
-      return entry(ex, s.name, max, verdict, { image: result.images[k], reference: ref.images[k] });
-    });
+      return gradeImages(result.images[k], ref.images[k], mistakes, { tolerance: ex.tolerance, partialCredit: ex.partialCredit });
+    }), ref.invisible);
+    return ex.scenes.map((s, k) => entry(ex, s.name, max, verdicts[k], { image: result.images[k], reference: ref.images[k] }));
   }
 
   async function gradeJs(exs, files) {
@@ -242,15 +247,15 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
       if (out.has(ex.id)) continue;
       const ref = jsRefs.get(ex.id);
       const max = pointsEach(ex);
-      out.set(ex.id, ref.cases.map((c, ci) => {
+      const verdicts = nameMistakes(ref.cases.map((c, ci) => {
         const mine = calls.filter((x) => x.ex === ex && x.ci === ci).sort((a, b) => a.k - b.k).map((x) => outcomes.get(x) ?? { error: 'not run' });
         const student = concat(mine);
         const mistakes = ref.mistakes.map((m) => ({ ...m, outcome: m.outcomes[ci] }));
-        const verdict = c.expect === 'throws'
+        return c.expect === 'throws'
           ? gradeValues(student, { throws: true }, [], {})
           : gradeValues(student, c.reference, mistakes, { tolerance: ex.tolerance, item: ex.fn.item, label: labelOf(ex, c), partialCredit: ex.partialCredit });
-        return entry(ex, c.spec.name, max, verdict);
-      }));
+      }), ref.invisible ?? []);
+      out.set(ex.id, ref.cases.map((c, ci) => entry(ex, c.spec.name, max, verdicts[ci])));
     }
     return out;
   }
