@@ -76,8 +76,14 @@ function fail(message) {
 function serve(dir) {
   const types = { '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8' };
   const server = createServer(async (req, res) => {
-    const url = new URL(req.url, 'http://127.0.0.1');
-    const m = /^\/(asis|fixed)\/(.+)$/.exec(decodeURIComponent(url.pathname));
+    let pathname;
+    try {
+      pathname = decodeURIComponent(new URL(req.url, 'http://127.0.0.1').pathname);
+    } catch {
+      res.writeHead(400).end();
+      return;
+    }
+    const m = /^\/(asis|fixed)\/(.+)$/.exec(pathname);
     const file = m ? path.resolve(dir, m[2]) : null;
     if (!file || !file.startsWith(dir + path.sep) || !types[path.extname(file)]) {
       res.writeHead(404).end();
