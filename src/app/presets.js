@@ -9,7 +9,7 @@ export const PRESETS = Object.freeze([
   {
     id: 'teapot',
     name: "the lecture's teapot",
-    teaches: 'The lecture\'s lab: one point light 0.6 in front of the teapot with 1/d² falloff, α = 10.',
+    teaches: 'The lecture\'s lab: one point light at p0 = (0, 0, 0.6), about one unit in front of the teapot, with 1/d² falloff, α = 10.',
     scene: DEFAULT_SCENE,
     view: { layout: 'single' },
   },
