@@ -53,9 +53,10 @@ const LOG_LINE_MESA = /^(\d+):(\d+)\(\d+\):\s*(error|warning):\s*(.*)$/;
 /**
  * The compiler's log as messages at the students' own lines: [{ severity, file, line, message }]
  * (file and line null where the log names none, e.g. a link error). `source` is the tagged
- * program source the log is about, `names` tagFiles' names.
+ * program source the log is about, `names` tagFiles' names; `lineOffset` how many lines the
+ * context put before the source (headless-gl adds one or two; a browser none).
  */
-export function explainLog(log, source, names) {
+export function explainLog(log, source, names, lineOffset = 0) {
   const out = [];
   for (const raw of String(log ?? '').split('\n')) {
     const text = raw.trim();
@@ -65,7 +66,7 @@ export function explainLog(log, source, names) {
     if (m) { severity = m[1].toLowerCase(); line = Number(m[3]); message = m[4]; }
     else if ((m = LOG_LINE_MESA.exec(text))) { severity = m[3]; line = Number(m[2]); message = m[4]; }
     else { out.push({ severity: 'error', file: null, line: null, message: untag(text) }); continue; }
-    const at = line > 0 && source ? locate(source, line, names) : null;
+    const at = line - lineOffset > 0 && source ? locate(source, line - lineOffset, names) : null;
     out.push({ severity, file: at?.file ?? null, line: at?.line ?? null, message: untag(message) });
   }
   return out;

@@ -19,6 +19,18 @@ import { withNormals } from '../mesh/prepare.js';
 
 const gl = createHeadlessContext(16, 16);
 if (!gl.getExtension('OES_texture_float')) throw new Error('grade worker: this GL has no OES_texture_float: NaN output could not be seen');
+// headless-gl puts a line or two before every shader's source (a #define of its own, and an
+// #undef where the source tests GL_OES_standard_derivatives), so the info log's line numbers run
+// ahead of the source's. Measured once here on a shader with an error on its third line.
+const LINE_OFFSET = (() => {
+  const s = gl.createShader(gl.FRAGMENT_SHADER);
+  gl.shaderSource(s, 'precision mediump float;\nvoid main() {\n  grade_probe_undeclared;\n}\n');
+  gl.compileShader(s);
+  const m = /0:(\d+):/.exec(gl.getShaderInfoLog(s) ?? '');
+  gl.deleteShader(s);
+  return m ? Number(m[1]) - 3 : 0;
+})();
+const lineOffset = (source) => LINE_OFFSET + (/#ifdef\s+GL_OES_standard_derivatives/.test(source) ? 1 : 0);
 const meshes = new Map(); // scene mesh + normals (JSON) -> uploaded buffers
 const targets = new Map(); // "w x h" -> framebuffer
 const uploader = createRenderer(gl);
@@ -111,7 +123,7 @@ async function run(job) {
     }
     return { images };
   } catch (err) {
-    if (err.name === 'ShaderError') return { error: { kind: 'compile', stage: err.stage, file: err.file, log: err.log ?? '', source: err.source ?? '' } };
+    if (err.name === 'ShaderError') return { error: { kind: 'compile', stage: err.stage, file: err.file, log: err.log ?? '', source: err.source ?? '', lineOffset: err.stage === 'link' ? 0 : lineOffset(err.source ?? '') } };
     if (/^shader /.test(err.message)) return { error: { kind: 'preprocess', message: err.message } };
     return { error: { kind: 'draw', message: err.message } };
   } finally {

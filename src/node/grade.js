@@ -166,6 +166,13 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
   }
 
   const glslCache = new Map();
+  // At most `workers` sandboxes at once: their time limit is wall-clock, and a batch that
+  // started every submission's child together would starve them all past it.
+  const slots = { free: workers, waiting: [] };
+  const sandboxed = async (...args) => {
+    if (slots.free > 0) slots.free--; else await new Promise((r) => slots.waiting.push(r));
+    try { return await runSandboxed(...args); } finally { const next = slots.waiting.shift(); if (next) next(); else slots.free++; }
+  };
 
   async function gradeGlsl(ex, files) {
     const names = ex.scenes.map((s) => s.name);
@@ -190,7 +197,7 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
     if (result.error) {
       const e = result.error;
       if (e.kind === 'compile') {
-        const messages = explainLog(e.log, e.source, result.names);
+        const messages = explainLog(e.log, e.source, result.names, e.lineOffset ?? 0);
         const mine = messages.filter((m) => ex.files.includes(m.file));
         const shown = (mine.length ? mine : messages).slice(0, 8);
         const lead = mine.length ? '' : `the lab's ${shown[0]?.file ?? 'shader'} no longer compiles with your ${ex.files.join(', ')} (a declaration it needs was renamed, removed or redefined):\n`;
@@ -227,7 +234,7 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
     let pending = calls;
     while (pending.length) {
       stats.jsChildren++;
-      const run = await runSandboxed(modules, pending.map(({ file, name, args }) => ({ file, name, args })), { timeoutMs, memoryMb });
+      const run = await sandboxed(modules, pending.map(({ file, name, args }) => ({ file, name, args })), { timeoutMs, memoryMb });
       run.outcomes.forEach((o, i) => { if (o) outcomes.set(pending[i], decodeOutcome(o)); });
       if (!run.failure) break;
       const at = run.failure.call;
