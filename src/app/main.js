@@ -23,9 +23,10 @@ import { bindInput } from './input.js';
 import { bindShortcuts } from './shortcuts.js';
 import { layoutView, fillHelp, probeOf, probeText, programView, plotsView, announcement } from './views.js';
 
-// OBJ files under models/ are bundled as text (no network request at run time).
-const OBJ_FILES = import.meta.glob('/models/*.obj', { query: '?raw', import: 'default' });
-const objChoices = Object.keys(OBJ_FILES).map((p) => p.slice(1)).sort();
+// OBJ files under models/ (and those the textbook presets name) are bundled as text (no
+// network request at run time).
+const OBJ_FILES = import.meta.glob(['/models/*.obj', '/scenes/textbook/*.obj'], { query: '?raw', import: 'default' });
+const objChoices = Object.keys(OBJ_FILES).map((p) => p.slice(1)).filter((p) => p.startsWith('models/')).sort();
 // Files the user opened or dropped, by name (their text stays in memory, nowhere else).
 const userFiles = new Map();
 const readText = async (p) => {

@@ -2,6 +2,16 @@
 // scene file's content (read by readScene like any other) and the view to open it in.
 import { DEFAULT_SCENE } from '../scene.js';
 
+// The textbook's companion demos (Angel & Shreiner, Chap6), as scene files (scenes/textbook/,
+// measured against the demos: docs/lecture.md). Bundled at build time; an OBJ they name is
+// relative to the scene file, so it is named from the top of the repository here.
+const TEXTBOOK = import.meta.glob('/scenes/textbook/*.json', { eager: true, import: 'default' });
+const textbookPresets = Object.entries(TEXTBOOK).sort(([a], [b]) => a.localeCompare(b)).map(([file, scene]) => {
+  const name = file.replace(/^.*\//, '').replace(/\.json$/, '');
+  const mesh = scene.mesh.obj ? { ...scene.mesh, obj: `scenes/textbook/${scene.mesh.obj}` } : scene.mesh;
+  return { id: `textbook-${name}`, name: `textbook: ${name}`, teaches: scene.description, scene: { ...scene, mesh }, view: { layout: 'single' } };
+});
+
 const white = (x) => [x, x, x];
 const point = (position, I = 0.8, attenuation = [1, 0, 0], Ia = 0.1) => ({ type: 'point', position, Ia: white(Ia), Id: white(I), Is: white(I), attenuation });
 
@@ -101,6 +111,7 @@ export const PRESETS = Object.freeze([
     },
     view: { layout: 'correct | with pitfalls', pitfalls: { noMax: true, noSpecularGuard: true } },
   },
+  ...textbookPresets,
 ]);
 
 export const presetById = (id) => PRESETS.find((p) => p.id === id) ?? null;

@@ -30,12 +30,15 @@ const select = async (name, value) => {
   await h.asElement().select(value);
 };
 const button = (label) => page.evaluate((l) => [...document.querySelectorAll('.lil-controller button, .lil-note button')].find((b) => b.textContent === l || b.textContent.startsWith(l)).click(), label);
-// Fractions of the picture that are surface (not background) and clipped white.
-const exposure = (img) => {
+// Fractions of the picture that are surface (not the background colour) and surface clipped
+// white.
+const exposure = (img, background = [0, 0, 0]) => {
   let surface = 0, white = 0;
+  const bg = background.map((x) => Math.round(x * 255));
   for (let i = 0; i < img.data.length; i += 4) {
-    const s = img.data[i] + img.data[i + 1] + img.data[i + 2];
-    if (s > 12) surface++;
+    const s = Math.abs(img.data[i] - bg[0]) + Math.abs(img.data[i + 1] - bg[1]) + Math.abs(img.data[i + 2] - bg[2]);
+    if (s <= 12) continue;
+    surface++;
     if (img.data[i] > 250 && img.data[i + 1] > 250 && img.data[i + 2] > 250) white++;
   }
   const n = img.width * img.height;
@@ -49,8 +52,9 @@ describe('scenes and lights', () => {
     for (const name of names) {
       await select('scene', name);
       await settled();
-      const e = exposure(await snapshot());
-      expect(e.surface, name).toBeGreaterThan(0.1);
+      const e = exposure(await snapshot(), await page.evaluate(() => window.lab.scene.background));
+      // The textbook's sphere fills a third of its orthographic box's width, as in the demos.
+      expect(e.surface, name).toBeGreaterThan(name.startsWith('textbook') ? 0.05 : 0.1);
       expect(e.white, name).toBeLessThan(0.02);
       expect(await page.$eval('#preset-note', (el) => el.textContent), name).toMatch(/\w+/);
       expect(await page.$eval('#darkness', (el) => el.hidden), name).toBe(true);
