@@ -41,10 +41,15 @@ export function newLight(type, scene, wb) {
     const d = [0, 1, 2].map((i) => -n[i] * Math.cos(beta) + Math.sin(beta) * (Math.cos(angle) * right[i] + Math.sin(angle) * up[i]));
     return cam.eye.map((e, i) => e + fromEye * d[i]);
   };
-  // The first free place: no light of the scene within half a radius of it.
-  let j = k, p = place(j);
-  const taken = (q) => scene.lights.some((L) => L.position && Math.hypot(...L.position.map((x, i) => x - q[i])) < 0.5 * wb.radius);
-  while (taken(p) && j < k + 16) p = place(++j);
+  // The first free place: no light of the scene within half a radius of it. When every place
+  // around the view axis is taken (the ring holds about four), the one farthest from the lights
+  // there, never one on top of another.
+  const nearest = (q) => Math.min(Infinity, ...scene.lights.filter((L) => L.position).map((L) => Math.hypot(...L.position.map((x, i) => x - q[i]))));
+  let p = place(k), far = nearest(p);
+  for (let j = k + 1; far < 0.5 * wb.radius && j < k + 16; j++) {
+    const q = place(j), d = nearest(q);
+    if (d > far) { p = q; far = d; }
+  }
   const position = p.map((x) => Number(x.toFixed(3)));
   const toMesh = wb.center.map((c, i) => Number((c - position[i]).toFixed(3)));
   if (type === 'directional') return { type, direction: toMesh, Id: tint, Is: tint };
