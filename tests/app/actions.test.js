@@ -1,0 +1,284 @@
+// What the user asks for that is more than one commit (src/app/actions.js): new lights placed in
+// view and apart, switching lights off and removing them, presets, links, scene files and OBJ
+// files — each a commit, or a message and the state as it was. These run in Node with the app's
+// real store and real CPU meshes (createMeshes); the parts that need a page (the file picker,
+// the screenshot, the scene file's download, Auto's timing on the GPU) are left to tests/e2e.
+import { describe, it, expect } from 'vitest';
+import { mat4, vec4 } from 'gl-matrix';
+import { newLight, createActions, SCENE_FILE_LIMIT } from '../../src/app/actions.js';
+import { createStore } from '../../src/app/store.js';
+import { createMeshes } from '../../src/app/meshes.js';
+import { VIEW_DEFAULTS, NO_PITFALL_SET, drawnScene } from '../../src/app/state.js';
+import { stateToHash, sceneToHash } from '../../src/app/url-state.js';
+import { presetById } from '../../src/app/presets.js';
+import { worldBounds } from '../../src/app/navigate.js';
+import { readScene, defaultScene } from '../../src/scene.js';
+import { MAX_LIGHTS } from '../../src/program-features.js';
+
+const rad = (d) => (d * Math.PI) / 180;
+const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+
+/** Where world point p falls in the camera's view (gl-matrix): normalized device x, y, and the eye-space depth. */
+function ndc(camera, p, aspect = 1) {
+  const V = mat4.lookAt([], camera.eye, camera.at, camera.up);
+  const pr = camera.projection;
+  const P = pr.type === 'perspective' ? mat4.perspective([], rad(pr.fovy), aspect, pr.near, pr.far) : mat4.ortho([], pr.left, pr.right, pr.bottom, pr.top, pr.near, pr.far);
+  const e = vec4.transformMat4([], [...p, 1], V);
+  const c = vec4.transformMat4([], e, P);
+  return { x: c[0] / c[3], y: c[1] / c[3], depth: -e[2] };
+}
+
+/** Is p hidden from the eye behind the sphere wb? */
+function hiddenBehind(eye, p, wb) {
+  const d = dist(eye, p), u = p.map((x, k) => (x - eye[k]) / d);
+  const w = eye.map((x, k) => x - wb.center[k]);
+  const b = u[0] * w[0] + u[1] * w[1] + u[2] * w[2], c = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] - wb.radius * wb.radius;
+  const disc = b * b - c;
+  return disc > 0 && -b - Math.sqrt(disc) < d;
+}
+
+describe('newLight', () => {
+  const cameras = [
+    { eye: [0, 0, 3], at: [0, 0, 0], up: [0, 1, 0] },
+    { eye: [4, 3, -5], at: [0.5, 0, 0], up: [0, 1, 0] },
+    { eye: [0, 0.35, 1.5], at: [0, 0, -1], up: [0, 1, 0] }, // the teapot's: close to the mesh
+    { eye: [0, 0, 40], at: [0, 0, 0], up: [0, 1, 0], projection: { type: 'perspective', fovy: 10, near: 1, far: 100 } },
+  ];
+
+  it('places each new light in view, in front of the eye, outside the mesh and not hidden by it', () => {
+    for (const camera of cameras) {
+      for (const wb of [{ center: [0, 0, 0], radius: 1 }, { center: [0, 0, -1], radius: 1 }]) {
+        let scene = readScene({ camera, lights: [] });
+        if (dist(camera.eye, wb.center) < 1.2 * wb.radius) continue;
+        for (let k = 0; k < MAX_LIGHTS; k++) {
+          const type = ['point', 'spot', 'directional'][k % 3];
+          const L = newLight(type, scene, wb);
+          scene = readScene({ ...scene, lights: [...scene.lights, L] }); // a light the reader accepts
+          const label = `${JSON.stringify(camera.eye)} light ${k} (${type})`;
+          if (type === 'directional') continue;
+          const q = ndc(scene.camera, L.position);
+          expect(Math.abs(q.x), label).toBeLessThan(0.95);
+          expect(Math.abs(q.y), label).toBeLessThan(0.95);
+          expect(q.depth, label).toBeGreaterThan(scene.camera.projection.near);
+          expect(dist(L.position, wb.center), label).toBeGreaterThan(wb.radius);
+          expect(hiddenBehind(camera.eye, L.position, wb), label).toBe(false);
+        }
+      }
+    }
+  });
+
+  it('keeps every new light apart from the lights already there, as the eye sees them, each in its own tint', () => {
+    const angle = (eye, a, b) => {
+      const u = a.map((x, k) => x - eye[k]), v = b.map((x, k) => x - eye[k]);
+      return (Math.acos(Math.min(1, (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (Math.hypot(...u) * Math.hypot(...v)))) * 180) / Math.PI;
+    };
+    for (const camera of cameras) {
+      const wb = { center: camera.at, radius: 1 };
+      let scene = readScene({ camera, lights: [{ type: 'ambient' }] });
+      const tints = [];
+      for (let k = 1; k < MAX_LIGHTS; k++) {
+        const L = newLight('point', scene, wb);
+        const others = scene.lights.filter((o) => o.position);
+        // Half a radius apart while the ring around the view axis has room (the first two, with
+        // the eye three radii away or more)...
+        if (k <= 2 && dist(camera.eye, wb.center) >= 3 * wb.radius) for (const o of others) expect(dist(L.position, o.position), `light ${k}`).toBeGreaterThanOrEqual(0.5 * wb.radius);
+        // ... and never on top of another: a tenth of the field of view apart seen from the eye.
+        for (const o of others) expect(angle(camera.eye, L.position, o.position), `${JSON.stringify(camera.eye)} light ${k}`).toBeGreaterThan(0.1 * scene.camera.projection.fovy);
+        tints.push(L.Id.join());
+        scene = { ...scene, lights: [...scene.lights, L] };
+      }
+      expect(new Set(tints).size).toBe(MAX_LIGHTS - 1);
+    }
+    // A light already standing where the first new one would go: the new one goes elsewhere.
+    const wb = { center: [0, 0, 0], radius: 1 };
+    const first = newLight('point', readScene({ lights: [] }), wb);
+    const moved = newLight('point', readScene({ lights: [{ type: 'directional', direction: [0, 0, -1] }, { type: 'point', position: first.position }] }), wb);
+    expect(dist(moved.position, first.position)).toBeGreaterThanOrEqual(0.5);
+  });
+
+  it('aims spot and directional lights at the mesh, spots with a cone that reaches it', () => {
+    const wb = { center: [0.5, -0.5, 0], radius: 1 };
+    const scene = readScene({ camera: { eye: [1, 2, 5], at: [0.5, -0.5, 0], up: [0, 1, 0] }, lights: [] });
+    const spot = newLight('spot', scene, wb);
+    const toMesh = wb.center.map((c, k) => c - spot.position[k]);
+    const cos = (a, b) => (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (Math.hypot(...a) * Math.hypot(...b));
+    expect(cos(spot.direction, toMesh)).toBeCloseTo(1, 5);
+    expect(Math.asin(wb.radius / Math.hypot(...toMesh))).toBeLessThan(rad(spot.cutoff) + rad(45)); // the cone meets the sphere
+    expect(rad(spot.cutoff)).toBeGreaterThan(0);
+    const dir = newLight('directional', scene, wb);
+    expect(cos(dir.direction, wb.center.map((c, k) => c - spot.position[k]))).toBeGreaterThan(0.9);
+    expect(newLight('ambient', scene, wb)).toEqual({ type: 'ambient', Ia: [0.1, 0.1, 0.1] });
+  });
+});
+
+// The app's actions on a real store and real meshes; messages are recorded.
+async function setup(scene = defaultScene(), view = {}) {
+  const userFiles = new Map();
+  const meshes = createMeshes({ readText: async (p) => { if (userFiles.has(p)) return userFiles.get(p); throw new Error(`${p}: no such model`); } });
+  await meshes.load(scene.mesh);
+  meshes.prepared(scene);
+  const store = createStore({ scene, view: { ...structuredClone(VIEW_DEFAULTS), ...view } });
+  // The picture prepares the mesh of each new state; here a subscriber does.
+  store.subscribe((s) => meshes.prepared(s.scene));
+  const messages = [], notes = [];
+  const panel = { refresh() {}, setPresetNote: (p) => notes.push(p) };
+  const metas = [];
+  store.subscribe((s, p, m) => metas.push(m));
+  const actions = createActions({
+    store, meshes, glc: null, picture: null, userFiles, files: null,
+    showMessage: (title, err) => messages.push({ title, message: err?.message }),
+    hideMessage: () => {},
+    getPanel: () => panel,
+  });
+  return { store, meshes, actions, messages, notes, metas, userFiles };
+}
+
+describe('lights from the panel', () => {
+  it('adds a light where it is seen and selects it, up to the most the program takes', async () => {
+    const { store, actions, meshes } = await setup(readScene({ mesh: { shape: 'sphere' }, lights: [] }));
+    const wb = worldBounds(meshes.current.bounds, store.state.scene.transform);
+    actions.addLight('point');
+    expect(store.state.scene.lights).toHaveLength(1);
+    expect(store.state.view.selectedLight).toBe(0);
+    const L = store.state.scene.lights[0];
+    expect(dist(L.position, wb.center)).toBeGreaterThan(wb.radius);
+    for (let k = 1; k < MAX_LIGHTS + 3; k++) actions.addLight(['spot', 'directional', 'ambient'][k % 3]);
+    expect(store.state.scene.lights).toHaveLength(MAX_LIGHTS);
+    expect(store.state.view.selectedLight).toBe(MAX_LIGHTS - 1);
+    expect(() => readScene(store.state.scene)).not.toThrow();
+  });
+
+  it('switches a light off and on: off, it is not drawn; the scene still holds it', async () => {
+    const { store, actions } = await setup(readScene({ lights: [{ type: 'point', position: [2, 2, 3] }, { type: 'directional', direction: [0, -1, 0] }, { type: 'ambient' }] }));
+    actions.switchLight(2, false);
+    actions.switchLight(0, false);
+    actions.switchLight(0, false);
+    expect(store.state.view.lightsOff).toEqual([0, 2]);
+    expect(drawnScene(store.state.scene, store.state.view).lights.map((L) => L.type)).toEqual(['directional']);
+    expect(store.state.scene.lights).toHaveLength(3);
+    actions.switchLight(0, true);
+    expect(store.state.view.lightsOff).toEqual([2]);
+    expect(drawnScene(store.state.scene, store.state.view).lights.map((L) => L.type)).toEqual(['point', 'directional']);
+  });
+
+  it('removes a light and keeps the others\' on/off switches with them', async () => {
+    const lights = [0, 1, 2, 3].map((k) => ({ type: 'point', position: [k, 2, 3] }));
+    const { store, actions } = await setup(readScene({ lights }), { lightsOff: [0, 2, 3], selectedLight: 3 });
+    actions.removeLight(1);
+    expect(store.state.scene.lights.map((L) => L.position[0])).toEqual([0, 2, 3]);
+    expect(store.state.view.lightsOff).toEqual([0, 1, 2]); // the lights at x = 0, 2, 3 are still off
+    expect(store.state.view.selectedLight).toBe(2);
+    actions.removeLight(0);
+    expect(store.state.view.lightsOff).toEqual([0, 1]);
+    expect(drawnScene(store.state.scene, store.state.view).lights).toEqual([]);
+  });
+});
+
+describe('presets, links and scene files', () => {
+  it('opens a preset: its scene as the reader reads it, its view, no probe, the first light selected', async () => {
+    const { store, actions, notes } = await setup(defaultScene(), { probe: { pane: 0, u: 0.5, v: 0.5 }, selectedLight: 0, wireframe: 'edges', glsl: true });
+    await actions.loadPreset('lost-highlight', { pitfalls: { noRenormalize: true } });
+    const p = presetById('lost-highlight');
+    expect(store.state.scene).toEqual(readScene(p.scene));
+    expect(store.state.view).toMatchObject({ layout: 'Gouraud | Phong', wireframe: 'edges + vertices', difference: 'off', probe: null, selectedLight: 0, glsl: true });
+    expect(store.state.view.pitfalls).toEqual({ ...NO_PITFALL_SET, noRenormalize: true });
+    expect(notes.at(-1)).toBe(p);
+    // Another preset puts back what this one's view does not set.
+    await actions.loadPreset('blinn-phong');
+    expect(store.state.view).toMatchObject({ layout: 'Phong | Blinn-Phong (4α)', wireframe: 'off', pitfalls: NO_PITFALL_SET });
+  });
+
+  it('opens a link\'s scene and view, outside the history', async () => {
+    const { store, actions, metas } = await setup();
+    const scene = readScene({ mesh: { shape: 'cube' }, shading: 'flat', lights: [{ type: 'point', position: [1, 2, 3] }, { type: 'ambient' }] });
+    const view = { ...VIEW_DEFAULTS, layout: 'flat | Gouraud', pitfalls: { ...NO_PITFALL_SET, noMax: true }, lightsOff: [1], normalLines: 'face' };
+    await actions.applyLink(stateToHash(scene, view));
+    expect(store.state.scene).toEqual(scene);
+    expect(store.state.view).toMatchObject({ layout: 'flat | Gouraud', lightsOff: [1], normalLines: 'face', pitfalls: { noMax: true } });
+    expect(metas.at(-1)).toEqual({ history: 'none' });
+    // An empty hash is the lecture's teapot.
+    await actions.applyLink('');
+    expect(store.state.scene).toEqual(defaultScene());
+    expect(store.state.view.layout).toBe('single');
+  });
+
+  it('keeps the state as it was, and says why, for a bad link', async () => {
+    const { store, actions, messages } = await setup();
+    await actions.loadPreset('spot');
+    const before = store.state;
+    const good = sceneToHash(before.scene);
+    for (const hash of ['#scene=%%%', `${good}&view=${Buffer.from('{"layout":"quad"}').toString('base64url')}`, `${good}&view=!!`, sceneToHash({ ...before.scene, shading: 'toon' })]) {
+      messages.length = 0;
+      await actions.applyLink(hash);
+      expect(store.state, hash).toBe(before);
+      expect(messages, hash).toHaveLength(1);
+      expect(messages[0].title).toMatch(/link/);
+      expect(messages[0].message).toMatch(/^link: /);
+    }
+    expect(messages[0].message).toMatch(/shading: expected one of/);
+  });
+
+  it('keeps the state when a link names a model that cannot be loaded', async () => {
+    const { store, actions, messages } = await setup();
+    const before = store.state;
+    await actions.applyLink(sceneToHash(readScene({ mesh: { obj: 'missing.obj' } })));
+    expect(store.state).toBe(before);
+    expect(messages).toEqual([{ title: 'Cannot load missing.obj', message: 'missing.obj: no such model' }]);
+  });
+
+  it('opens a scene file\'s text, keeping the view; a bad one says which line or field and changes nothing', async () => {
+    const { store, actions, messages } = await setup(defaultScene(), { layout: 'Gouraud | Phong', pitfalls: { ...NO_PITFALL_SET, noMax: true } });
+    const before = store.state;
+    expect(await actions.openSceneText('{ "mesh": { "shape": "cube" }, \n "shading": "flat",, }', 'bad.json')).toBe(false);
+    expect(await actions.openSceneText('{ "mesh": { "shape": "cube" }, "lights": [{ "type": "point" }] }', 'nolight.json')).toBe(false);
+    expect(store.state).toBe(before);
+    expect(messages.map((m) => m.title)).toEqual(['Cannot open bad.json', 'Cannot open nolight.json']);
+    expect(messages[0].message).toMatch(/^bad\.json: line 2: not valid JSON/);
+    expect(messages[1].message).toMatch(/^nolight\.json: lights\[0\]\.position/);
+    expect(await actions.openSceneText('{ "mesh": { "shape": "cube" }, "shading": "gouraud" }', 'cube.json')).toBe(true);
+    expect(store.state.scene).toEqual(readScene({ mesh: { shape: 'cube' }, shading: 'gouraud' }));
+    expect(store.state.view).toMatchObject({ layout: 'Gouraud | Phong', pitfalls: { noMax: true } });
+  });
+
+  it('writes the scene file the reader reads back, switched-off lights included', async () => {
+    const { store, actions } = await setup(readScene({ lights: [{ type: 'point', position: [1, 1, 1] }, { type: 'ambient' }] }), { lightsOff: [0] });
+    expect(readScene(actions.sceneFileText())).toEqual(store.state.scene);
+  });
+});
+
+describe('files and meshes', () => {
+  const file = (name, text) => new File([text], name);
+
+  it('refuses files that are not scenes or OBJ models, or too large, and changes nothing', async () => {
+    const { store, actions, messages } = await setup();
+    const before = store.state;
+    await actions.openFile(file('notes.txt', 'hello'));
+    await actions.openFile({ name: 'huge.json', size: SCENE_FILE_LIMIT + 1, text: async () => '{}' });
+    await actions.openFile(null);
+    expect(store.state).toBe(before);
+    expect(messages.map((m) => m.title)).toEqual(['Cannot open notes.txt', 'Cannot open huge.json']);
+    expect(messages[0].message).toMatch(/neither an \.obj file/);
+    expect(messages[1].message).toMatch(/1\.0 MB; a scene file is a few hundred bytes/);
+  });
+
+  it('opens an OBJ file as the mesh, the camera framed to it; a bad one leaves the mesh and forgets the file', async () => {
+    const { store, actions, messages, userFiles, meshes } = await setup();
+    const tetra = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n';
+    await actions.openFile(file('tetra.obj', tetra));
+    expect(messages).toEqual([]);
+    expect(store.state.scene.mesh).toEqual({ obj: 'tetra.obj', fit: true });
+    expect(meshes.current.spec).toEqual({ obj: 'tetra.obj', fit: true });
+    const wb = worldBounds(meshes.current.bounds, store.state.scene.transform);
+    expect(store.state.scene.camera.at).toEqual(wb.center);
+    const before = store.state;
+    await actions.openFile(file('broken.obj', 'v 0 0 0\nf 1 2 3\n'));
+    expect(store.state).toBe(before);
+    expect(messages.map((m) => m.title)).toEqual(['Cannot load broken.obj']);
+    expect(userFiles.has('broken.obj')).toBe(false);
+    expect(userFiles.get('tetra.obj')).toBe(tetra);
+    // Reset camera: back to the framed one.
+    store.commit({ scene: { camera: { eye: [5, 5, 5] } } });
+    actions.resetCamera();
+    expect(store.state.scene.camera).toEqual(before.scene.camera);
+  });
+});
