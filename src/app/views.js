@@ -72,9 +72,11 @@ export function probeText(state, probe) {
     lines.push('The per-pixel terms below are what Phong would compute at this pixel; Gouraud never computes them here:');
   }
   lines.push(`N = ${f3(r.normal)}   V = ${f3(r.view)}`);
+  // The probe sees the drawn lights only; each keeps the number the panel gives it.
+  const number = state.scene.lights.map((_, k) => k + 1).filter((_, k) => !state.view.lightsOff.includes(k));
   r.lights.forEach((L, k) => {
-    if (L.type === 'ambient') { lines.push(`light ${k + 1} (ambient): ka·Ia = ${f3(L.ambient)}`); return; }
-    lines.push(`light ${k + 1} (${L.type}): L = ${f3(L.i)}  cos θ = ${L.costheta.toFixed(3)}  ${blinn ? `H = ${f3(L.h)}` : `R = ${f3(L.r)}`}  factor ${L.attenuation.toFixed(3)}`);
+    if (L.type === 'ambient') { lines.push(`light ${number[k]} (ambient): ka·Ia = ${f3(L.ambient)}`); return; }
+    lines.push(`light ${number[k]} (${L.type}): L = ${f3(L.i)}  cos θ = ${L.costheta.toFixed(3)}  ${blinn ? `H = ${f3(L.h)}` : `R = ${f3(L.r)}`}  factor ${L.attenuation.toFixed(3)}`);
     lines.push(`    ambient ${f3(L.ambient)}  diffuse ${f3(L.diffuse)}  specular ${f3(L.specular)}`);
   });
   lines.push(`colour = ${f3(r.color)} (×255: ${r.color.map((x) => Math.round(Math.min(1, Math.max(0, x)) * 255)).join(', ')})`);
