@@ -267,7 +267,11 @@ describe('one state in Chromium', () => {
   it('computes the exact difference map in a worker: no long task over 50 ms, progress shown, stale results dropped', async () => {
     // The torus's exact reference is a ray cast of its quartic, lit by four lights: heavy work
     // beside a light draw (SwiftShader draws on the same two cores).
+    // Drawn in Gouraud: the page's own frame is then cheap (its colours interpolated), while the
+    // exact reference it is compared with still lights every pixel of the torus per light. (A
+    // heavy frame on SwiftShader is a long task of its own, whatever the worker does.)
     await page.evaluate(() => window.lab.loadPreset('several-lights'));
+    await commit({ scene: { shading: 'gouraud' } });
     await page.evaluate(() => window.lab.setSize(320, 240));
     await settled();
     await page.evaluate(() => {
@@ -303,7 +307,7 @@ describe('one state in Chromium', () => {
     console.log(`the same reference on the page's thread: ${onPage.ms.toFixed(0)} ms, a long task of ${onPage.longest.toFixed(0)} ms`);
     expect(onPage.ms).toBeGreaterThan(50);
     expect(onPage.longest).toBeGreaterThan(50);
-    expect(heat.what).toBe('|phong − exact|');
+    expect(heat.what).toBe('|gouraud − exact|');
     // What is shown is the answer for the last state: asking again for it gives the same map.
     await commit({ view: { difference: 'off' } });
     await settled();
