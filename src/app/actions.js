@@ -5,7 +5,7 @@
 import { readScene } from '../scene.js';
 import { OBJ_SIZE_LIMIT } from '../mesh/obj.js';
 import { MAX_LIGHTS } from '../program-features.js';
-import { VIEW_DEFAULTS, LINK_VIEW_KEYS, NO_PITFALL_SET, drawnScene } from './state.js';
+import { VIEW_DEFAULTS, LINK_VIEW_KEYS, NO_PITFALL_SET, drawnScene, withScenePitfalls } from './state.js';
 import { stateFromHash } from './url-state.js';
 import { presetById } from './presets.js';
 import { frameCamera, worldBounds } from './navigate.js';
@@ -102,6 +102,7 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
         for (const key of LINK_VIEW_KEYS) d.view[key] = structuredClone(view[key] ?? VIEW_DEFAULTS[key]);
         d.view.probe = null;
         d.view.selectedLight = 0;
+        Object.assign(d, withScenePitfalls(d.scene, d.view));
       }, meta);
       return true;
     })());
@@ -172,8 +173,8 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   }
 
-  /** The scene file of the current scene (every light, switched off or not): the CLI's format. */
-  const sceneFileText = () => `${JSON.stringify(store.state.scene, null, 2)}\n`;
+  /** The scene file of the current scene (every light, switched off or not, and the pitfalls drawn): the CLI's format. */
+  const sceneFileText = () => `${JSON.stringify({ ...store.state.scene, pitfalls: { ...store.state.view.pitfalls } }, null, 2)}\n`;
 
   async function runAuto() {
     const box = document.getElementById('auto-result');

@@ -8,7 +8,7 @@ import { readScene, DEFAULT_SCENE } from '../scene.js';
 import { SHADER_FILES } from '../shaders.js';
 import { readImage } from '../image.js';
 import { createStore } from './store.js';
-import { VIEW_DEFAULTS, VIEW_LAYOUTS, WIREFRAMES, panes as panesOf } from './state.js';
+import { VIEW_DEFAULTS, VIEW_LAYOUTS, WIREFRAMES, panes as panesOf, withScenePitfalls } from './state.js';
 import { stateFromHash } from './url-state.js';
 import { createMeshes } from './meshes.js';
 import { createGL } from './context.js';
@@ -64,7 +64,7 @@ function start() {
     showMessage('This link holds a scene that cannot be read', err);
   }
   const scene = link?.scene ?? readScene(structuredClone(DEFAULT_SCENE), { source: 'default scene' });
-  const store = createStore({ scene, view: { ...structuredClone(VIEW_DEFAULTS), ...(link?.view ?? {}), panelOpen: !NARROW.matches } });
+  const store = createStore(withScenePitfalls(scene, { ...structuredClone(VIEW_DEFAULTS), ...(link?.view ?? {}), panelOpen: !NARROW.matches }));
 
   const meshes = createMeshes({ readText });
   let errorShown = false;

@@ -55,6 +55,19 @@ export function anyPitfall(pitfalls) {
   return PITFALL_NAMES.some((p) => pitfalls[p]);
 }
 
+/**
+ * A scene's own pitfalls (a scene file's `pitfalls`, as the textbook's demos ask for) as the app
+ * draws them: switched on among the view's toggles, which the panes, captions, panel and link
+ * read, and taken out of the scene, so each pitfall has one switch. Returns { scene, view }.
+ */
+export function withScenePitfalls(scene, view) {
+  const on = PITFALL_NAMES.filter((p) => scene.pitfalls?.[p]);
+  if (!on.length) return { scene, view };
+  const pitfalls = { ...NO_PITFALL_SET, ...view.pitfalls };
+  for (const p of on) pitfalls[p] = true;
+  return { scene: { ...scene, pitfalls: { ...NO_PITFALL_SET } }, view: { ...view, pitfalls } };
+}
+
 /** The scene that is drawn: the state's scene less the lights that are switched off. */
 export function drawnScene(scene, view) {
   if (!view.lightsOff.length) return scene;
