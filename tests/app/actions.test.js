@@ -8,7 +8,7 @@ import { mat4, vec4 } from 'gl-matrix';
 import { newLight, createActions, SCENE_FILE_LIMIT } from '../../src/app/actions.js';
 import { createStore } from '../../src/app/store.js';
 import { createMeshes } from '../../src/app/meshes.js';
-import { VIEW_DEFAULTS, NO_PITFALL_SET, drawnScene } from '../../src/app/state.js';
+import { VIEW_DEFAULTS, NO_PITFALL_SET, drawnScene, panes } from '../../src/app/state.js';
 import { stateToHash, sceneToHash } from '../../src/app/url-state.js';
 import { presetById } from '../../src/app/presets.js';
 import { worldBounds } from '../../src/app/navigate.js';
@@ -280,5 +280,44 @@ describe('files and meshes', () => {
     store.commit({ scene: { camera: { eye: [5, 5, 5] } } });
     actions.resetCamera();
     expect(store.state.scene.camera).toEqual(before.scene.camera);
+  });
+});
+
+describe('a scene file\'s own pitfalls', () => {
+  // scene.pitfalls: the lecture's mistakes a scene file asks for (the textbook's demos that do
+  // not renormalize); the app must draw them, say so in the caption, and let the panel's toggle
+  // switch them, as any pitfall.
+  const drawn = (state) => panes(state).map((p) => p.pitfalls);
+
+  it('are drawn and named in the caption when the scene is opened from the scenes menu', async () => {
+    const { store, actions } = await setup();
+    await actions.loadPreset('textbook-shadedSphere2');
+    expect(readScene(presetById('textbook-shadedSphere2').scene).pitfalls.noRenormalize).toBe(true);
+    expect(store.state.scene.shading).toBe('phong');
+    expect(drawn(store.state)[0].noRenormalize).toBe(true);
+    expect(store.state.view.pitfalls.noRenormalize).toBe(true); // the panel's toggle shows it
+    expect(panes(store.state)[0].caption.formula).toMatch(/not renormalized/);
+  });
+
+  it('are drawn when opened from a file, on top of the toggles that were on', async () => {
+    const { store, actions } = await setup(defaultScene(), { pitfalls: { ...NO_PITFALL_SET, noSpecularGuard: true } });
+    expect(await actions.openSceneText(JSON.stringify({ mesh: { shape: 'sphere' }, pitfalls: { noMax: true } }), 'nomax.json')).toBe(true);
+    expect(drawn(store.state)[0]).toMatchObject({ noMax: true, noSpecularGuard: true, noRenormalize: false, modelMatrixNormals: false });
+  });
+
+  it('switch off with the toggle, and stay as the user left them through a link and the scene file', async () => {
+    const { store, actions } = await setup();
+    await actions.loadPreset('textbook-shadedSphere2');
+    store.commit({ view: { pitfalls: { noRenormalize: false } } });
+    expect(drawn(store.state)[0].noRenormalize).toBe(false);
+    const hash = stateToHash(store.state.scene, store.state.view);
+    await actions.applyLink(hash);
+    expect(drawn(store.state)[0].noRenormalize).toBe(false);
+    expect(readScene(actions.sceneFileText()).pitfalls.noRenormalize).toBe(false);
+    store.commit({ view: { pitfalls: { noRenormalize: true, noMax: true } } });
+    await actions.applyLink(stateToHash(store.state.scene, store.state.view));
+    expect(drawn(store.state)[0]).toMatchObject({ noRenormalize: true, noMax: true });
+    // The scene file draws in the CLI what the app draws.
+    expect(readScene(actions.sceneFileText()).pitfalls).toEqual({ ...NO_PITFALL_SET, noRenormalize: true, noMax: true });
   });
 });

@@ -3,7 +3,7 @@
 import { describe, it, expect } from 'vitest';
 import {
   VIEW_DEFAULTS, VIEW_LAYOUTS, LINK_VIEW_KEYS, NO_PITFALL_SET, DIFFERENCES, DIFFERENCE_PAIRS,
-  drawPitfalls, anyPitfall, drawnScene, darkness, fitView, panes, paneRect, glare,
+  drawPitfalls, anyPitfall, drawnScene, darkness, fitView, panes, paneRect, glare, withScenePitfalls,
 } from '../../src/app/state.js';
 import { readScene } from '../../src/scene.js';
 import { PITFALL_NAMES, SHADING_MODES } from '../../src/program-features.js';
@@ -42,6 +42,24 @@ describe('the view defaults', () => {
     expect(drawPitfalls({ noMax: true }).noMax).toBe(true);
     expect(anyPitfall(NO_PITFALL_SET)).toBe(false);
     for (const p of PITFALL_NAMES) expect(anyPitfall({ ...NO_PITFALL_SET, [p]: true }), p).toBe(true);
+  });
+});
+
+describe('withScenePitfalls', () => {
+  it('turns a scene file\'s pitfalls into the view\'s toggles, keeping those already on, and leaves one switch each', () => {
+    const s = scene({ pitfalls: { noRenormalize: true, noMax: true } });
+    const view = { ...VIEW_DEFAULTS, pitfalls: { ...NO_PITFALL_SET, noSpecularGuard: true } };
+    const both = withScenePitfalls(s, view);
+    expect(both.view.pitfalls).toEqual({ noRenormalize: true, modelMatrixNormals: false, noMax: true, noSpecularGuard: true });
+    expect(both.scene.pitfalls).toEqual(NO_PITFALL_SET);
+    expect(both.scene.lights).toBe(s.lights);
+    expect(s.pitfalls.noMax).toBe(true); // the inputs untouched
+    expect(view.pitfalls.noMax).toBe(false);
+    // What the panes draw is what the file asked for.
+    expect(panes(both)[0].pitfalls).toMatchObject({ noRenormalize: true, noMax: true, noSpecularGuard: true });
+    // A scene without pitfalls changes nothing.
+    const plain = scene();
+    expect(withScenePitfalls(plain, view)).toEqual({ scene: plain, view });
   });
 });
 
