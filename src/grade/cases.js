@@ -118,7 +118,7 @@ export function encodeArgs(args) {
 /** A function's return value as numbers, or a description of why it is not a list of numbers. */
 export function outcomeOf(result) {
   if (result === null || typeof result !== 'object' || typeof result.length !== 'number') {
-    return { type: result === null ? 'null' : result === undefined ? 'undefined (nothing)' : `a ${typeof result}` };
+    return { type: result === null ? 'null' : result === undefined ? 'undefined (nothing)' : typeof result === 'object' ? 'an object that is not an array' : `a ${typeof result}` };
   }
   const n = Math.min(result.length, 1e7);
   const values = new Array(n);

@@ -47,25 +47,22 @@ export function gradeValues(student, reference, mistakes = [], { tolerance, item
   const t = { ...DEFAULT_VALUE_TOLERANCE, ...tolerance };
   // The sandbox's own verdicts (a time limit, a crash, too much output) are failures whatever was expected.
   if (student.harness) return { pass: false, score: 0, reason: student.code ?? 'failed', diagnosis: null, message: student.error };
+  // The function could not be called (did not load, not exported), or was refused: no answer.
+  if (student.structural || student.code === 'ERR_ACCESS_DENIED') {
+    const refused = student.code === 'ERR_ACCESS_DENIED';
+    return { pass: false, score: 0, reason: refused ? 'refused' : 'threw', diagnosis: null, message: refused ? `refused: ${student.error}. A submission may not read other files, write files or start processes.` : student.error };
+  }
   if (reference.throws) {
-    if (student.error !== undefined) {
-      return student.code === 'ERR_ACCESS_DENIED'
-        ? { pass: false, score: 0, reason: 'refused', diagnosis: null, message: `refused: ${student.error}` }
-        : { pass: true, score: 1, reason: null, diagnosis: null, message: `throws, as it should: ${student.error}` };
-    }
+    if (student.throwsEverywhere) return { pass: false, score: 0, reason: 'threw', diagnosis: null, message: `throws on every input, not only where there is no answer: ${student.error}` };
+    if (student.error !== undefined) return { pass: true, score: 1, reason: null, diagnosis: null, message: `throws, as it should: ${student.error}` };
+    if (student.type) return { pass: false, score: 0, reason: 'type', diagnosis: null, message: `should throw an Error (the input has no answer), but it returned ${student.type}` };
     const nonFinite = student.values?.some((x) => !Number.isFinite(x));
     return {
       pass: false, score: 0, reason: 'differs', diagnosis: null,
       message: `should throw an Error (the input has no answer), but it returned ${nonFinite ? 'numbers with NaN or Infinity among them' : 'numbers'}: a caller cannot tell them from a real answer`,
     };
   }
-  if (student.error !== undefined) {
-    const refused = student.code === 'ERR_ACCESS_DENIED';
-    return {
-      pass: false, score: 0, reason: refused ? 'refused' : 'threw', diagnosis: null,
-      message: refused ? `refused: ${student.error}. A submission may not read other files, write files or start processes.` : `threw: ${student.error}`,
-    };
-  }
+  if (student.error !== undefined) return { pass: false, score: 0, reason: 'threw', diagnosis: null, message: `threw: ${student.error}` };
   const want = reference.values;
   const got = student.values;
   if (!Array.isArray(got)) {

@@ -5,7 +5,8 @@
 //
 // It reads one JSON object from stdin: { modules: { file: source }, calls: [{ file, name, args }] },
 // imports each module from its text (a data: URL, so nothing is resolved on disk and the module
-// is an ES module wherever it lies), calls each function and writes one line per call to stdout,
+// is an ES module wherever it lies), calls each function and writes one line per call to file
+// descriptor 3 (a pipe of its own: what the student's code prints goes to stdout, apart),
 // "@@<nonce> <json>", where json is { values } (NaN and the infinities as strings), { type }
 // (not a list of numbers) or { error, code }. The nonce arrives on stdin, so lines the student's
 // own code prints cannot pass for results; "@@<nonce> call k" before each call lets the parent say
@@ -15,7 +16,12 @@ import { writeSync } from 'node:fs';
 // Kept before any student code runs, which may replace the globals.
 const stringify = JSON.stringify;
 const isView = ArrayBuffer.isView;
-const write = (text) => writeSync(1, `${text}\n`);
+function write(text) {
+  const buf = Buffer.from(`${text}\n`);
+  for (let at = 0; at < buf.length;) {
+    try { at += writeSync(3, buf, at); } catch (err) { if (err.code !== 'EAGAIN') throw err; }
+  }
+}
 const TYPED = { Float32Array, Float64Array, Uint32Array, Uint16Array, Int32Array, Uint8Array };
 
 function describeError(err) {
@@ -29,7 +35,7 @@ function describeError(err) {
 function outcomeOf(result) {
   if (result !== null && typeof result === 'object' && typeof result.then === 'function') return { type: 'a Promise (return the array itself, not a promise)' };
   if (result === null || typeof result !== 'object' || typeof result.length !== 'number') {
-    return { type: result === null ? 'null' : result === undefined ? 'undefined (nothing)' : `a ${typeof result}` };
+    return { type: result === null ? 'null' : result === undefined ? 'undefined (nothing)' : typeof result === 'object' ? 'an object that is not an array' : `a ${typeof result}` };
   }
   const n = result.length;
   if (!(n >= 0 && n <= 1e6)) return { type: `an array of ${n} elements (too many)` };
@@ -67,9 +73,10 @@ for (let k = 0; k < calls.length; k++) {
   write(`@@${nonce} call ${k}`);
   const m = loaded[c.file];
   let out;
-  if (!m) out = { error: `no module ${c.file}` };
-  else if (m.failure) out = { ...m.failure, error: `${c.file} did not load: ${m.failure.error}` };
-  else if (typeof m.module[c.name] !== 'function') out = { error: `${c.file} does not export a function named ${c.name} (export function ${c.name}(...) { ... })` };
+  // structural: the function could not be called at all (never an answer, not even a throw).
+  if (!m) out = { error: `no module ${c.file}`, structural: true };
+  else if (m.failure) out = { ...m.failure, error: `${c.file} did not load: ${m.failure.error}`, structural: true };
+  else if (typeof m.module[c.name] !== 'function') out = { error: `${c.file} does not export a function named ${c.name} (export function ${c.name}(...) { ... })`, structural: true };
   else {
     try {
       out = outcomeOf(m.module[c.name](...c.args.map(decodeArg)));

@@ -34,8 +34,9 @@ export function runSandboxed(modules, calls, { timeoutMs = 10_000, memoryMb = 25
   return new Promise((resolve) => {
     const node = [process.execPath, ...sandboxArgs({ memoryMb })];
     const cmd = PRLIMIT ? [PRLIMIT, `--as=${(memoryMb + 1024) * 1024 * 1024}`, '--', ...node] : node;
-    const child = spawn(cmd[0], cmd.slice(1), { stdio: ['pipe', 'pipe', 'pipe'], env: {} });
-    let out = '', err = '', size = 0, done = false, failure = null;
+    // fd 3 carries the results; stdout and stderr are the student's own prints, drained and capped.
+    const child = spawn(cmd[0], cmd.slice(1), { stdio: ['pipe', 'pipe', 'pipe', 'pipe'], env: {} });
+    let out = '', err = '', size = 0, printed = 0, done = false, failure = null;
     const finish = () => {
       if (done) return;
       done = true;
@@ -62,17 +63,18 @@ export function runSandboxed(modules, calls, { timeoutMs = 10_000, memoryMb = 25
       failure = { kind: 'timeout', message: `did not finish within ${timeoutMs / 1000} s and was stopped` };
       child.kill('SIGKILL');
     }, timeoutMs);
-    child.stdout.setEncoding('utf8');
+    const results = child.stdio[3];
+    results.setEncoding('utf8');
     child.stderr.setEncoding('utf8');
-    child.stdout.on('data', (d) => {
+    const tooMuch = () => {
+      if (!failure) failure = { kind: 'output', message: `printed more than ${OUTPUT_LIMIT / 1024 / 1024} MB and was stopped` };
+      child.kill('SIGKILL');
+    };
+    results.on('data', (d) => {
       size += d.length;
-      if (size > OUTPUT_LIMIT) {
-        if (!failure) failure = { kind: 'output', message: `printed more than ${OUTPUT_LIMIT / 1024 / 1024} MB and was stopped` };
-        child.kill('SIGKILL');
-        return;
-      }
-      out += d;
+      if (size > OUTPUT_LIMIT) tooMuch(); else out += d;
     });
+    child.stdout.on('data', (d) => { printed += d.length; if (printed > OUTPUT_LIMIT) tooMuch(); });
     child.stderr.on('data', (d) => { if (err.length < 65536) err += d; });
     child.on('error', (e) => { failure ??= { kind: 'crash', message: `could not start: ${e.message}` }; finish(); });
     child.on('close', (code, signal) => {

@@ -197,10 +197,16 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
     if (result.error) {
       const e = result.error;
       if (e.kind === 'compile') {
+        if (e.stage === 'link') {
+          const log = untag(String(e.log ?? '')).trim();
+          return failAll(ex, names, 'compile', `does not link: the vertex and the fragment shader compile, but do not fit together. A uniform or varying declared in both with different types, or a name the lab already uses (u_, a_ and v_ names are the lab's), does this.${log ? `\nThe driver says: ${log.slice(0, 600)}` : ' (The driver gave no message.)'}`);
+        }
         const messages = explainLog(e.log, e.source, result.names, e.lineOffset ?? 0);
         const mine = messages.filter((m) => ex.files.includes(m.file));
         const shown = (mine.length ? mine : messages).slice(0, 8);
-        const lead = mine.length ? '' : `the lab's ${shown[0]?.file ?? 'shader'} no longer compiles with your ${ex.files.join(', ')} (a declaration it needs was renamed, removed or redefined):\n`;
+        const lead = mine.length ? ''
+          : shown.some((m) => m.file) ? `the lab's ${shown.find((m) => m.file).file} no longer compiles with your ${ex.files.join(', ')} (a declaration it needs was renamed, removed or redefined, or a brace of yours is unbalanced):\n`
+            : `at the end of the program, after your ${ex.files.join(', ')}: look for an unclosed { or ( in it:\n`;
         return failAll(ex, names, 'compile', `does not compile (${e.stage} shader${e.stage === 'link' ? '' : ` ${e.file}`}):\n${lead}${formatMessages(shown)}`);
       }
       if (e.kind === 'preprocess') return failAll(ex, names, 'compile', untag(e.message));
@@ -254,9 +260,12 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
       if (out.has(ex.id)) continue;
       const ref = jsRefs.get(ex.id);
       const max = pointsEach(ex);
+      const studentOf = (ci) => concat(calls.filter((x) => x.ex === ex && x.ci === ci).sort((a, b) => a.k - b.k).map((x) => outcomes.get(x) ?? { error: 'not run', harness: true }));
+      // A function that throws on every input does not "throw where there is no answer".
+      const answersSomewhere = ref.cases.some((c, ci) => c.expect !== 'throws' && studentOf(ci).error === undefined);
       const verdicts = nameMistakes(ref.cases.map((c, ci) => {
-        const mine = calls.filter((x) => x.ex === ex && x.ci === ci).sort((a, b) => a.k - b.k).map((x) => outcomes.get(x) ?? { error: 'not run' });
-        const student = concat(mine);
+        const student = studentOf(ci);
+        if (c.expect === 'throws' && !answersSomewhere && student.error !== undefined) student.throwsEverywhere = true;
         const mistakes = ref.mistakes.map((m) => ({ ...m, outcome: m.outcomes[ci] }));
         return c.expect === 'throws'
           ? gradeValues(student, { throws: true }, [], {})
@@ -272,18 +281,23 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
     stats,
     pool,
     references: refs,
-    /** Grade submissions [{ name, path }]: [{ name, path, exercises: [{ id, title, score, max, tests }] }]. */
+    /**
+     * Grade submissions [{ name, path, only? }] (only: the ids of the exercises to grade it on,
+     * default all): [{ name, path, exercises: [{ id, title, score, max, tests }] }].
+     */
     async grade(submissions, { onProgress } = {}) {
-      const needed = [...new Set(exercises.flatMap((e) => e.files))];
       let done = 0;
       return Promise.all(submissions.map(async (sub) => {
+        const mine = sub.only ? exercises.filter((e) => sub.only.includes(e.id)) : exercises;
+        const needed = [...new Set(mine.flatMap((e) => e.files))];
         let files, problem = null;
         try { files = await readSubmission(sub.path, needed); } catch (err) { problem = err.message; }
         const results = new Map();
-        if (problem) for (const ex of exercises) results.set(ex.id, failAll(ex, ex.kind === 'glsl' ? ex.scenes.map((s) => s.name) : ex.cases.map((c) => c.name), 'submission', problem));
+        if (problem) for (const ex of mine) results.set(ex.id, failAll(ex, ex.kind === 'glsl' ? ex.scenes.map((s) => s.name) : ex.cases.map((c) => c.name), 'submission', problem));
         else {
-          const jsPart = js.length ? gradeJs(js, files) : Promise.resolve(new Map());
-          const glslPart = Promise.all(glsl.map(async (ex) => results.set(ex.id, await gradeGlsl(ex, files))));
+          const myJs = mine.filter((e) => e.kind === 'js');
+          const jsPart = myJs.length ? gradeJs(myJs, files) : Promise.resolve(new Map());
+          const glslPart = Promise.all(mine.filter((e) => e.kind === 'glsl').map(async (ex) => results.set(ex.id, await gradeGlsl(ex, files))));
           const [jsResults] = await Promise.all([jsPart, glslPart]);
           for (const [id, r] of jsResults) results.set(id, r);
         }
@@ -291,7 +305,7 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
         return {
           name: sub.name,
           path: sub.path,
-          exercises: exercises.map((ex) => {
+          exercises: mine.map((ex) => {
             const tests = results.get(ex.id);
             return { id: ex.id, title: ex.title, kind: ex.kind, score: Math.round(tests.reduce((a, t) => a + t.score, 0) * 100) / 100, max: Math.round(tests.reduce((a, t) => a + t.max, 0) * 100) / 100, tests };
           }),
