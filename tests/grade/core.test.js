@@ -1,0 +1,195 @@
+// The pure grading core (src/grade): what the batch grader and, later, the page both call.
+// Synthetic pictures and numbers, each with a known answer.
+import { describe, it, expect } from 'vitest';
+import { gradeImages, depthInside, differenceImage, invisibleMistakes } from '../../src/grade/images.js';
+import { nameMistakes } from '../../src/grade/diagnosis.js';
+import { gradeValues } from '../../src/grade/values.js';
+import { findRegions, regionBody, replaceRegion, sameOutsideRegion } from '../../src/grade/regions.js';
+import { tagFiles, untag, explainLog, checkShaderFile } from '../../src/grade/glsl.js';
+import { readExercise } from '../../src/grade/exercise.js';
+import { caseCalls, seeded } from '../../src/grade/cases.js';
+import { gradesCsv } from '../../src/grade/gradescope.js';
+
+const W = 32, H = 32;
+const BG = [20, 30, 60];
+// A disc of radius 12 with brightness f(x, y) in 0..255 (grey), on the background.
+function disc(f, { radius = 12 } = {}) {
+  const data = new Uint8Array(W * H * 4), coverage = new Uint8Array(W * H);
+  for (let y = 0; y < H; y++) {
+    for (let x = 0; x < W; x++) {
+      const k = y * W + x, o = k * 4;
+      const inside = (x - 15.5) ** 2 + (y - 15.5) ** 2 < radius * radius;
+      const v = inside ? Math.max(0, Math.min(255, Math.round(f(x, y)))) : null;
+      data[o] = inside ? v : BG[0]; data[o + 1] = inside ? v : BG[1]; data[o + 2] = inside ? v : BG[2]; data[o + 3] = 255;
+      coverage[k] = inside ? 1 : 0;
+    }
+  }
+  return { width: W, height: H, data, coverage, background: BG };
+}
+const plain = ({ width, height, data }) => ({ width, height, data }); // as the GPU gives it: no coverage
+const shade = (x) => 100 + 4 * x;
+
+describe('gradeImages', () => {
+  const ref = disc(shade);
+  it('passes a picture equal to the reference, and one off by the tolerance', () => {
+    expect(gradeImages(plain(ref), ref).pass).toBe(true);
+    const near = gradeImages(plain(disc((x, y) => shade(x, y) + 3)), ref, [], { tolerance: { pixel: 3 } });
+    expect(near.pass).toBe(true);
+    expect(near.score).toBe(1);
+  });
+
+  it('fails one a level beyond it everywhere, saying where, by how much and which way', () => {
+    const v = gradeImages(plain(disc((x) => shade(x) + 4)), ref, [], { tolerance: { pixel: 3 } });
+    expect(v.pass).toBe(false);
+    expect(v.score).toBeLessThan(0.05);
+    expect(v.message).toMatch(/Wrong on 100% of the surface/);
+    expect(v.message).toMatch(/too bright by up to 4\/255/);
+    expect(v.where.region).toBe('interior');
+  });
+
+  it('tells an error on the rim from one in the interior', () => {
+    const rim = gradeImages(plain(disc((x, y) => shade(x) - (Math.hypot(x - 15.5, y - 15.5) > 10 ? 60 : 0))), ref);
+    expect(['rim', 'silhouette']).toContain(rim.where.region);
+    expect(rim.message).toMatch(/silhouette/);
+    expect(rim.message).toMatch(/too dark/);
+    const middle = gradeImages(plain(disc((x, y) => shade(x) - (Math.hypot(x - 15.5, y - 15.5) < 5 ? 60 : 0))), ref);
+    expect(middle.where.region).toBe('interior');
+    expect(middle.score).toBeGreaterThan(0.5); // partial credit: most of the surface is right
+    expect(middle.score).toBeLessThan(1);
+  });
+
+  it('scores NaN output 0, naming the first bad pixel', () => {
+    const v = gradeImages({ ...plain(ref), nonFinite: 7, firstNonFinite: [3, 4] }, ref);
+    expect(v.score).toBe(0);
+    expect(v.reason).toBe('non-finite');
+    expect(v.message).toMatch(/NaN or infinite at 7 pixels \(the first at x = 3, y = 4/);
+  });
+
+  it('sees a surface left undrawn (discard), even where the reference is as dark as the background', () => {
+    const blank = { width: W, height: H, data: disc(() => 0, { radius: 0 }).data };
+    const v = gradeImages(blank, disc(() => 0));
+    expect(v.pass).toBe(false);
+    expect(v.score).toBe(0);
+    expect(v.message).toMatch(/leaves 100% of the surface undrawn/);
+  });
+
+  it('names the mistake whose picture it matches, and only one that explains the error', () => {
+    const mistakes = [
+      { id: 'dark', name: 'too dark by 40', slide: 'Slide A', image: plain(disc((x) => shade(x) - 40)) },
+      { id: 'bright', name: 'too bright by 40', slide: 'Slide B', image: plain(disc((x) => shade(x) + 40)) },
+    ];
+    const v = gradeImages(plain(disc((x) => shade(x) - 41)), ref, mistakes);
+    expect(v.diagnosis?.id).toBe('dark');
+    expect(v.message).toMatch(/^Looks like a known mistake: too dark by 40\. Lecture: Slide A\./);
+    const none = gradeImages(plain(disc((x) => shade(x) - 90)), ref, mistakes);
+    expect(none.diagnosis).toBeNull();
+  });
+
+  it('a mistake that shows on a scene the student passes is ruled out on every scene', () => {
+    const m = (img) => [{ id: 'dark', name: 'dark', image: plain(img) }];
+    const scene1 = gradeImages(plain(disc((x) => shade(x) - 40)), ref, m(disc((x) => shade(x) - 40)));
+    const scene2 = gradeImages(plain(ref), ref, m(disc((x) => shade(x) - 40)));
+    // On scene 2 the mistake shows (its picture fails) but the student passes: not that mistake.
+    const named = nameMistakes([scene1, scene2], [[], invisibleMistakes(ref, [{ id: 'dark', image: plain(disc((x) => shade(x) - 40)) }])]);
+    expect(scene1.diagnosis?.id).toBe('dark');
+    expect(named[0].diagnosis).toBeNull();
+    // Where the mistake does not show on scene 2, it stays named.
+    const kept = nameMistakes([scene1, scene2], [[], ['dark']]);
+    expect(kept[0].diagnosis?.id).toBe('dark');
+  });
+
+  it('depthInside measures how deep a pixel is in the surface', () => {
+    const d = depthInside(ref.coverage, W, H);
+    expect(d[0]).toBe(0);
+    expect(d[16 * W + 16]).toBeGreaterThan(10);
+    expect(d[16 * W + 16]).toBeLessThan(13);
+  });
+
+  it('the difference map is black where right and bright where wrong', () => {
+    const img = differenceImage(plain(disc((x, y) => shade(x) + (x > 16 ? 80 : 0))), ref);
+    expect(img.data[(16 * W + 10) * 4]).toBe(24); // right: the faint surface grey
+    expect(img.data[(16 * W + 20) * 4]).toBe(255); // 80 levels off, past the 64 of white
+  });
+});
+
+describe('gradeValues', () => {
+  const ref = { values: [0, 0, 1, 1, 0, 0] };
+  it('passes equal numbers within abs + rel, fails and names the first wrong item', () => {
+    expect(gradeValues({ values: [0, 0, 1 + 1e-6, 1, 0, 0] }, ref, [], { item: 3 }).pass).toBe(true);
+    const v = gradeValues({ values: [0, 0, 1, 0, 1, 0] }, ref, [], { item: 3, label: (k) => `normal ${k}` });
+    expect(v.pass).toBe(false);
+    expect(v.score).toBe(0.5);
+    expect(v.message).toMatch(/1 of 2 wrong \(normal 1\); normal 1: got \(0, 1, 0\), expected \(1, 0, 0\)/);
+  });
+  it('never takes NaN for a number, and says what came back when it is not a list', () => {
+    expect(gradeValues({ values: [NaN, 0, 1, 1, 0, 0] }, ref, [], { item: 3 }).message).toMatch(/1 number is NaN/);
+    expect(gradeValues({ type: 'a Promise' }, ref, [], { item: 3 }).message).toMatch(/returned a Promise; expected 6 numbers/);
+    expect(gradeValues({ values: [1] }, ref, [], { item: 3 }).reason).toBe('length');
+  });
+  it('a case whose answer is an Error passes a throw, and fails a number or a refusal', () => {
+    expect(gradeValues({ error: 'RangeError: no' }, { throws: true }).pass).toBe(true);
+    expect(gradeValues({ values: [NaN] }, { throws: true }).pass).toBe(false);
+    expect(gradeValues({ error: 'denied', code: 'ERR_ACCESS_DENIED' }, { throws: true }).reason).toBe('refused');
+    expect(gradeValues({ error: 'x', harness: true, code: 'timeout' }, { throws: true }).reason).toBe('timeout');
+  });
+});
+
+describe('regions', () => {
+  const text = 'a\n  // ---- YOUR CODE (x): do it ----\n  old\n  // ---- END OF YOUR CODE (x) ----\nb\n// ---- YOUR CODE (y) ----\nkeep\n// ---- END OF YOUR CODE (y) ----\n';
+  it('finds, reads and replaces a region, keeping its markers', () => {
+    expect(findRegions(text).map((r) => r.id)).toEqual(['x', 'y']);
+    expect(regionBody(text, 'x')).toBe('  old');
+    const t = replaceRegion(text, 'x', '  new\n  lines');
+    expect(regionBody(t, 'x')).toBe('  new\n  lines');
+    expect(regionBody(t, 'y')).toBe('keep');
+    expect(sameOutsideRegion(text, t, 'x')).toBe(true);
+    expect(sameOutsideRegion(text, t.replace('b', 'c'), 'x')).toBe(false);
+  });
+  it('names a broken marker', () => {
+    expect(() => findRegions('// ---- YOUR CODE (x) ----\n', 'f.glsl')).toThrow(/f\.glsl:1: region "x" has no "END OF YOUR CODE \(x\)" line/);
+    expect(() => findRegions('// ---- END OF YOUR CODE (x) ----\n', 'f.glsl')).toThrow(/without its "YOUR CODE \(x\)" line/);
+  });
+});
+
+describe('GLSL before and after the compiler', () => {
+  it("maps a compiler line back to the student's file and line through the pasted program", () => {
+    const { files, names } = tagFiles({ 'a.glsl': 'float f() {\n  return 1.0;\n}', 'main.frag': '#include "a.glsl"\nvoid main() {\n  oops;\n}' });
+    const pasted = `#define X 1\n${files['a.glsl']}\n${files['main.frag'].split('\n').slice(1).join('\n')}`;
+    const line = pasted.split('\n').findIndex((l) => l.includes('oops')) + 1;
+    const [m] = explainLog(`ERROR: 0:${line + 1}: 'oops' : undeclared identifier \n`, pasted, names, 1);
+    expect(m).toEqual({ severity: 'error', file: 'main.frag', line: 3, message: "'oops' : undeclared identifier" });
+    expect(untag(pasted)).not.toMatch(/@@/);
+  });
+  it('refuses what needs no compiler to refuse', () => {
+    expect(checkShaderFile('a.frag', 'x'.repeat(70_000))?.reason).toMatch(/70,000 bytes; a shader file may have at most 65,536/);
+    expect(checkShaderFile('a.glsl', 'ok\n#extension GL_OES_standard_derivatives : enable\n')).toMatchObject({ line: 2 });
+    expect(checkShaderFile('a.glsl', '// #extension in a comment is fine\nfloat f;\n')).toBeNull();
+    expect(checkShaderFile('a.frag', 'void main() { }', { stage: 'fragment' })?.reason).toMatch(/never writes gl_FragColor/);
+    expect(checkShaderFile('a.vert', 'void mian() { gl_Position = vec4(0.0); }', { stage: 'vertex' })?.reason).toMatch(/no void main/);
+    expect(checkShaderFile('a.glsl', 'float\u0000f;')?.reason).toMatch(/control character \(code 0\)/);
+  });
+});
+
+describe('exercise.json and its cases', () => {
+  const base = { title: 't', lecture: 'l', task: 'x', kind: 'js', files: ['normals.js'], function: { name: 'faceNormals', args: 'mesh', item: 3 }, cases: [{ name: 'c', generate: 'triangles', seed: 1 }] };
+  it('reads a good one and names the field of a bad one', () => {
+    expect(readExercise(base, { id: 'ok' }).points).toBe(10);
+    expect(() => readExercise({ ...base, tolerence: {} }, { id: 'ok' })).toThrow(/tolerence: unknown key \(did you mean "tolerance"\?\)/);
+    expect(() => readExercise({ ...base, files: ['../x.js'] }, { id: 'ok' })).toThrow(/files\[0\]: "..\/x.js" is not a plain file name/);
+    expect(() => readExercise({ ...base, mistakes: [{ id: 'm', name: 'n', pitfall: 'noMax' }] }, { id: 'ok' })).toThrow(/pitfall programs exist for GLSL exercises only/);
+    expect(() => readExercise({ ...base, kind: 'glsl', files: ['a.glsl'], scenes: [{ name: 's', scene: { lights: 3 } }] }, { id: 'ok' })).toThrow(/scenes\[0\]\.scene: lights: expected an array/);
+  });
+  it('makes the same cases from the same seed, and different ones from another', () => {
+    const a = caseCalls({ name: 'x', generate: 'bumpy', seed: 3 }).calls[0][0];
+    expect(Array.from(caseCalls({ name: 'x', generate: 'bumpy', seed: 3 }).calls[0][0])).toEqual(Array.from(a));
+    expect(Array.from(caseCalls({ name: 'x', generate: 'bumpy', seed: 4 }).calls[0][0])).not.toEqual(Array.from(a));
+    expect(seeded(1)()).toBe(seeded(1)());
+  });
+});
+
+describe('grades.csv', () => {
+  it('quotes what needs quoting and keeps a name from becoming a formula', () => {
+    const csv = gradesCsv([{ name: '=cmd|"x"', exercises: [{ id: 'a', score: 1, max: 2 }] }], [{ id: 'a' }]);
+    expect(csv).toBe('submission,a,total,max\n"\'=cmd|""x""",1,1,2\n');
+  });
+});
