@@ -21,7 +21,7 @@ import { createExplainer } from './explain.js';
 import { createActions } from './actions.js';
 import { bindInput } from './input.js';
 import { bindShortcuts } from './shortcuts.js';
-import { layoutView, fillHelp, probeOf, probeText, programView, plotsView, announcement } from './views.js';
+import { layoutView, fillHelp, probeOf, probeAnchor, probeText, programView, plotsView, announcement } from './views.js';
 
 // OBJ files under models/ (and those the textbook presets name) are bundled as text (no
 // network request at run time).
@@ -76,22 +76,47 @@ function start() {
   const picture = createPicture({
     store, glc, meshes, difference, canvas, heatCanvas: $('heat'), overlayCanvas: $('overlay'), onError,
     onFrame: (info) => { frameInfo = info; refreshText(); refreshProbe(); programView(store.state, glc.renderer); },
+    onResize: (size) => keepProbeOnPoint(size),
   });
   const captions = createCaptionsView({ store });
   function refreshText() { captions.update(store.state, { difference, frame: frameInfo, meshes, wireframeDrawn: picture.wireframeDrawn }); }
 
   let probeResult = null;
+  // The surface point the probe last read, and under what it was read: when only the canvas's
+  // size changed since (the tap opened the controls, the window was resized), the probe moves
+  // to where that point is now instead of reading whatever now lies under its old (u, v).
+  let probeAnchorAt = null;
+  const anchorKey = (st, size) => JSON.stringify([st.view.probe, st.view.layout, st.view.difference, st.scene.camera, size.width, size.height]);
+  function keepProbeOnPoint(size) {
+    const st = store.state, a = probeAnchorAt;
+    if (!st.view.probe || !a?.point) return;
+    if (anchorKey(st, a.size) !== a.key) return; // the probe, camera or layout changed too: it reads its pixel
+    const moved = probeAnchor(st, size, st.view.probe.pane, a.point);
+    if (moved) store.commit({ view: { probe: moved } }, { source: 'probe' });
+  }
   function refreshProbe() {
     const st = store.state;
     $('probe').hidden = !st.view.probe;
-    if (!st.view.probe) { probeResult = null; return; }
+    if (!st.view.probe) { probeResult = null; probeAnchorAt = null; return; }
     try {
-      const p = probeOf(st, meshes.current, picture.size);
+      const size = picture.size;
+      const p = probeOf(st, meshes.current, size);
       probeResult = p?.result ?? null;
+      probeAnchorAt = { key: anchorKey(st, size), size, point: probeResult?.point ?? null };
       $('probe-text').textContent = st.view.difference !== 'off' ? 'The probe reads the shaded picture: switch the difference map off to probe.' : probeText(st, p);
     } catch (err) {
       $('probe-text').textContent = `The probe failed here: ${err.message}`;
     }
+  }
+  /**
+   * A tap or click probes: read the point under it at the picture's present size first, then
+   * open the controls where the numbers are (the picture may shrink; the probe follows its point).
+   */
+  function openProbe(probe) {
+    store.commit({ view: { probe } }, { source: 'probe' });
+    refreshProbe();
+    if (!store.state.view.panelOpen) store.commit({ view: { panelOpen: true } }, { source: 'probe' });
+    $('probe').scrollTop = 0;
   }
   $('probe-close').addEventListener('click', () => store.commit({ view: { probe: null } }));
   $('auto-close').addEventListener('click', () => { $('auto-result').hidden = true; });
@@ -127,7 +152,7 @@ function start() {
   bindInput({
     canvas, store, meshes,
     panesCount: () => (store.state.view.difference === 'off' ? VIEW_LAYOUTS[store.state.view.layout].length : 1),
-    onProbe: (probe) => store.commit({ view: { probe, panelOpen: true } }, { source: 'probe' }),
+    onProbe: (probe) => openProbe(probe),
     onLimit: (limit) => { $('status').textContent = limit === 'near' ? 'Closest zoom: the eye is just outside the mesh.' : 'Farthest zoom: 20 times the mesh\'s radius.'; },
   });
   const toggle = (key) => () => store.commit({ view: { [key]: !store.state.view[key] } });
@@ -202,7 +227,7 @@ function start() {
       const x = clientX - r.left;
       const k = Math.min(n - 1, Math.floor((x / r.width) * n));
       const w = r.width / n;
-      store.commit({ view: { probe: { pane: k, u: (x - k * w) / w, v: (clientY - r.top) / r.height }, panelOpen: true } }, { source: 'probe' });
+      openProbe({ pane: k, u: (x - k * w) / w, v: (clientY - r.top) / r.height });
       picture.now();
       return probeResult;
     },

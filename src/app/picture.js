@@ -10,7 +10,7 @@ import { fitCanvas } from './canvas.js';
 import { panes as panesOf, drawnScene, fitView } from './state.js';
 import { createOverlay2d } from './overlay2d.js';
 
-export function createPicture({ store, glc, meshes, difference, canvas, heatCanvas, overlayCanvas, onFrame, onError }) {
+export function createPicture({ store, glc, meshes, difference, canvas, heatCanvas, overlayCanvas, onFrame, onError, onResize }) {
   const gl = glc.gl;
   const overlay2d = createOverlay2d(overlayCanvas);
   const size = { width: 1, height: 1 };
@@ -65,10 +65,14 @@ export function createPicture({ store, glc, meshes, difference, canvas, heatCanv
   function frame() {
     pending = false;
     if (glc.lost) return;
-    const state = store.state;
-    const { view } = state;
+    const w0 = size.width, h0 = size.height;
     fitCanvas(size, canvas, fixedSize);
     placeOverlays();
+    // A new size first goes to whoever keeps something in place on the picture (the probe on
+    // its surface point), which may commit; this frame draws the state after that.
+    if (size.width !== w0 || size.height !== h0) onResize?.({ ...size });
+    const state = store.state;
+    const { view } = state;
     let mesh = null;
     try {
       mesh = meshes.prepared(state.scene);

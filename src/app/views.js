@@ -3,7 +3,7 @@
 // tells a screen reader what changed (a mode, a layout, a pitfall; never a frame).
 import { MODE_CAPTIONS, PITFALL_CAPTIONS } from './captions.js';
 import { panes as panesOf, drawnScene, anyPitfall } from './state.js';
-import { probePixel } from './engine.js';
+import { probePixel, projectionOf } from './engine.js';
 import { plotAttenuation, plotSpot } from './plots.js';
 import { SHORTCUTS } from './shortcuts.js';
 import { PITFALL_NAMES } from '../program-features.js';
@@ -50,6 +50,27 @@ export function probeOf(state, mesh, size) {
   const py = Math.min(size.height - 1, Math.floor(pr.v * size.height));
   const result = probePixel(pane.scene, mesh, { width: rect.width, height: size.height, mode: pane.mode, pitfalls: pane.pitfalls }, px, py);
   return { pane, px: rect.x + px, py, result };
+}
+
+/**
+ * Where the eye-space point `point` lies in pane `k` of the canvas at `size`: the probe { pane,
+ * u, v } that reads it, or null when it is outside the pane or behind the eye. The probe keeps
+ * its surface point this way when the canvas changes size under it (a tap that opens the
+ * controls, a window resized): the camera, hence eye space, is the same, only the pane is not.
+ */
+export function probeAnchor(state, size, k, point) {
+  const pane = panesOf(state, size)[k];
+  if (!pane || !point) return null;
+  const { rect } = pane;
+  const P = projectionOf(pane.scene.camera.projection, rect.width / size.height);
+  const [x, y, z] = point;
+  const cx = P[0] * x + P[4] * y + P[8] * z + P[12];
+  const cy = P[1] * x + P[5] * y + P[9] * z + P[13];
+  const cw = P[3] * x + P[7] * y + P[11] * z + P[15];
+  if (!(cw > 0)) return null;
+  const u = (cx / cw) * 0.5 + 0.5, v = 0.5 - (cy / cw) * 0.5;
+  if (!(u >= 0 && u < 1 && v >= 0 && v < 1)) return null;
+  return { pane: k, u, v };
 }
 
 export function probeText(state, probe) {
