@@ -78,10 +78,10 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
         const camera = frame ? frameCamera(scene.camera, worldBounds(mesh.bounds, scene.transform)) : scene.camera;
         if (frame) home = structuredClone(camera);
         store.commit((d) => { d.scene.mesh = structuredClone(spec); d.scene.camera = structuredClone(camera); d.view.probe = null; }, { source: 'mesh' });
-        hideMessage();
+        hideMessage('mesh'); // an earlier mesh's error, not a bad link's or file's
       } catch (err) {
         // The model on screen stays; the selector goes back to it.
-        showMessage(`Cannot load ${spec.obj ?? spec.shape}`, err);
+        showMessage(`Cannot load ${spec.obj ?? spec.shape}`, err, 'mesh');
         getPanel()?.refresh();
       }
     })());
@@ -93,7 +93,7 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
       try {
         await meshes.load(scene.mesh);
       } catch (err) {
-        showMessage(`Cannot load ${scene.mesh.obj ?? scene.mesh.shape}`, err);
+        showMessage(`Cannot load ${scene.mesh.obj ?? scene.mesh.shape}`, err, 'mesh');
         return false;
       }
       home = structuredClone(scene.camera);

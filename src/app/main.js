@@ -39,13 +39,22 @@ const readText = async (p) => {
 const $ = (id) => document.getElementById(id);
 const NARROW = window.matchMedia('(max-width: 720px)');
 
-function showMessage(title, err) {
+// One message at a time, with the name of what showed it: whatever succeeds later takes back
+// only its own message (a mesh that loads hides "Cannot load", never a bad link's error).
+let messageFrom = null;
+function showMessage(title, err, from = null) {
   $('message-title').textContent = title;
   $('message-text').textContent = err ? (err.message ?? String(err)) : '';
   $('message').hidden = false;
+  messageFrom = from;
 }
-function hideMessage() { $('message').hidden = true; }
-$('message-close').addEventListener('click', hideMessage);
+/** Hide the message: any message (the user dismissed it), or only one that `from` showed. */
+function hideMessage(from) {
+  if (from !== undefined && from !== messageFrom) return;
+  $('message').hidden = true;
+  messageFrom = null;
+}
+$('message-close').addEventListener('click', () => hideMessage());
 
 function start() {
   const canvas = $('view');
@@ -69,7 +78,7 @@ function start() {
   const meshes = createMeshes({ readText });
   let errorShown = false;
   const onError = (title, err) => {
-    if (title) { errorShown = true; showMessage(title, err); } else if (errorShown) { errorShown = false; hideMessage(); }
+    if (title) { errorShown = true; showMessage(title, err, 'picture'); } else if (errorShown) { errorShown = false; hideMessage('picture'); }
   };
   let frameInfo = null;
   const difference = createDifference({ onResult: () => { picture.paintHeat(); refreshText(); }, onProgress: () => refreshText() });

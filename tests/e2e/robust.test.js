@@ -83,6 +83,29 @@ describe('robustness in Chromium', () => {
     expect(await page.evaluate(() => window.lab.scene.mesh.shape)).toBe('teapot');
   });
 
+  it('says what is wrong with a bad link opened in a new tab, and keeps saying it after the page has loaded', async () => {
+    const b64 = (o) => Buffer.from(typeof o === 'string' ? o : JSON.stringify(o)).toString('base64url');
+    const good = b64({ shading: 'gouraud' });
+    const cases = [
+      [`#scene=${b64({ lights: [{ type: 'point', position: [0, 0, 'x'] }] })}`, /lights\[0\]\.position/],
+      ['#scene=eyJtZXNoIjp7', /not valid JSON/],
+      [`#scene=${good}&view=${b64({ layout: 'everything' })}`, /view\.layout/],
+    ];
+    for (const [hash, says] of cases) {
+      const tab = await app.browser.newPage();
+      await tab.setViewport({ width: 800, height: 600 });
+      await openApp(tab, `${url}${hash}`);
+      await tab.evaluate(() => window.lab.settled());
+      await new Promise((r) => setTimeout(r, 300));
+      const shown = await tab.evaluate(() => ({ hidden: document.getElementById('message').hidden, text: document.getElementById('message-text').textContent, title: document.getElementById('message-title').textContent, mesh: window.lab.scene.mesh.shape }));
+      expect(shown.hidden, `${hash}: the message is shown`).toBe(false);
+      expect(shown.title, hash).toMatch(/link/);
+      expect(shown.text, hash).toMatch(says);
+      expect(shown.mesh, hash).toBe('teapot');
+      await tab.close();
+    }
+  });
+
   it('switches modes and toggles from the keyboard, and lists the shortcuts in a help overlay', async () => {
     await open(url);
     for (const [key, mode] of [['1', 'flat'], ['2', 'gouraud'], ['3', 'phong']]) {
