@@ -5,7 +5,7 @@
 import { readScene } from '../scene.js';
 import { OBJ_SIZE_LIMIT } from '../mesh/obj.js';
 import { MAX_LIGHTS } from '../program-features.js';
-import { VIEW_DEFAULTS, LINK_VIEW_KEYS, NO_PITFALL_SET, drawnScene, withScenePitfalls } from './state.js';
+import { VIEW_DEFAULTS, LINK_VIEW_KEYS, NO_PITFALL_SET, drawnScene, withScenePitfalls, modeChange } from './state.js';
 import { stateFromHash } from './url-state.js';
 import { presetById } from './presets.js';
 import { frameCamera, worldBounds } from './navigate.js';
@@ -189,7 +189,7 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
       if (c.segments) {
         await changeMesh({ shape: 'sphere', segments: c.segments, rings: c.segments / 2, radius: scene.mesh.radius, fit: false }, { frame: false });
       }
-      store.commit({ scene: { shading: c.mode } }, { source: 'auto' });
+      store.commit(modeChange(store.state, c.mode), { source: 'auto' });
     }
     const table = result.rows.map((r) => `${r.mode.padEnd(8)}${r.segments ? String(r.segments).padStart(4) : '   -'}  ${r.ms.toFixed(2).padStart(7)} ms  p99 ${String(r.p99).padStart(3)}  max ${String(r.max).padStart(3)}`);
     text.textContent = `Auto: ${result.reason}\n\nmode   segs     frame   error (/255, at 160²)\n${table.join('\n')}`;

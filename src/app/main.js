@@ -8,7 +8,7 @@ import { readScene, DEFAULT_SCENE } from '../scene.js';
 import { SHADER_FILES } from '../shaders.js';
 import { readImage } from '../image.js';
 import { createStore } from './store.js';
-import { VIEW_DEFAULTS, VIEW_LAYOUTS, WIREFRAMES, panes as panesOf, withScenePitfalls } from './state.js';
+import { VIEW_DEFAULTS, VIEW_LAYOUTS, WIREFRAMES, panes as panesOf, withScenePitfalls, modeChange, specularChange } from './state.js';
 import { stateFromHash } from './url-state.js';
 import { createMeshes } from './meshes.js';
 import { createGL } from './context.js';
@@ -166,8 +166,8 @@ function start() {
   });
   const toggle = (key) => () => store.commit({ view: { [key]: !store.state.view[key] } });
   bindShortcuts(window, {
-    mode: (m) => store.commit({ scene: { shading: m } }),
-    toggleSpecular: () => store.commit({ scene: { material: { specular: store.state.scene.material.specular === 'phong' ? 'blinn-phong' : 'phong' } } }),
+    mode: (m) => store.commit(modeChange(store.state, m)),
+    toggleSpecular: () => store.commit(specularChange(store.state, store.state.scene.material.specular === 'phong' ? 'blinn-phong' : 'phong')),
     cycleLayout: () => { const keys = Object.keys(VIEW_LAYOUTS); store.commit({ view: { layout: keys[(keys.indexOf(store.state.view.layout) + 1) % keys.length] } }); },
     toggleDifference: () => store.commit({ view: { difference: store.state.view.difference === 'off' ? 'Gouraud vs Phong' : 'off' } }),
     toggleMarkers: toggle('markers'),

@@ -6,7 +6,7 @@ import GUI from 'lil-gui';
 import { SHADING_MODES, LIGHT_TYPES, SPECULAR_MODELS, WEIGHTINGS } from '../scene.js';
 import { MAX_LIGHTS, PITFALL_NAMES } from '../program-features.js';
 import { ELLIPSOID_RADII } from '../mesh/ellipsoid.js';
-import { VIEW_LAYOUTS, DIFFERENCES, WIREFRAMES, NORMAL_LINES } from './state.js';
+import { VIEW_LAYOUTS, DIFFERENCES, DIFFERENCE_PAIRS, WIREFRAMES, NORMAL_LINES, modeChange, specularChange, layoutFixesMode, layoutFixesSpecular } from './state.js';
 import { PRESETS, PITFALL_EXPLANATIONS, PITFALL_LABELS, PITFALL_PRESETS, presetById } from './presets.js';
 
 const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
@@ -94,7 +94,13 @@ export function createPanel({ store, host, actions, meshChoices }) {
   meshFolder.add(model.view, 'normalLines', NORMAL_LINES).name('draw normals').onChange((v) => commitView({ normalLines: v }, 'normalLines'));
   meshFolder.add(model.view, 'wireframe', WIREFRAMES).name('wireframe').onChange((v) => commitView({ wireframe: v }, 'wireframe'));
 
-  gui.add(model.scene, 'shading', SHADING_MODES).name('shading').onChange((v) => commitScene({ shading: v }, 'shading'));
+  // A mode asked for is drawn: in a split of fixed modes (or a map between two) the choice
+  // opens the single view (state.js modeChange), and the note under the menu says so first.
+  const shadingCtl = gui.add(model.scene, 'shading', SHADING_MODES).name('shading').onChange((v) => store.commit(modeChange(store.state, v), { source: 'panel:shading' }));
+  const shadingNote = document.createElement('p');
+  shadingNote.className = 'lil-note';
+  shadingNote.id = 'shading-note';
+  shadingCtl.domElement.after(shadingNote);
 
   // ---- Transform: a non-uniform scale is what makes M^-T differ from M.
   const tf = gui.addFolder('Transform');
@@ -109,7 +115,11 @@ export function createPanel({ store, host, actions, meshChoices }) {
   mat.addColor(M, 'kd').name('kd (diffuse)').onChange(() => commitScene({ material: { kd: [...M.kd] } }, 'kd'));
   mat.addColor(M, 'ks').name('ks (specular)').onChange(() => commitScene({ material: { ks: [...M.ks] } }, 'ks'));
   mat.add(M, 'alpha', 0.5, 1024, 0.5).name('α (shininess)').onChange((v) => commitScene({ material: { alpha: v } }, 'alpha'));
-  mat.add(M, 'specular', SPECULAR_MODELS).name('specular model').onChange((v) => commitScene({ material: { specular: v } }, 'specular'));
+  const specularCtl = mat.add(M, 'specular', SPECULAR_MODELS).name('specular model').onChange((v) => store.commit(specularChange(store.state, v), { source: 'panel:specular' }));
+  const specularNote = document.createElement('p');
+  specularNote.className = 'lil-note';
+  specularNote.id = 'specular-note';
+  specularCtl.domElement.after(specularNote);
   // Blinn-Phong's n.h falls off about half as fast as Phong's r.v: 4α gives a similar highlight.
   mat.add({ x4: () => commitScene({ material: { alpha: Math.min(1024, store.state.scene.material.alpha * 4) } }, 'x4') }, 'x4').name('α × 4 (Phong α → Blinn-Phong)');
   mat.add({ d4: () => commitScene({ material: { alpha: Math.max(0.5, store.state.scene.material.alpha / 4) } }, 'd4') }, 'd4').name('α ÷ 4 (Blinn-Phong → Phong α)');
@@ -222,6 +232,13 @@ export function createPanel({ store, host, actions, meshChoices }) {
     state.scene.lights.forEach((_, k) => { ui.lightsOn[k] = !state.view.lightsOff.includes(k); });
     creaseCtl.enable(ui.hardEdges);
     fovCtl.show(state.scene.camera.projection.type === 'perspective');
+    const { layout, difference } = state.view;
+    shadingNote.textContent = layoutFixesMode(layout)
+      ? `The ${layout} views each draw their own mode (this is the mode of the single view); choosing one shows it alone.`
+      : DIFFERENCE_PAIRS[difference] ? `The ${difference} map compares two fixed modes; choosing one switches the map off and shows it.` : '';
+    shadingNote.hidden = !shadingNote.textContent;
+    specularNote.textContent = layoutFixesSpecular(layout) ? `The ${layout} views each draw their own specular model; choosing one shows it alone.` : '';
+    specularNote.hidden = !specularNote.textContent;
     showShapeControls();
     const s = structureOf(state);
     if (s !== structure) { structure = s; rebuildLights(); }

@@ -46,6 +46,36 @@ export const VIEW_DEFAULTS = Object.freeze({
 });
 export const LINK_VIEW_KEYS = Object.freeze(['layout', 'difference', 'pitfalls', 'lightsOff', 'markers', 'wireframe', 'normalLines']);
 
+const MODE_KINDS = new Set(['flat', 'gouraud', 'phong']);
+const SPECULAR_KINDS = new Set(['phong-specular', 'blinn-specular']);
+
+/** Does `layout` give each of its panes its own shading mode (so the scene's mode is not drawn)? */
+export const layoutFixesMode = (layout) => (VIEW_LAYOUTS[layout] ?? []).some((k) => MODE_KINDS.has(k));
+/** Does `layout` give each of its panes its own specular model? */
+export const layoutFixesSpecular = (layout) => (VIEW_LAYOUTS[layout] ?? []).some((k) => SPECULAR_KINDS.has(k));
+
+/**
+ * The commit that shows the scene in shading `mode` (a key 1/2/3, the panel's shading menu,
+ * Auto's choice). Where the picture would not show it — a split whose panes each have their own
+ * mode, a difference map between two fixed modes — the view goes to what does: the single view,
+ * the map off. A mode that is asked for is always a mode that is drawn.
+ */
+export function modeChange(state, mode) {
+  const change = { scene: { shading: mode } };
+  const view = {};
+  if (layoutFixesMode(state.view.layout)) view.layout = 'single';
+  if (DIFFERENCE_PAIRS[state.view.difference]) view.difference = 'off';
+  if (Object.keys(view).length) change.view = view;
+  return change;
+}
+
+/** The commit that shows the specular model `specular` ('phong' | 'blinn-phong'); as modeChange. */
+export function specularChange(state, specular) {
+  const change = { scene: { material: { specular } } };
+  if (layoutFixesSpecular(state.view.layout)) change.view = { layout: 'single' };
+  return change;
+}
+
 /** The pitfalls as the renderer takes them (NO_PITFALLS' shape, debugNaN off). */
 export function drawPitfalls(pitfalls) {
   return { ...NO_PITFALLS, ...pitfalls };

@@ -4,6 +4,7 @@ import { describe, it, expect } from 'vitest';
 import {
   VIEW_DEFAULTS, VIEW_LAYOUTS, LINK_VIEW_KEYS, NO_PITFALL_SET, DIFFERENCES, DIFFERENCE_PAIRS,
   drawPitfalls, anyPitfall, drawnScene, darkness, fitView, panes, paneRect, glare, withScenePitfalls,
+  modeChange, specularChange,
 } from '../../src/app/state.js';
 import { readScene } from '../../src/scene.js';
 import { PITFALL_NAMES, SHADING_MODES } from '../../src/program-features.js';
@@ -175,6 +176,42 @@ describe('panes', () => {
     const [wide] = panes(state(), { width: 800, height: 600 });
     expect(wide.rect).toEqual({ x: 0, width: 800 });
     expect(wide.scene.camera.projection.fovy).toBe(45);
+  });
+});
+
+describe('modeChange and specularChange', () => {
+  // Applied as the store's commit merges a patch (objects key by key).
+  const apply = (st, c) => ({ scene: { ...st.scene, ...c.scene, material: { ...st.scene.material, ...c.scene.material } }, view: { ...st.view, ...c.view } });
+
+  it('a mode asked for is the mode drawn: in every layout and difference map, every pane draws it', () => {
+    for (const layout of Object.keys(VIEW_LAYOUTS)) {
+      for (const difference of DIFFERENCES) {
+        for (const mode of SHADING_MODES) {
+          const st = state({ layout, difference });
+          const next = apply(st, modeChange(st, mode));
+          expect(next.scene.shading).toBe(mode);
+          // A map that compares two fixed modes would not show it: it goes off.
+          expect(DIFFERENCE_PAIRS[next.view.difference], `${layout}, ${difference}`).toBe(undefined);
+          const ps = panes(next);
+          expect(ps.map((p) => p.mode), `${layout}, ${difference}, ${mode}`).toEqual(ps.map(() => mode));
+          // What the user had stays when it already shows the mode.
+          if (!['flat | Gouraud', 'Gouraud | Phong', 'flat | Gouraud | Phong'].includes(layout)) expect(next.view.layout).toBe(layout);
+          if (!DIFFERENCE_PAIRS[difference]) expect(next.view.difference).toBe(difference);
+        }
+      }
+    }
+  });
+
+  it('a specular model asked for is drawn: the Phong | Blinn-Phong split gives way to the single view', () => {
+    for (const layout of Object.keys(VIEW_LAYOUTS)) {
+      for (const specular of ['phong', 'blinn-phong']) {
+        const st = state({ layout }, scene({ material: { specular: specular === 'phong' ? 'blinn-phong' : 'phong', alpha: 12 } }));
+        const next = apply(st, specularChange(st, specular));
+        expect(next.scene.material.specular).toBe(specular);
+        for (const p of panes(next)) expect(p.scene.material.specular, `${layout} ${p.kind}`).toBe(specular);
+        expect(next.view.layout).toBe(layout === 'Phong | Blinn-Phong (4α)' ? 'single' : layout);
+      }
+    }
   });
 });
 

@@ -264,6 +264,56 @@ describe('one state in Chromium', () => {
     await page.keyboard.press('Escape');
   });
 
+  it('a mode key, the shading menu or b in a split of fixed modes shows what was asked for; status, panel, caption and probe agree with the picture', async () => {
+    await page.evaluate(() => window.lab.loadPreset('lost-highlight'));
+    await commit({ view: { layout: 'single', wireframe: 'off', markers: false }, scene: { shading: 'flat' } });
+    await page.evaluate(() => window.lab.setSize(300, 200));
+    await settled();
+    const flat = await picture();
+    await commit({ scene: { shading: 'phong' }, view: { layout: 'flat | Gouraud | Phong' } });
+    await settled();
+    // Probe the middle of the left (flat) pane.
+    const c = await page.evaluate(() => { const b = document.getElementById('view').getBoundingClientRect(); return { x: b.left + b.width / 6, y: b.top + b.height * 0.45 }; });
+    await page.mouse.click(c.x, c.y);
+    await settled();
+    await page.evaluate(() => document.activeElement?.blur());
+    await page.keyboard.press('1');
+    await settled();
+    const s = await state();
+    expect([s.scene.shading, s.view.layout]).toEqual(['flat', 'single']);
+    expect((await picture()).data).toEqual(flat.data); // the picture is the flat single view
+    expect(await page.$eval('#status', (el) => el.textContent)).toMatch(/^Flat shading, views: single\.$/);
+    expect(await page.$$eval('#captions .pane-caption', (els) => els.map((e) => e.textContent.split(':')[0]))).toEqual(['Flat']);
+    expect(await page.$eval('#probe-text', (el) => el.textContent)).toMatch(/^Flat, triangle/);
+    await openFolders();
+    expect(await (await control('shading', 'select')).evaluate((el) => el.value)).toBe('flat');
+    // The menu in a split: the note says what choosing does, and choosing does it.
+    await commit({ view: { layout: 'Gouraud | Phong' } });
+    await settled();
+    expect(await page.$eval('#shading-note', (el) => !el.hidden && el.textContent)).toMatch(/each draw their own mode/);
+    await (await control('shading', 'select')).select('gouraud');
+    await settled();
+    expect([(await state()).scene.shading, (await state()).view.layout]).toEqual(['gouraud', 'single']);
+    expect(await page.$eval('#shading-note', (el) => el.hidden)).toBe(true);
+    // A difference map between two fixed modes goes off for a mode key.
+    await commit({ view: { difference: 'Gouraud vs Phong' } });
+    await settled();
+    await page.evaluate(() => document.activeElement?.blur());
+    await page.keyboard.press('3');
+    await settled();
+    expect([(await state()).scene.shading, (await state()).view.difference]).toEqual(['phong', 'off']);
+    // b in Phong | Blinn-Phong: the single view in the other model.
+    await commit({ view: { layout: 'Phong | Blinn-Phong (4α)' }, scene: { material: { specular: 'phong' } } });
+    await settled();
+    await page.keyboard.press('b');
+    await settled();
+    const b = await state();
+    expect([b.scene.material.specular, b.view.layout]).toEqual(['blinn-phong', 'single']);
+    expect(await page.$eval('#formula', (el) => el.textContent)).toMatch(/n·h/);
+    await commit({ view: { probe: null, markers: true }, scene: { material: { specular: 'phong' } } });
+    await page.evaluate(() => window.lab.setSize(null));
+  });
+
   it('computes the exact difference map in a worker: no long task over 50 ms, progress shown, stale results dropped', async () => {
     // The torus's exact reference is a ray cast of its quartic, lit by four lights: heavy work
     // beside a light draw (SwiftShader draws on the same two cores).
