@@ -5,7 +5,7 @@
 // latest request is dropped; while one is being computed the legend says so and how long it
 // has taken.
 import { readImage } from '../image.js';
-import { DIFFERENCE_PAIRS, drawnScene, drawPitfalls, anyPitfall, NO_PITFALL_SET } from './state.js';
+import { DIFFERENCE_PAIRS, drawnScene, drawPitfalls, anyPitfall, NO_PITFALL_SET, fitView } from './state.js';
 
 export function createDifference({ onResult, onProgress }) {
   const worker = new Worker(new URL('./reference-worker.js', import.meta.url), { type: 'module' });
@@ -78,7 +78,9 @@ export function createDifference({ onResult, onProgress }) {
     worker.postMessage({
       type: 'difference', job, key, what, width: size.width, height: size.height,
       a: imgA.data.buffer, b: imgB ? imgB.data.buffer : null,
-      reference: exact ? { scene, meshId: mesh.id } : null,
+      // The reference of the scene as the pane draws it (an orthographic box widened to the
+      // canvas, a tall canvas's field of view), or it would compare another picture.
+      reference: exact ? { scene: fitView(scene, size.width / size.height), meshId: mesh.id } : null,
     }, transfer);
     onProgress?.({ stage: exact ? 'reference' : 'map', started });
   }

@@ -116,10 +116,21 @@ export function darkness(scene, view) {
 /**
  * The scene as a pane of `aspect` (width / height) draws it: a pane taller than it is wide
  * keeps the scene's field of view across its width (a split pane or a phone held upright would
- * otherwise crop the sides of what the camera frames).
+ * otherwise crop the sides of what the camera frames). An orthographic box (which the renderer
+ * maps onto the pane exactly as given, src/projection.js) is widened about its centre to the
+ * pane's aspect, across or up, so it is never cropped and a circle stays round; a pane of the
+ * box's own aspect draws it exactly.
  */
 export function fitView(scene, aspect) {
   const p = scene.camera.projection;
+  if (p.type === 'orthographic') {
+    const w = p.right - p.left, h = p.top - p.bottom;
+    if (!(aspect > 0) || !(w > 0 && h > 0) || w === aspect * h) return scene;
+    const cx = (p.left + p.right) / 2, cy = (p.bottom + p.top) / 2;
+    const half = w > aspect * h ? { x: w / 2, y: w / aspect / 2 } : { x: (aspect * h) / 2, y: h / 2 };
+    const box = { left: cx - half.x, right: cx + half.x, bottom: cy - half.y, top: cy + half.y };
+    return { ...scene, camera: { ...scene.camera, projection: { ...p, ...box } } };
+  }
   if (p.type !== 'perspective' || !(aspect < 1)) return scene;
   const fovy = (2 * Math.atan(Math.tan((p.fovy * Math.PI) / 360) / aspect) * 180) / Math.PI;
   return { ...scene, camera: { ...scene.camera, projection: { ...p, fovy: Math.min(fovy, 170) } } };

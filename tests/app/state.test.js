@@ -87,12 +87,35 @@ describe('drawnScene and darkness', () => {
 });
 
 describe('fitView', () => {
-  it('keeps the scene as it is in a pane at least as wide as tall, and orthographic cameras', () => {
+  it('keeps a perspective scene as it is in a pane at least as wide as tall', () => {
     const s = scene();
     expect(fitView(s, 1)).toBe(s);
     expect(fitView(s, 2.5)).toBe(s);
-    const o = scene({ camera: { eye: [0, 0, 3], at: [0, 0, 0], up: [0, 1, 0], projection: { type: 'orthographic' } } });
-    expect(fitView(o, 0.4)).toBe(o);
+  });
+
+  it('widens an orthographic box about its centre to the pane\'s aspect, never cropping it; a pane of its aspect draws it exactly', () => {
+    const box = { left: -1, right: 3, bottom: 0, top: 2 }; // 4 × 2, centre (1, 1)
+    const o = scene({ camera: { eye: [0, 0, 3], at: [0, 0, 0], up: [0, 1, 0], projection: { type: 'orthographic', ...box, near: 0.5, far: 9 } } });
+    expect(fitView(o, 2)).toBe(o);
+    for (const aspect of [0.4, 1, 1.999, 2.001, 3.5]) {
+      const f = fitView(o, aspect).camera.projection;
+      const w = f.right - f.left, h = f.top - f.bottom;
+      // Round: world units per pixel the same across and up.
+      expect(w / h, `aspect ${aspect}`).toBeCloseTo(aspect, 12);
+      // The box given is inside, and one of its sides is kept: it is widened, never cropped or grown both ways.
+      expect(f.left).toBeLessThanOrEqual(box.left);
+      expect(f.right).toBeGreaterThanOrEqual(box.right);
+      expect(f.bottom).toBeLessThanOrEqual(box.bottom);
+      expect(f.top).toBeGreaterThanOrEqual(box.top);
+      expect(Math.min(w - 4, h - 2)).toBeCloseTo(0, 12);
+      // About its centre.
+      expect((f.left + f.right) / 2).toBeCloseTo(1, 12);
+      expect((f.bottom + f.top) / 2).toBeCloseTo(1, 12);
+      expect([f.type, f.near, f.far]).toEqual(['orthographic', 0.5, 9]);
+    }
+    // A tall pane: the width is kept, the height grows (4 wide at aspect 0.4: 10 tall).
+    expect(fitView(o, 0.4).camera.projection).toMatchObject({ left: -1, right: 3, bottom: -4, top: 6 });
+    expect(o.camera.projection).toMatchObject(box); // the input untouched
   });
 
   it('in a tall pane keeps the horizontal field of view the scene has vertically', () => {

@@ -67,6 +67,48 @@ describe('scenes and lights', () => {
     expect(s.lights.map((L) => [L.position, L.attenuation])).toEqual([[[1, 1, 2], [1, 0, 0]]]);
   });
 
+  it('draws an orthographic scene round in a pane of any aspect (the box widened, never cropped), exactly as given in a pane of its own aspect', async () => {
+    await page.evaluate(() => window.lab.loadPreset('textbook-shadedSphere1'));
+    await commit({ view: { markers: false } });
+    // The sphere's extent in pixels: where the picture is not the white background.
+    const extent = (img) => {
+      let x0 = Infinity, x1 = -1, y0 = Infinity, y1 = -1;
+      for (let y = 0; y < img.height; y++) for (let x = 0; x < img.width; x++) {
+        const o = (y * img.width + x) * 4;
+        if (img.data[o] + img.data[o + 1] + img.data[o + 2] < 3 * 250) { x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y); }
+      }
+      return { w: x1 - x0 + 1, h: y1 - y0 + 1, cx: (x0 + x1 + 1) / 2, cy: (y0 + y1 + 1) / 2 };
+    };
+    const differ = {};
+    for (const [w, h] of [[300, 300], [600, 300], [300, 600], [450, 360]]) {
+      await page.evaluate(([a, b]) => window.lab.setSize(a, b), [w, h]);
+      await settled();
+      const e = extent(await snapshot());
+      // The unit sphere in the demo's 6 × 6 box: a third of the box's shorter side, and round.
+      const d = Math.min(w, h) / 3;
+      expect(Math.abs(e.w - d), `${w}×${h}: ${e.w} px wide, ${d.toFixed(1)} expected`).toBeLessThanOrEqual(2);
+      expect(Math.abs(e.h - d), `${w}×${h}: ${e.h} px tall, ${d.toFixed(1)} expected`).toBeLessThanOrEqual(2);
+      // About the box's centre: the middle of the pane.
+      expect(Math.abs(e.cx - w / 2)).toBeLessThanOrEqual(1.5);
+      expect(Math.abs(e.cy - h / 2)).toBeLessThanOrEqual(1.5);
+      // The exact reference is of the picture drawn: its sphere lies where the GPU's does (no
+      // silhouette of one over the background of the other).
+      await commit({ view: { difference: 'mode vs exact reference' } });
+      await settled();
+      const far = await page.evaluate(() => window.lab.heat.differing);
+      const heat = await page.evaluate(() => ({ max: window.lab.heat.max, mean: window.lab.heat.mean }));
+      console.log(`${w}×${h}: sphere ${e.w}×${e.h} px; |gouraud − exact| max ${heat.max}/255, mean ${heat.mean.toFixed(3)}/255, ${far} pixels differ`);
+      expect(heat.mean, `${w}×${h}`).toBeLessThan(2);
+      differ[`${w}×${h}`] = far;
+      await commit({ view: { difference: 'off' } });
+    }
+    // The same 100 px sphere at 300², 600×300 and 300×600: the same pixels differ from the
+    // reference (a reference of the box unwidened would be an oval, 2× as wide or tall).
+    for (const size of ['600×300', '300×600']) expect(Math.abs(differ[size] / differ['300×300'] - 1), size).toBeLessThan(0.05);
+    await page.evaluate(() => window.lab.setSize(null));
+    await commit({ view: { markers: true } });
+  });
+
   it('frames the camera to a new mesh: the teapot\'s sphere is in view and whole, and the note says when a light is too close', async () => {
     await page.evaluate(() => window.lab.loadPreset('teapot'));
     await settled();
