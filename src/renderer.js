@@ -259,7 +259,7 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
     if (!gpu || !gpu.smooth) return;
 
     // Back faces of a closed mesh are hidden behind its front faces: culling them saves their
-    // vertices' rasterization and fragments. Open models (the teapot's spout, the bunny's base)
+    // vertices' rasterization and fragments. Open models (the teapot, an OBJ sheet or box)
     // show their inside, so both sides are drawn.
     if (frame.cull) {
       gl.enable(gl.CULL_FACE);

@@ -1,7 +1,7 @@
 // Is a mesh closed and consistently oriented (every directed edge a->b has exactly one twin
 // b->a)? Then its back faces can never be seen from outside, and the renderer may cull them:
-// half the triangles never reach the rasterizer. Open meshes (the teapot's spout, the bunny's
-// base, a single triangle) must draw both sides.
+// half the triangles never reach the rasterizer. Open meshes (the teapot, whose lid and spout
+// leave holes; a single triangle; a sheet) must draw both sides. (The welded bunny is closed.)
 // O(F log F): the directed edges are encoded as a * V + b in a Float64Array and sorted.
 
 export function isClosed({ positions, cells }) {
