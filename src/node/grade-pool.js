@@ -5,9 +5,10 @@
 // retry in a fresh worker. Either way the pool starts a new worker and goes on: no job can stop,
 // hang or crash the batch.
 //
-// The workers render with Mesa's softpipe unless told otherwise (driver: 'llvmpipe'): for the
-// grader's small pictures it compiles a program 5-10x faster than llvmpipe's JIT, which is what a
-// batch of distinct student programs spends its time on (npm run bench -- grade measures both).
+// The workers render with Mesa's softpipe unless told otherwise (driver: 'llvmpipe'), its vertex
+// stage interpreted too (DRAW_USE_LLVM=0): a batch of distinct student programs spends its time
+// compiling, and for the grader's small pictures an interpreter that compiles in milliseconds
+// beats a JIT that takes 50-100 ms a program to draw faster (npm run bench -- grade measures both).
 import { fork } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';
@@ -27,7 +28,7 @@ export function createPool({ size = 2, timeoutMs = 10_000, driver = 'softpipe', 
       execArgv: ['--import', RAW_HOOKS],
       serialization: 'advanced',
       stdio: ['ignore', 'ignore', 'pipe', 'ipc'],
-      env: { ...process.env, ...(driver === 'softpipe' ? { GALLIUM_DRIVER: 'softpipe' } : { GALLIUM_DRIVER: 'llvmpipe' }), ...env },
+      env: { ...process.env, ...(driver === 'softpipe' ? { GALLIUM_DRIVER: 'softpipe', DRAW_USE_LLVM: '0' } : { GALLIUM_DRIVER: 'llvmpipe' }), ...env },
     });
     const w = { child, ready: false, job: null, timer: null, stderr: '' };
     child.stderr.on('data', (d) => { if (w.stderr.length < 4096) w.stderr += d; });

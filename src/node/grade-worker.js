@@ -102,10 +102,12 @@ function draw(renderer, gpu, scene, { width, height, mode, pitfalls }) {
 const otherBackground = (bg) => bg.map((c) => (c < 0.5 ? c + 0.4 : c - 0.4));
 
 async function run(job) {
+  const t0 = performance.now();
   const renderer = createRenderer(gl, { files: { ...SHADER_FILES, ...job.files } });
   try {
     const images = [];
     for (const s of job.scenes) {
+      const t = performance.now();
       const gpu = await meshFor(s.scene);
       const mode = s.mode ?? s.scene.shading;
       const image = draw(renderer, gpu, s.scene, { ...s, mode });
@@ -119,9 +121,10 @@ async function run(job) {
         image.coverage = coverage;
         image.background = s.scene.background.map((c) => Math.round(Math.min(Math.max(c, 0), 1) * 255));
       }
+      image.ms = performance.now() - t; // the first scene's includes compiling the program
       images.push(image);
     }
-    return { images };
+    return { images, ms: performance.now() - t0 };
   } catch (err) {
     if (err.name === 'ShaderError') return { error: { kind: 'compile', stage: err.stage, file: err.file, log: err.log ?? '', source: err.source ?? '', lineOffset: err.stage === 'link' ? 0 : lineOffset(err.source ?? '') } };
     if (/^shader /.test(err.message)) return { error: { kind: 'preprocess', message: err.message } };

@@ -93,7 +93,7 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
   const js = exercises.filter((e) => e.kind === 'js');
   const pool = glsl.length ? createPool({ size: workers, timeoutMs, driver }) : null;
   const scenesOf = (ex, extra = {}) => ex.scenes.map((s) => ({ scene: s.scene, width: s.width, height: s.height, ...extra }));
-  const stats = { glslJobs: 0, glslCached: 0, jsChildren: 0, referenceMs: 0, timeouts: 0 };
+  const stats = { glslJobs: 0, glslCached: 0, jsChildren: 0, referenceMs: 0, timeouts: 0, workerMs: 0, firstSceneMs: 0, otherScenesMs: 0, sandboxMs: 0 };
 
   // References: the lab's own program on each scene (with coverage), and each mistake's picture.
   const t0 = performance.now();
@@ -192,6 +192,11 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
       stats.glslJobs++;
       result = await pool.render(tagged.files, scenesOf(ex));
       result.names = tagged.names;
+      if (result.images) {
+        stats.workerMs += result.ms;
+        stats.firstSceneMs += result.images[0].ms;
+        for (const img of result.images.slice(1)) stats.otherScenesMs += img.ms;
+      }
       glslCache.set(key, result);
     }
     if (result.error) {
@@ -241,6 +246,7 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
     while (pending.length) {
       stats.jsChildren++;
       const run = await sandboxed(modules, pending.map(({ file, name, args }) => ({ file, name, args })), { timeoutMs, memoryMb });
+      stats.sandboxMs += run.ms;
       run.outcomes.forEach((o, i) => { if (o) outcomes.set(pending[i], decodeOutcome(o)); });
       if (!run.failure) break;
       const at = run.failure.call;
