@@ -146,7 +146,7 @@ async function captureDemo(browser, url) {
     if (errors.length) throw new Error(`the demo threw: ${errors.join('; ')}`);
     if (got.antialias) throw new Error('the demo\'s context has antialiasing on: the getContext wrapper did not take');
     const raw = Buffer.from(got.data, 'base64');
-    return { width: got.w, height: got.h, data: flipRows(new Uint8Array(raw.length), raw, got.w, got.h), renderer: got.renderer };
+    return { width: got.w, height: got.h, data: flipRows(raw, got.w, got.h), renderer: got.renderer };
   } finally {
     await page.close();
   }

@@ -1,6 +1,6 @@
 // Images as plain data: { width, height, data } with RGBA bytes and row 0 at the top (as in a
 // PNG). WebGL's readPixels returns row 0 at the bottom; flipRows turns one into the other.
-export function flipRows(out, raw, width, height) {
+export function flipRows(raw, width, height, out = new Uint8Array(raw.length)) {
   const row = width * 4;
   for (let y = 0; y < height; y++) out.set(raw.subarray((height - 1 - y) * row, (height - y) * row), y * row);
   return out;
@@ -10,5 +10,5 @@ export function flipRows(out, raw, width, height) {
 export function readImage(gl, width = gl.drawingBufferWidth, height = gl.drawingBufferHeight) {
   const raw = new Uint8Array(width * height * 4);
   gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, raw);
-  return { width, height, data: flipRows(new Uint8Array(raw.length), raw, width, height) };
+  return { width, height, data: flipRows(raw, width, height) };
 }

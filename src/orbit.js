@@ -1,5 +1,6 @@
-// Orbit and zoom for the look-at camera: the mouse moves the eye on a sphere around `at`,
-// keeping `up`. Pure functions on [x, y, z] arrays; the app feeds them mouse deltas.
+// Orbit for the look-at camera: the mouse moves the eye on a sphere around `at`, keeping `up`.
+// A pure function on [x, y, z] arrays; the app feeds it mouse deltas (and zooms along the view
+// line itself, within the mesh's limits: src/app/navigate.js).
 import { vec3, quat } from 'gl-matrix';
 
 const MIN_POLAR = 0.02; // radians kept between the view direction and +/- up: never parallel
@@ -9,7 +10,7 @@ const MIN_POLAR = 0.02; // radians kept between the view direction and +/- up: n
  * `elevation` radians towards `up`. The tilt stops short of the poles, where up would be
  * parallel to the view direction and the look-at basis undefined.
  */
-export function orbit(out, eye, at, up, azimuth, elevation) {
+export function orbit(eye, at, up, azimuth, elevation, out = vec3.create()) {
   const offset = vec3.sub(vec3.create(), eye, at);
   const axisUp = vec3.normalize(vec3.create(), up);
   const q = quat.setAxisAngle(quat.create(), axisUp, azimuth);
@@ -24,14 +25,5 @@ export function orbit(out, eye, at, up, azimuth, elevation) {
     quat.setAxisAngle(q, right, target - polar);
     vec3.transformQuat(offset, offset, q);
   }
-  return vec3.add(out, at, offset);
-}
-
-/** The eye moved towards `at` by `factor` (< 1 closer), kept within [minDistance, maxDistance]. */
-export function zoom(out, eye, at, factor, minDistance = 0.05, maxDistance = 1000) {
-  const offset = vec3.sub(vec3.create(), eye, at);
-  const r = vec3.length(offset);
-  const target = Math.min(maxDistance, Math.max(minDistance, r * factor));
-  vec3.scale(offset, offset, target / r);
   return vec3.add(out, at, offset);
 }

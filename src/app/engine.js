@@ -19,7 +19,7 @@ export const projectionOf = (projection, aspect, out = mat4.create()) => project
 export const viewOf = (camera, out = mat4.create()) => lookAt(camera.eye, camera.at, camera.up, out);
 
 /** The eye after an orbit about `at` (azimuth about up, elevation towards it, radians). */
-export const orbitEye = (camera, azimuth, elevation) => orbit([0, 0, 0], camera.eye, camera.at, camera.up, azimuth, elevation);
+export const orbitEye = (camera, azimuth, elevation) => orbit(camera.eye, camera.at, camera.up, azimuth, elevation, [0, 0, 0]);
 
 /**
  * The probe of pixel (px, py) (row 0 at the top) of a width x height pane drawing `scene` in

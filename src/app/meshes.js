@@ -32,7 +32,7 @@ export function faceNormalError(positions, cells, normals, normalAt) {
       const nx = wa * normals[a] + wb * normals[b] + we * normals[e];
       const ny = wa * normals[a + 1] + wb * normals[b + 1] + we * normals[e + 1];
       const nz = wa * normals[a + 2] + wb * normals[b + 2] + we * normals[e + 2];
-      normalAt(t, x, y, z);
+      normalAt(x, y, z, t);
       const cx = ny * t[2] - nz * t[1], cy = nz * t[0] - nx * t[2], cz = nx * t[1] - ny * t[0];
       const deg = (Math.atan2(Math.hypot(cx, cy, cz), nx * t[0] + ny * t[1] + nz * t[2]) * 180) / Math.PI;
       if (deg > max) max = deg;

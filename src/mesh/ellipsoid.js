@@ -23,7 +23,7 @@ export function ellipsoid({ radii = ELLIPSOID_RADII, segments = 32, rings = 16 }
 }
 
 /** The unit normal of the ellipsoid with these radii at the point (x, y, z). */
-export function ellipsoidNormal(out, x, y, z, radii = [1, 1, 1]) {
+export function ellipsoidNormal(x, y, z, radii = [1, 1, 1], out = [0, 0, 0]) {
   const nx = x / (radii[0] * radii[0]), ny = y / (radii[1] * radii[1]), nz = z / (radii[2] * radii[2]);
   const len = Math.hypot(nx, ny, nz);
   out[0] = nx / len; out[1] = ny / len; out[2] = nz / len;

@@ -71,7 +71,7 @@ function analyticNormals(positions, normalAt) {
   const out = new Float32Array(positions.length);
   const n = new Float64Array(3);
   for (let o = 0; o < positions.length; o += 3) {
-    normalAt(n, positions[o], positions[o + 1], positions[o + 2]);
+    normalAt(positions[o], positions[o + 1], positions[o + 2], n);
     out[o] = n[0]; out[o + 1] = n[1]; out[o + 2] = n[2];
   }
   return out;

@@ -14,7 +14,7 @@ export function normalError(normals, positions, normalAt) {
     const o = v * 3;
     const ax = normals[o], ay = normals[o + 1], az = normals[o + 2];
     if (ax === 0 && ay === 0 && az === 0) { missing++; continue; }
-    normalAt(t, positions[o], positions[o + 1], positions[o + 2]);
+    normalAt(positions[o], positions[o + 1], positions[o + 2], t);
     const cx = ay * t[2] - az * t[1], cy = az * t[0] - ax * t[2], cz = ax * t[1] - ay * t[0];
     const deg = (Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), ax * t[0] + ay * t[1] + az * t[2]) * 180) / Math.PI;
     sum += deg;

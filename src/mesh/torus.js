@@ -42,7 +42,7 @@ export function torus({ radius = 1, tube = 0.25, segments = 48, sides = 24 } = {
 }
 
 /** The unit normal of the torus of major radius `radius` (about y) at the point (x, y, z). */
-export function torusNormal(out, x, y, z, radius = 1) {
+export function torusNormal(x, y, z, radius = 1, out = [0, 0, 0]) {
   const rho = Math.hypot(x, z);
   const cx = rho > 0 ? (radius * x) / rho : 0, cz = rho > 0 ? (radius * z) / rho : 0;
   const dx = x - cx, dz = z - cz;

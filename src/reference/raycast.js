@@ -21,7 +21,7 @@ import { precisionStages } from './precision.js';
 import { blankImage, putPixel } from './image.js';
 
 // The object-space shapes, by scene mesh name: each takes the scene's mesh entry and returns
-// { intersect(o, d): the entering t or NaN, normal(out, p): the outward normal (any length) }.
+// { intersect(o, d): the entering t or NaN, normal(p, out): the outward normal (any length) }.
 // `fit` (fitUnitSphere: the farthest point at distance 1) is applied here as a scale.
 export const ANALYTIC_SHAPES = {
   sphere: (spec) => sphereShape(spec.fit ? 1 : (spec.radius ?? 1)),
@@ -60,7 +60,7 @@ export function sphereShape(radius) {
       const t1 = q / a, t2 = c / q;
       return Math.min(t1, t2);
     },
-    normal(out, p) { return vec3.copy(out, p); },
+    normal(p, out) { return vec3.copy(out, p); },
   };
 }
 
@@ -75,7 +75,7 @@ export function ellipsoidShape(radii) {
       return unit.intersect(os, ds);
     },
     // The gradient of x^2/a^2 + y^2/b^2 + z^2/c^2.
-    normal(out, p) { return vec3.set(out, p[0] / (a * a), p[1] / (b * b), p[2] / (c * c)); },
+    normal(p, out) { return vec3.set(out, p[0] / (a * a), p[1] / (b * b), p[2] / (c * c)); },
   };
 }
 
@@ -117,7 +117,7 @@ export function torusShape(major, minor) {
       }
       return NaN;
     },
-    normal(out, p) {
+    normal(p, out) {
       const s = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + k;
       return vec3.set(out, 4 * s * p[0] - 8 * R2 * p[0], 4 * s * p[1], 4 * s * p[2] - 8 * R2 * p[2]);
     },
@@ -152,7 +152,7 @@ export function surfaceAt(caster, shape, px, py, out = { t: 0, p: [0, 0, 0], n: 
   const t = shape.intersect(o, d);
   if (!(t >= 0 && t <= 1)) return null;
   q[0] = o[0] + t * d[0]; q[1] = o[1] + t * d[1]; q[2] = o[2] + t * d[2];
-  shape.normal(no, q);
+  shape.normal(q, no);
   // Eye space: the point along the eye ray, the normal by the normal matrix (column-major 3x3).
   out.t = t;
   out.p[0] = e[0] + t * r[0]; out.p[1] = e[1] + t * r[1]; out.p[2] = e[2] + t * r[2];

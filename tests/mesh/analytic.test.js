@@ -5,14 +5,14 @@ import { analyticNormal, sphereNormal, torusNormal, ellipsoidNormal } from '../.
 describe('analytic normals', () => {
   it('are unit vectors along the known directions', () => {
     const out = [0, 0, 0];
-    expect(sphereNormal(out, 0, 3, 4)).toEqual([0, 0.6, 0.8]);
+    expect(sphereNormal(0, 3, 4, out)).toEqual([0, 0.6, 0.8]);
     // The torus of major radius 2: at (3, 0, 0) (outside) +x, at (1, 0, 0) (inside) -x, on top +y.
-    expect(torusNormal(out, 3, 0, 0, 2)).toEqual([1, 0, 0]);
-    expect(torusNormal(out, 1, 0, 0, 2)).toEqual([-1, 0, 0]);
-    expect(torusNormal(out, 0, 0.5, -2, 2)).toEqual([0, 1, 0]);
+    expect(torusNormal(3, 0, 0, 2, out)).toEqual([1, 0, 0]);
+    expect(torusNormal(1, 0, 0, 2, out)).toEqual([-1, 0, 0]);
+    expect(torusNormal(0, 0.5, -2, 2, out)).toEqual([0, 1, 0]);
     // The ellipsoid (2, 1, 1) at its x tip points along x; at 45 deg in xy it tilts towards y.
-    expect(ellipsoidNormal(out, 2, 0, 0, [2, 1, 1])).toEqual([1, 0, 0]);
-    const n = ellipsoidNormal(out, Math.SQRT2, Math.SQRT1_2, 0, [2, 1, 1]);
+    expect(ellipsoidNormal(2, 0, 0, [2, 1, 1], out)).toEqual([1, 0, 0]);
+    const n = ellipsoidNormal(Math.SQRT2, Math.SQRT1_2, 0, [2, 1, 1], out);
     expect(n[1] / n[0]).toBeCloseTo(2, 12); // (x/4, y/1) = (0.354, 0.707)
     expect(analyticNormal({ shape: 'cube' })).toBeNull();
     expect(analyticNormal({ shape: 'teapot' })).toBeNull();

@@ -111,9 +111,9 @@ describe('the other analytic shapes, in object space', () => {
     expect(5 - t).toBeCloseTo(2, 12);
     expect(3 - e.intersect([0, 0, 3], [0, 0, -1])).toBeCloseTo(0.5, 12);
     expect(e.intersect([0, 1.01, 3], [0, 0, -1])).toBeNaN(); // above the y radius: a miss
-    expect(vec3.normalize([], e.normal([], [0, 1, 0]))).toEqual([0, 1, 0]);
+    expect(vec3.normalize([], e.normal([0, 1, 0], []))).toEqual([0, 1, 0]);
     // At (a cos s, b sin s, 0) the gradient is (cos s / a, sin s / b, 0).
-    const s = 0.7, n = vec3.normalize([], e.normal([], [2 * Math.cos(s), Math.sin(s), 0]));
+    const s = 0.7, n = vec3.normalize([], e.normal([2 * Math.cos(s), Math.sin(s), 0], []));
     const want = vec3.normalize([], [Math.cos(s) / 2, Math.sin(s), 0]);
     expect(vec3.distance(n, want)).toBeLessThan(1e-12);
   });
@@ -133,7 +133,7 @@ describe('the other analytic shapes, in object space', () => {
     // From above at x = 1: the top of the tube, y = 0.25, normal +y.
     const t = T.intersect([1, 5, 0], [0, -1, 0]);
     expect(5 - t).toBeCloseTo(0.25, 10);
-    expect(vec3.distance(vec3.normalize([], T.normal([], [1, 0.25, 0])), [0, 1, 0])).toBeLessThan(1e-12);
+    expect(vec3.distance(vec3.normalize([], T.normal([1, 0.25, 0], [])), [0, 1, 0])).toBeLessThan(1e-12);
   });
 
   it('sphere: a ray starting inside has no entering hit ahead of it', () => {
@@ -157,8 +157,8 @@ describe('the ellipsoid and the torus of src/mesh, seen through a camera', () =>
     lights: [{ type: 'point', position: [2, 3, 3], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.6, 0.6, 0.6] }],
   });
   const shapes = {
-    ellipsoid: { spec: { shape: 'ellipsoid', radii: [1.2, 0.8, 0.5] }, normal: (out, q) => ellipsoidNormal(out, q[0], q[1], q[2], [1.2, 0.8, 0.5]) },
-    torus: { spec: { shape: 'torus', radius: 1, tube: 0.35 }, normal: (out, q) => torusNormal(out, q[0], q[1], q[2], 1) },
+    ellipsoid: { spec: { shape: 'ellipsoid', radii: [1.2, 0.8, 0.5] }, normal: (out, q) => ellipsoidNormal(q[0], q[1], q[2], [1.2, 0.8, 0.5], out) },
+    torus: { spec: { shape: 'torus', radius: 1, tube: 0.35 }, normal: (out, q) => torusNormal(q[0], q[1], q[2], 1, out) },
   };
   for (const [name, { spec, normal }] of Object.entries(shapes)) {
     it(`${name}: the ray caster's normals are the generator's analytic ones`, () => {
