@@ -41,9 +41,10 @@ export function sameValues(outcome, reference, tolerance) {
 
 /**
  * Grade one case. options.item: numbers per item (3 for normals, 16 for a matrix);
- * options.label(k): an item's name ("triangle 4", "entry (row 1, column 3)").
+ * options.label(k): an item's name with what it was made from, for the example ("camera 3 (eye ...)");
+ * options.short(k): its name alone, for the list of wrong ones ("camera 3"; default: label).
  */
-export function gradeValues(student, reference, mistakes = [], { tolerance, item = 1, label = (k) => `item ${k}`, partialCredit = true } = {}) {
+export function gradeValues(student, reference, mistakes = [], { tolerance, item = 1, label = (k) => `item ${k}`, short = label, partialCredit = true } = {}) {
   const t = { ...DEFAULT_VALUE_TOLERANCE, ...tolerance };
   // The sandbox's own verdicts (a time limit, a crash, too much output) are failures whatever was expected.
   if (student.harness) return { pass: false, score: 0, reason: student.code ?? 'failed', diagnosis: null, message: student.error };
@@ -89,7 +90,7 @@ export function gradeValues(student, reference, mistakes = [], { tolerance, item
   const matches = mistakes.filter((m) => m.outcome?.values && matches_(got, m.outcome.values, t)).map((m) => ({ id: m.id, name: m.name, slide: m.slide ?? null, explain: m.explain ?? null }));
   const first = wrong[0];
   const example = `${label(first)}: got ${vec(got.slice(first * item, (first + 1) * item))}, expected ${vec(want.slice(first * item, (first + 1) * item))}`;
-  const what = `${wrong.length} of ${items} wrong (${listOf(wrong, label)}); ${example}${nan ? `. ${nan} number${nan === 1 ? ' is' : 's are'} NaN` : ''}.`;
+  const what = `${wrong.length} of ${items} wrong (${listOf(wrong, short)}); ${example}${nan ? `. ${nan} number${nan === 1 ? ' is' : 's are'} NaN` : ''}.`;
   return withDiagnosis({
     pass: false,
     score: partialCredit ? Math.min(Math.floor((1 - wrong.length / items) * 100) / 100, 0.99) : 0,

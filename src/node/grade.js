@@ -275,7 +275,7 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
         const mistakes = ref.mistakes.map((m) => ({ ...m, outcome: m.outcomes[ci] }));
         return c.expect === 'throws'
           ? gradeValues(student, { throws: true }, [], {})
-          : gradeValues(student, c.reference, mistakes, { tolerance: ex.tolerance, item: ex.fn.item, label: labelOf(ex, c), partialCredit: ex.partialCredit });
+          : gradeValues(student, c.reference, mistakes, { tolerance: ex.tolerance, item: ex.fn.item, label: labelOf(ex, c), short: (k) => `${ex.fn.per} ${k}`, partialCredit: ex.partialCredit });
       }), ref.invisible ?? []);
       out.set(ex.id, ref.cases.map((c, ci) => entry(ex, c.spec.name, max, verdicts[ci])));
     }
