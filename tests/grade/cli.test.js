@@ -112,6 +112,20 @@ describe('npm run grade', () => {
     expect(readFileSync(path.join(tmp, 'out2', 'grades.csv'), 'utf8')).toBe(readFileSync(path.join(tmp, 'out1', 'grades.csv'), 'utf8'));
   });
 
+  it('reads a submission given as one .json file of its files (what the page will download)', () => {
+    const file = path.join(tmp, 'subs', 'carol.json');
+    writeFileSync(file, JSON.stringify({ files: { 'phong.frag': readFileSync(path.join(root, 'shaders', 'phong.frag'), 'utf8') } }));
+    const r = grade('--exercise', 'phong', file, '--out', path.join(tmp, 'out4'));
+    expect(r.status, r.stderr).toBe(0);
+    expect(r.stdout).toMatch(/^carol: 10\/10$/m);
+    writeFileSync(file, '{"files": 3}');
+    const bad = grade('--exercise', 'phong', file, '--out', path.join(tmp, 'out5'));
+    expect(bad.status).toBe(0);
+    const results = JSON.parse(readFileSync(path.join(tmp, 'out5', 'results.json'), 'utf8'));
+    expect(results.score).toBe(0);
+    expect(results.tests[0].output).toMatch(/carol\.json: expected \{ "files"/);
+  });
+
   it('says what is wrong with a bad command line, and exits 2', () => {
     const r1 = grade('--exercise', 'no-such-exercise', lab);
     expect(r1.status).toBe(2);
