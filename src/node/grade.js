@@ -212,7 +212,9 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
         const lead = mine.length ? ''
           : shown.some((m) => m.file) ? `the lab's ${shown.find((m) => m.file).file} no longer compiles with your ${ex.files.join(', ')} (a declaration it needs was renamed, removed or redefined, or a brace of yours is unbalanced):\n`
             : `at the end of the program, after your ${ex.files.join(', ')}: look for an unclosed { or ( in it:\n`;
-        return failAll(ex, names, 'compile', `does not compile (${e.stage} shader${e.stage === 'link' ? '' : ` ${e.file}`}):\n${lead}${formatMessages(shown)}`);
+        const clash = shown.some((m) => /redefinition|already (has a body|defined)/i.test(m.message))
+          ? '\n(A name declared twice: u_, a_ and v_ names, and lighting, phongReflection, attenuation, Material, are the lab\'s. Rename yours.)' : '';
+        return failAll(ex, names, 'compile', `does not compile (${e.stage} shader${e.stage === 'link' ? '' : ` ${e.file}`}):\n${lead}${formatMessages(shown)}${clash}`);
       }
       if (e.kind === 'preprocess') return failAll(ex, names, 'compile', untag(e.message));
       if (e.kind === 'timeout') { stats.timeouts++; return failAll(ex, names, 'timeout', `${e.message}: a loop that runs too long (the GPU runs the fragment shader once per pixel), or one that never ends`); }

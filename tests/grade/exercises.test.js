@@ -112,7 +112,7 @@ describe('known mistakes are scored below full and named', () => {
     });
   }
 
-  it('every mistake of every exercise shows on at least one of its scenes (its picture or its numbers differ from the reference)', () => {
+  it('every mistake of every GLSL exercise shows on at least one of its scenes (its picture differs from the reference)', () => {
     for (const ex of exercises.filter((e) => e.kind === 'glsl')) {
       const ref = grader.references.get(ex.id);
       for (const m of ref.mistakes) {

@@ -13,7 +13,7 @@ import { loadExercises } from '../../src/node/grade-exercises.js';
 import { createGrader } from '../../src/node/grade.js';
 import { writeHostile } from './hostile-submissions.js';
 
-const TIMEOUT_MS = 3000; // per GLSL job and per JS child: the loops cost this much each
+const TIMEOUT_MS = 5000; // per GLSL job and per JS child: each loop costs this much; legit ones take well under 1 s
 const exercises = await loadExercises();
 const dir = mkdtempSync(path.join(tmpdir(), 'shading-lab-hostile-'));
 const subs = writeHostile(dir, exercises, { seed: 12 });

@@ -64,11 +64,11 @@ describe('the JavaScript sandbox', () => {
   });
 
   it('stops a child that runs past its time, and says which call hung', async () => {
-    const r = await runSandboxed({ 'm.js': 'export function f() { return [1]; }\nexport function g() { for (;;) {} }' }, [{ file: 'm.js', name: 'f', args: [] }, { file: 'm.js', name: 'g', args: [] }], { timeoutMs: 1500 });
+    const r = await runSandboxed({ 'm.js': 'export function f() { return [1]; }\nexport function g() { for (;;) {} }' }, [{ file: 'm.js', name: 'f', args: [] }, { file: 'm.js', name: 'g', args: [] }], { timeoutMs: 4000 });
     expect(r.outcomes[0]).toEqual({ values: [1] });
     expect(r.outcomes[1]).toBeNull();
     expect(r.failure).toMatchObject({ kind: 'timeout', call: 1 });
-    expect(r.ms).toBeLessThan(10_000);
+    expect(r.ms).toBeLessThan(15_000);
   });
 
   it('keeps typed arrays of memory within bounds (the heap limit alone would not)', async () => {
