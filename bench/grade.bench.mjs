@@ -91,7 +91,7 @@ function cpuSeconds() {
 async function run(exercises, subs, driver, out) {
   const c0 = cpuSeconds();
   const t0 = performance.now();
-  const grader = await createGrader({ exercises, driver });
+  const grader = await createGrader({ exercises, driver, cacheDir: null }); // drawn here, not read back from an earlier run
   const t1 = performance.now();
   const graded = await grader.grade(subs);
   const t2 = performance.now();

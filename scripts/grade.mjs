@@ -11,7 +11,7 @@ import path from 'node:path';
 import { parseArgs } from 'node:util';
 
 const USAGE = `usage: npm run grade -- --list [--exercises DIR]
-       npm run grade -- --exercise <id>|all SUBMISSION... [--out DIR] [--exercises DIR] [--timeout SECONDS] [--workers N] [--no-report]
+       npm run grade -- --exercise <id>|all SUBMISSION... [--out DIR] [--exercises DIR] [--timeout SECONDS] [--workers N] [--no-report] [--no-cache]
   SUBMISSION: a folder with the files the exercise names (e.g. phong-reflection.glsl, normals.js),
               or a .json file { "files": { "<name>": "<text>" } }`;
 
@@ -28,7 +28,7 @@ try {
       list: { type: 'boolean' }, exercise: { type: 'string' }, exercises: { type: 'string' },
       out: { type: 'string', default: 'grades' }, timeout: { type: 'string', default: '10' },
       workers: { type: 'string' }, driver: { type: 'string', default: 'softpipe' },
-      'no-report': { type: 'boolean' }, quiet: { type: 'boolean' }, help: { type: 'boolean', short: 'h' },
+      'no-report': { type: 'boolean' }, 'no-cache': { type: 'boolean' }, quiet: { type: 'boolean' }, help: { type: 'boolean', short: 'h' },
     },
   });
 } catch (err) {
@@ -77,7 +77,7 @@ const { writeOutputs } = await import('../src/node/grade-report.js');
 const t0 = performance.now();
 let grader;
 try {
-  grader = await createGrader({ exercises: chosen, timeoutMs: timeout * 1000, workers, driver: o.driver });
+  grader = await createGrader({ exercises: chosen, timeoutMs: timeout * 1000, workers, driver: o.driver, ...(o['no-cache'] ? { cacheDir: null } : {}) });
 } catch (err) {
   fail(err.message, 1);
 }

@@ -22,6 +22,8 @@ export function createPool({ size = 2, timeoutMs = 10_000, driver = 'softpipe', 
   let closed = false;
   let nextId = 1;
   const stats = { jobs: 0, timeouts: 0, crashes: 0, restarts: 0 };
+  let saidGl;
+  const glInfo = new Promise((resolve) => { saidGl = resolve; });
 
   function spawn() {
     const child = fork(WORKER, [], {
@@ -33,7 +35,7 @@ export function createPool({ size = 2, timeoutMs = 10_000, driver = 'softpipe', 
     const w = { child, ready: false, job: null, timer: null, stderr: '' };
     child.stderr.on('data', (d) => { if (w.stderr.length < 4096) w.stderr += d; });
     child.on('message', (m) => {
-      if (m.ready) { w.ready = true; pump(); return; }
+      if (m.ready) { w.ready = true; saidGl(m.gl); pump(); return; }
       const job = w.job;
       if (!job || m.id !== job.id) return;
       clearTimeout(w.timer);
@@ -93,6 +95,8 @@ export function createPool({ size = 2, timeoutMs = 10_000, driver = 'softpipe', 
       });
     },
     stats,
+    /** The workers' GL (version and renderer), once the first has started. */
+    glInfo,
     close() {
       closed = true;
       for (const w of workers) w.child.kill('SIGKILL');

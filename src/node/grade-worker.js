@@ -139,4 +139,4 @@ process.on('message', async (job) => {
   const result = await run(job);
   process.send({ id: job.id, ...result });
 });
-process.send({ ready: true });
+process.send({ ready: true, gl: `${gl.getParameter(gl.VERSION)} | ${gl.getParameter(gl.RENDERER)}` });

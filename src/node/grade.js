@@ -8,9 +8,11 @@
 //   const graded = await grader.grade([{ name, path }, ...]);    // [{ name, exercises: [...] }]
 //   grader.close();
 import { createHash } from 'node:crypto';
-import { lstat, readFile } from 'node:fs/promises';
+import { lstat, readFile, readdir, mkdir, writeFile, rename } from 'node:fs/promises';
 import os from 'node:os';
 import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { serialize, deserialize } from 'node:v8';
 import { SHADER_FILES } from '../shaders.js';
 import { faceNormals, vertexNormals } from '../normals.js';
 import { lookAtInverse } from '../camera.js';
@@ -30,6 +32,29 @@ const JS_SIZE_LIMIT = 256 * 1024;
 const JSON_SUBMISSION_LIMIT = 4 * 1024 * 1024;
 
 const hash = (x) => createHash('sha256').update(JSON.stringify(x)).digest('hex');
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+/** Where the references are kept between runs (a Gradescope image can carry them warm). */
+export const CACHE_DIR = path.join(ROOT, 'node_modules', '.cache', 'shading-lab-grade');
+const CACHE_FORMAT = 1;
+
+// Everything the lab draws with: its shaders and its code (the app's aside). A reference kept on
+// disk is used only while all of it, the exercise, the driver and the GL are what they were.
+let labHash = null;
+async function labSourceHash() {
+  if (labHash) return labHash;
+  const h = createHash('sha256');
+  const walk = async (dir) => {
+    for (const e of (await readdir(dir, { withFileTypes: true })).sort((a, b) => (a.name < b.name ? -1 : 1))) {
+      const p = path.join(dir, e.name);
+      if (e.isDirectory()) { if (e.name !== 'app') await walk(p); } else if (/\.(js|glsl|vert|frag)$/.test(e.name)) h.update(`${path.relative(ROOT, p)}\0`).update(await readFile(p));
+    }
+  };
+  await walk(path.join(ROOT, 'shaders'));
+  await walk(path.join(ROOT, 'src'));
+  labHash = h.digest('hex');
+  return labHash;
+}
 
 /**
  * Read the files a submission may hold: `where` is a folder, or a .json file
@@ -88,18 +113,29 @@ function failAll(exercise, names, reason, message) {
  * CPU count, at most 4), timeoutMs (per GLSL job and per JS submission, default 10 s), driver
  * ('softpipe' | 'llvmpipe'), memoryMb (the JS sandbox's heap).
  */
-export async function createGrader({ exercises, workers = Math.min(4, Math.max(1, os.cpus().length)), timeoutMs = 10_000, driver = 'softpipe', memoryMb = 256 } = {}) {
+export async function createGrader({ exercises, workers = Math.min(4, Math.max(1, os.cpus().length)), timeoutMs = 10_000, driver = 'softpipe', memoryMb = 256, cacheDir = CACHE_DIR } = {}) {
   const glsl = exercises.filter((e) => e.kind === 'glsl');
   const js = exercises.filter((e) => e.kind === 'js');
   const pool = glsl.length ? createPool({ size: workers, timeoutMs, driver }) : null;
   const scenesOf = (ex, extra = {}) => ex.scenes.map((s) => ({ scene: s.scene, width: s.width, height: s.height, ...extra }));
-  const stats = { glslJobs: 0, glslCached: 0, jsChildren: 0, referenceMs: 0, timeouts: 0, workerMs: 0, firstSceneMs: 0, otherScenesMs: 0, sandboxMs: 0 };
+  const stats = { glslJobs: 0, glslCached: 0, jsChildren: 0, referenceMs: 0, referencesFromCache: 0, timeouts: 0, workerMs: 0, firstSceneMs: 0, otherScenesMs: 0, sandboxMs: 0 };
 
   // References: the lab's own program on each scene (with coverage), and each mistake's picture.
   const t0 = performance.now();
   const refs = new Map();
+  const keyOf = async (ex) => hash([CACHE_FORMAT, driver, await pool.glInfo, await labSourceHash(), ex.scenes, ex.tolerance, ex.mistakes.map((m) => [m.id, m.pitfall, m.files])]);
   try {
     await Promise.all(glsl.map(async (ex) => {
+      const file = cacheDir ? path.join(cacheDir, `${ex.id}-${(await keyOf(ex)).slice(0, 24)}.v8`) : null;
+      if (file) {
+        const kept = await readFile(file).then((b) => deserialize(b), () => null);
+        if (kept) {
+          const byId = new Map(kept.mistakes.map((m) => [m.id, m.images]));
+          refs.set(ex.id, { images: kept.images, mistakes: ex.mistakes.map((m) => ({ ...m, images: byId.get(m.id) })), invisible: kept.invisible });
+          stats.referencesFromCache++;
+          return;
+        }
+      }
       const lab = await pool.render({}, scenesOf(ex, { coverage: true }));
       if (lab.error) throw new Error(`exercise ${ex.id}: the lab's own shaders did not draw its scenes: ${lab.error.message ?? lab.error.log}`);
       lab.images.forEach((img, k) => {
@@ -114,6 +150,13 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
       // Per scene, the mistakes that do not show there (their picture passes as the reference).
       const invisible = lab.images.map((img, k) => invisibleMistakes(img, mistakes.map((m) => ({ id: m.id, image: m.images[k] })), { tolerance: ex.tolerance }));
       refs.set(ex.id, { images: lab.images, mistakes, invisible });
+      if (file) {
+        // Written whole, then renamed: a run stopped halfway leaves no half a file to read.
+        const tmp = `${file}.${process.pid}.tmp`;
+        await mkdir(cacheDir, { recursive: true });
+        await writeFile(tmp, serialize({ images: lab.images, mistakes: mistakes.map((m) => ({ id: m.id, images: m.images })), invisible }));
+        await rename(tmp, file);
+      }
     }));
   } catch (err) {
     pool?.close();
