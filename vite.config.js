@@ -2,7 +2,8 @@ import { defineConfig } from 'vite';
 
 export default defineConfig({
   server: { host: '127.0.0.1', port: 5173 },
-  build: { target: 'es2022' },
+  // Two pages: the lab (index.html) and Practice (practice.html), one build.
+  build: { target: 'es2022', rollupOptions: { input: { main: 'index.html', practice: 'practice.html' } } },
   // Pre-bundle every dependency the app imports, the lazily loaded models too: otherwise the
   // dev server discovers them on first use and reloads the page.
   optimizeDeps: { include: ['gl-matrix', 'lil-gui', 'teapot', 'bunny'] },

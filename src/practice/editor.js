@@ -1,0 +1,74 @@
+// The code editor: CodeMirror 6, GLSL highlighted by the legacy clike `shader` mode (through
+// StreamLanguage) or JavaScript by lang-javascript, and the grader's messages as inline
+// diagnostics at the student's own lines (src/grade/glsl.js maps the compiler's lines of the
+// pasted program back to the file's). No autocompletion (Enter must always mean a new line) and
+// Tab left to move the focus (keyboard users can leave the editor).
+//
+//   const ed = createEditor(parent, { text, language: 'glsl' | 'js', label, onChange });
+//   ed.text; ed.setText(t); ed.setMessages([{ line, severity, message }]); ed.destroy();
+import { EditorView, keymap, lineNumbers, highlightActiveLineGutter, highlightSpecialChars, drawSelection, highlightActiveLine } from '@codemirror/view';
+import { EditorState } from '@codemirror/state';
+import { StreamLanguage, syntaxHighlighting, defaultHighlightStyle, bracketMatching, indentOnInput } from '@codemirror/language';
+import { history, defaultKeymap, historyKeymap } from '@codemirror/commands';
+import { lintGutter, setDiagnostics, lintKeymap } from '@codemirror/lint';
+import { shader } from '@codemirror/legacy-modes/mode/clike';
+import { javascript } from '@codemirror/lang-javascript';
+
+const glsl = StreamLanguage.define(shader);
+
+const theme = EditorView.theme({
+  '&': { fontSize: '13px', backgroundColor: '#fdfdfb', color: '#1a1a1a', border: '1px solid #556', borderRadius: '4px' },
+  '&.cm-focused': { outline: '2px solid #6cf', outlineOffset: '1px' },
+  '.cm-scroller': { fontFamily: 'ui-monospace, SFMono-Regular, Menlo, Consolas, monospace', lineHeight: '1.45' },
+  '.cm-content': { caretColor: '#000' },
+  '.cm-gutters': { backgroundColor: '#eeeeea', color: '#444', borderRight: '1px solid #ccc' },
+  '.cm-activeLine': { backgroundColor: '#f1f4fa' },
+  '.cm-activeLineGutter': { backgroundColor: '#dde4f0' },
+  '.cm-diagnostic': { whiteSpace: 'pre-wrap' },
+});
+
+export function createEditor(parent, { text, language = 'glsl', label = 'code', onChange }) {
+  let silent = false;
+  const view = new EditorView({
+    parent,
+    state: EditorState.create({
+      doc: text,
+      extensions: [
+        lineNumbers(), highlightActiveLineGutter(), highlightSpecialChars(), history(), drawSelection(),
+        indentOnInput(), bracketMatching(), highlightActiveLine(), lintGutter(),
+        syntaxHighlighting(defaultHighlightStyle, { fallback: true }),
+        language === 'js' ? javascript() : glsl,
+        keymap.of([...defaultKeymap, ...historyKeymap, ...lintKeymap]),
+        theme,
+        EditorView.lineWrapping,
+        EditorView.contentAttributes.of({ 'aria-label': label }),
+        EditorView.updateListener.of((u) => { if (u.docChanged && !silent) onChange?.(u.state.doc.toString()); }),
+      ],
+    }),
+  });
+  return {
+    view,
+    get text() { return view.state.doc.toString(); },
+    /** Replace the whole text (reset, another exercise): no change event. */
+    setText(t) {
+      silent = true;
+      view.dispatch({ changes: { from: 0, to: view.state.doc.length, insert: t } });
+      silent = false;
+    },
+    /**
+     * Show messages as diagnostics: [{ line (1-based, or null: the top of the file), severity,
+     * message }]. Lines past the end go on the last line.
+     */
+    setMessages(messages) {
+      const doc = view.state.doc;
+      const diagnostics = messages.map((m) => {
+        const line = doc.line(Math.min(Math.max(m.line ?? 1, 1), doc.lines));
+        const from = line.from + (line.text.length - line.text.trimStart().length);
+        return { from, to: Math.max(line.to, from), severity: m.severity === 'warning' ? 'warning' : 'error', message: m.message };
+      });
+      view.dispatch(setDiagnostics(view.state, diagnostics));
+    },
+    focus() { view.focus(); },
+    destroy() { view.destroy(); },
+  };
+}

@@ -1,0 +1,97 @@
+// A GLSL exercise graded in the page: the pictures come from the GPU worker (render-client.js),
+// every verdict from the pure core (src/grade), exactly as the batch grader (src/node/grade.js)
+// makes them: the reference is the lab's own shaders on each scene (with coverage), each known
+// mistake is drawn once, the student's program is drawn with their files over the lab's, and
+// gradeImages + nameMistakes decide. The wording of a verdict that is not a picture (does not
+// compile, does not link, time limit) follows src/node/grade.js's, so the page and the batch say
+// the same thing about the same file.
+import { SHADER_FILES } from '../shaders.js';
+import { gradeImages, invisibleMistakes } from '../grade/images.js';
+import { nameMistakes } from '../grade/diagnosis.js';
+import { checkShaderFile, stageOf, tagFiles, explainLog, formatMessages, untag } from '../grade/glsl.js';
+import { pointsEach } from '../grade/exercise.js';
+
+const scenesOf = (ex, extra = {}) => ex.scenes.map((s) => ({ scene: s.scene, width: s.width, height: s.height, ...extra }));
+
+// The lab's own programs (the reference, the mistakes) are trusted: a generous limit.
+const TRUSTED_LIMIT_MS = 20_000;
+
+/**
+ * The exercise's references: { images, mistakes: [{ ...mistake, images }], invisible } (per
+ * scene, the ids of the mistakes that do not show there). Throws when the lab's own programs do
+ * not draw (a broken exercise or a browser without WebGL in workers).
+ */
+export async function prepareReferences(gpu, ex) {
+  const lab = await gpu.render({ files: {}, scenes: scenesOf(ex, { coverage: true }), limitMs: TRUSTED_LIMIT_MS });
+  if (lab.error) throw new Error(`the lab's own shaders did not draw this exercise's scenes: ${lab.error.message ?? lab.error.log}`);
+  const mistakes = [];
+  for (const m of ex.mistakes) {
+    const r = await gpu.render({ files: m.variant ? m.files : {}, scenes: scenesOf(ex, m.pitfall ? { pitfalls: { [m.pitfall]: true } } : {}), limitMs: TRUSTED_LIMIT_MS });
+    if (r.error) throw new Error(`the known mistake "${m.name}" did not draw: ${r.error.message ?? r.error.log}`);
+    mistakes.push({ ...m, images: r.images });
+  }
+  const invisible = lab.images.map((img, k) => invisibleMistakes(img, mistakes.map((m) => ({ id: m.id, image: m.images[k] })), { tolerance: ex.tolerance }));
+  return { images: lab.images, mistakes, invisible };
+}
+
+function entry(name, max, verdict, extra = {}) {
+  return { name, score: Math.round(verdict.score * max * 100) / 100, max, pass: verdict.pass, verdict, ...extra };
+}
+
+function failAll(ex, reason, message, messages = []) {
+  const max = pointsEach(ex);
+  return { drawn: false, reason, message, messages, tests: ex.scenes.map((s) => entry(s.name, max, { pass: false, score: 0, reason, diagnosis: null, message })) };
+}
+
+/** The total of graded tests: { score, max } rounded to hundredths, as the batch adds them. */
+export function totalOf(tests) {
+  return { score: Math.round(tests.reduce((a, t) => a + t.score, 0) * 100) / 100, max: Math.round(tests.reduce((a, t) => a + t.max, 0) * 100) / 100 };
+}
+
+/**
+ * Grade the student's `files` (name -> text) on `ex` with `refs` from prepareReferences.
+ * Returns { drawn, reason, message, messages: [{ file, line, severity, message }] (for the
+ * editor), tests: [{ name, score, max, pass, verdict, image?, reference? }] } or
+ * { superseded: true } when a newer text took its place before it was drawn.
+ */
+export async function gradeGlsl(gpu, ex, refs, files, { limitMs } = {}) {
+  for (const f of ex.files) {
+    const text = files[f];
+    if (typeof text !== 'string') return failAll(ex, 'missing', `no ${f}: this exercise grades ${ex.files.join(' and ')}`);
+    const bad = checkShaderFile(f, text, { stage: stageOf(f) });
+    if (bad) return failAll(ex, 'rejected', bad.reason, [{ file: f, line: bad.line, severity: 'error', message: bad.reason.replace(/^[^:]+:\d+: /, '') }]);
+  }
+  const student = Object.fromEntries(ex.files.map((f) => [f, files[f]]));
+  const tagged = tagFiles({ ...SHADER_FILES, ...student });
+  const result = await gpu.render({ files: tagged.files, scenes: scenesOf(ex), limitMs, latest: 'student' });
+  if (result.superseded) return result;
+  if (result.error) {
+    const e = result.error;
+    if (e.kind === 'compile') {
+      if (e.stage === 'link') {
+        const log = untag(String(e.log ?? '')).trim();
+        return failAll(ex, 'compile', `does not link: the vertex and the fragment shader compile, but do not fit together. A uniform or varying declared in both with different types, or a name the lab already uses (u_, a_ and v_ names are the lab's), does this.${log ? `\nThe driver says: ${log.slice(0, 600)}` : ' (The driver gave no message.)'}`);
+      }
+      const messages = explainLog(e.log, e.source, tagged.names, e.lineOffset ?? 0);
+      const mine = messages.filter((m) => ex.files.includes(m.file));
+      const shown = (mine.length ? mine : messages).slice(0, 8);
+      const lead = mine.length ? ''
+        : shown.some((m) => m.file) ? `the lab's ${shown.find((m) => m.file).file} no longer compiles with your ${ex.files.join(', ')} (a declaration it needs was renamed, removed or redefined, or a brace of yours is unbalanced):\n`
+          : `at the end of the program, after your ${ex.files.join(', ')}: look for an unclosed { or ( in it:\n`;
+      const clash = shown.some((m) => /redefinition|already (has a body|defined)/i.test(m.message))
+        ? '\n(A name declared twice: u_, a_ and v_ names, and lighting, phongReflection, attenuation, Material, are the lab\'s. Rename yours.)' : '';
+      // The editor marks the student's own lines; a message about the lab's lines (or none) goes on their file's first line.
+      const marks = mine.length ? mine : [{ file: ex.files[0], line: null, severity: 'error', message: `${lead}${formatMessages(shown)}`.trim() }];
+      return failAll(ex, 'compile', `does not compile (${e.stage} shader ${e.file}):\n${lead}${formatMessages(shown)}${clash}`, marks);
+    }
+    if (e.kind === 'preprocess') return failAll(ex, 'compile', untag(e.message));
+    if (e.kind === 'timeout') return failAll(ex, 'timeout', `time limit: ${e.message}: a loop that runs too long (the GPU runs the fragment shader once per pixel), or one that never ends`);
+    return failAll(ex, e.kind, e.message);
+  }
+  const max = pointsEach(ex);
+  const verdicts = nameMistakes(ex.scenes.map((s, k) => {
+    const mistakes = refs.mistakes.map((m) => ({ ...m, image: m.images[k] }));
+    return gradeImages(result.images[k], refs.images[k], mistakes, { tolerance: ex.tolerance, partialCredit: ex.partialCredit });
+  }), refs.invisible);
+  return { drawn: true, reason: null, message: null, messages: [], tests: ex.scenes.map((s, k) => entry(s.name, max, verdicts[k], { image: result.images[k], reference: refs.images[k] })) };
+}

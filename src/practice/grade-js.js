@@ -1,0 +1,140 @@
+// A JavaScript exercise graded in the page: the student's module runs in a dedicated Worker
+// (js-worker.js: no DOM, no page access, terminated at the time limit), their results are held
+// against the lab's own implementation (src/normals.js, src/camera.js) with the pure core's
+// gradeValues, and known mistakes are named across cases (diagnosis.js), as the batch grader
+// does (src/node/grade.js gradeJs): a call that hangs is charged to its case, and the calls
+// after it are not run.
+import { faceNormals, vertexNormals } from '../normals.js';
+import { lookAtInverse } from '../camera.js';
+import { caseCalls, outcomeOf } from '../grade/cases.js';
+import { gradeValues, sameValues } from '../grade/values.js';
+import { nameMistakes } from '../grade/diagnosis.js';
+import { pointsEach } from '../grade/exercise.js';
+
+/** The lab's own implementations (src/node/grade.js LAB_FUNCTIONS). */
+const LAB_FUNCTIONS = Object.freeze({ faceNormals, vertexNormals, lookAtInverse });
+const JS_SIZE_LIMIT = 256 * 1024;
+
+/**
+ * Run `modules` ({ file: text }) on `calls` in a fresh worker. Resolves { outcomes (per call,
+ * undefined where it did not run), failure: null | { kind, message, call } }.
+ */
+export function runInWorker(modules, calls, { limitMs = 2000 } = {}) {
+  return new Promise((resolve) => {
+    const worker = new Worker(new URL('./js-worker.js', import.meta.url), { type: 'module' });
+    const nonce = `${Math.random().toString(36).slice(2)}${Date.now().toString(36)}`;
+    const outcomes = new Array(calls.length);
+    let current = null;
+    let done = false;
+    const finish = (failure) => {
+      if (done) return;
+      done = true;
+      clearTimeout(timer);
+      worker.terminate();
+      resolve({ outcomes, failure });
+    };
+    const timer = setTimeout(() => finish({ kind: 'timeout', message: `did not finish within ${limitMs / 1000} s and was stopped`, call: current }), limitMs);
+    worker.onmessage = ({ data }) => {
+      if (!data || data.nonce !== nonce) return; // not the harness: the student's own postMessage
+      if (typeof data.call === 'number') current = data.call;
+      else if (typeof data.result === 'number') { outcomes[data.result] = data.outcome; current = null; }
+      else if (data.done) finish(null);
+    };
+    worker.onerror = (e) => { e.preventDefault?.(); finish({ kind: 'crash', message: `stopped before it finished (${e.message || 'an error outside any call'})`, call: current }); };
+    worker.postMessage({ nonce, modules, calls });
+  });
+}
+
+// The outcomes of a case's calls as one: their numbers in order, or the first failure.
+function concat(outcomes) {
+  const bad = outcomes.find((o) => o.values === undefined);
+  if (bad) return bad;
+  return { values: outcomes.flatMap((o) => o.values) };
+}
+
+function labelOf(ex, spec) {
+  const per = ex.fn.per;
+  if (ex.fn.args === 'camera') {
+    const calls = caseCalls(spec, { args: 'camera' }).calls;
+    const v = (a) => `(${a.map((x) => Number(x.toFixed(3))).join(', ')})`;
+    return (k) => `${per} ${k} (eye ${v(calls[k][0])}, at ${v(calls[k][1])}, up ${v(calls[k][2])})`;
+  }
+  return (k) => `${per} ${k}`;
+}
+
+/** The exercise's references: the lab's results per case, and each known mistake's. */
+export async function prepareJsReferences(ex) {
+  const fn = LAB_FUNCTIONS[ex.fn.name];
+  if (!fn) throw new Error(`the lab has no function ${ex.fn.name} to grade against`);
+  const cases = ex.cases.map((spec) => {
+    const { calls, expect } = caseCalls(spec, { args: ex.fn.args });
+    const outcomes = calls.map((args) => {
+      try {
+        const o = outcomeOf(fn(...args));
+        return expect === 'throws' ? { error: 'returned', values: o.values } : o;
+      } catch (err) {
+        return expect === 'throws' ? { throws: true } : { error: err.message };
+      }
+    });
+    if (outcomes.some((o) => o.error !== undefined)) throw new Error(`case "${spec.name}": the lab's ${ex.fn.name} ${expect === 'throws' ? 'does not throw' : 'throws'} on it`);
+    return { spec, calls, expect, reference: concat(outcomes), label: labelOf(ex, spec) };
+  });
+  const mistakes = [];
+  for (const m of ex.mistakes) {
+    const file = ex.files[0];
+    const flat = cases.flatMap((c, ci) => c.calls.map((args, k) => ({ ci, k, call: { file, name: ex.fn.name, args } })));
+    const run = await runInWorker(m.files, flat.map((x) => x.call), { limitMs: 20_000 });
+    if (run.failure) throw new Error(`the known mistake "${m.name}" did not run: ${run.failure.message}`);
+    const outcomes = cases.map((c, ci) => concat(flat.map((x, i) => (x.ci === ci ? run.outcomes[i] : null)).filter(Boolean)));
+    mistakes.push({ ...m, outcomes });
+  }
+  const invisible = cases.map((c, ci) => mistakes.filter((m) => (c.expect === 'throws' ? m.outcomes[ci].error !== undefined : sameValues(m.outcomes[ci], c.reference, ex.tolerance))).map((m) => m.id));
+  return { cases, mistakes, invisible };
+}
+
+function entry(name, max, verdict) {
+  return { name, score: Math.round(verdict.score * max * 100) / 100, max, pass: verdict.pass, verdict };
+}
+
+/**
+ * Grade the student's `files` on JS exercise `ex` with `refs` from prepareJsReferences:
+ * { drawn: false, reason, message, messages: [{ line, message }], tests: [{ name, score, max, pass, verdict }] }.
+ */
+export async function gradeJs(ex, refs, files, { limitMs = 2000 } = {}) {
+  const file = ex.files[0];
+  const max = pointsEach(ex);
+  const text = files[file];
+  const all = (reason, message) => ({ drawn: false, reason, message, messages: [], tests: refs.cases.map((c) => entry(c.spec.name, max, { pass: false, score: 0, reason, diagnosis: null, message })) });
+  if (typeof text !== 'string') return all('missing', `no ${file}: this exercise grades ${file}`);
+  const bytes = new TextEncoder().encode(text).length;
+  if (bytes > JS_SIZE_LIMIT) return all('file', `${file} is ${bytes.toLocaleString('en-US')} bytes; a submitted file may have at most ${JS_SIZE_LIMIT.toLocaleString('en-US')}`);
+  const flat = refs.cases.flatMap((c, ci) => c.calls.map((args, k) => ({ ci, k, call: { file, name: ex.fn.name, args } })));
+  const run = await runInWorker({ [file]: text }, flat.map((x) => x.call), { limitMs });
+  const outcomes = run.outcomes.slice();
+  if (run.failure) {
+    const at = run.failure.call;
+    const culprit = at !== null && at !== undefined ? flat[at] : null;
+    const what = culprit ? `${ex.fn.name} on the case "${refs.cases[culprit.ci].spec.name}"` : `loading ${file}`;
+    const failed = { error: `${what} ${run.failure.message}`, code: run.failure.kind, harness: true };
+    flat.forEach((x, i) => { if (!outcomes[i]) outcomes[i] = i === at || !culprit ? failed : { ...failed, error: `not run: ${failed.error}` }; });
+  }
+  const studentOf = (ci) => concat(flat.map((x, i) => (x.ci === ci ? outcomes[i] : null)).filter(Boolean));
+  const answersSomewhere = refs.cases.some((c, ci) => c.expect !== 'throws' && studentOf(ci).error === undefined);
+  const verdicts = nameMistakes(refs.cases.map((c, ci) => {
+    const student = studentOf(ci);
+    if (c.expect === 'throws' && !answersSomewhere && student.error !== undefined) student.throwsEverywhere = true;
+    const mistakes = refs.mistakes.map((m) => ({ ...m, outcome: m.outcomes[ci] }));
+    return c.expect === 'throws'
+      ? gradeValues(student, { throws: true }, [], {})
+      : gradeValues(student, c.reference, mistakes, { tolerance: ex.tolerance, item: ex.fn.item, label: c.label, short: (k) => `${ex.fn.per} ${k}`, partialCredit: ex.partialCredit });
+  }), refs.invisible);
+  const first = outcomes.find((o) => o?.structural) ?? null;
+  const line = first && /\(at line (\d+)\)/.exec(first.error);
+  return {
+    drawn: !run.failure && !first,
+    reason: run.failure ? (run.failure.kind === 'timeout' ? 'timeout' : run.failure.kind) : first ? 'threw' : null,
+    message: run.failure ? `${run.failure.kind === 'timeout' ? 'time limit: ' : ''}${outcomes.find((o) => o?.harness)?.error ?? run.failure.message}` : first ? first.error : null,
+    messages: first ? [{ line: line ? Number(line[1]) : null, severity: 'error', message: first.error }] : [],
+    tests: refs.cases.map((c, ci) => entry(c.spec.name, max, verdicts[ci])),
+  };
+}

@@ -1,0 +1,183 @@
+// The Practice page's GPU worker: draws programs made of shader files (a student's, the lab's,
+// a known mistake's) on an exercise's scenes, in a WebGL context of its own on an
+// OffscreenCanvas, and sends the pictures back. It judges nothing (the page grades with
+// src/grade, the pure core, as the batch does) — the same job as src/node/grade-worker.js, in a
+// browser.
+//
+// A student's shader is a stranger's code, and a WebGL draw cannot be interrupted: a loop of
+// 10^7 iterations per pixel keeps the browser's GPU process busy for minutes (measured: 130 s
+// for one 64x64 draw on SwiftShader), and terminating this worker does not stop a draw already
+// submitted. So a draw is never submitted blind: each scene is first drawn in growing pieces
+// (one triangle on one pixel, a few triangles, the whole mesh on 2x2, 6x6, 16x16 pixels), each
+// piece read back (which waits for it), and the next piece is drawn only while the time the
+// last one took, scaled by how much more work the next one is, fits in the time left. A program
+// that would run past the limit is stopped after a piece that took about as long as the limit
+// allows, and answers { error: { kind: 'timeout' } }. The page still terminates this worker when
+// it does not answer in time (a shader whose cost the pieces misjudge, a compile that hangs).
+//
+// Pictures are drawn into a float render target, so a colour that is NaN or infinite before it
+// becomes 8 bits can be seen and named; the 8-bit picture is made from it the way the GPU
+// converts to a normalized format (clamp, round to nearest).
+//
+// Protocol: in { id, files, scenes: [{ scene, width, height, mode, pitfalls, coverage }],
+// limitMs }; out { id, images: [{ width, height, data, nonFinite, firstNonFinite, coverage?,
+// background? }], ms } or { id, error: { kind: 'compile' | 'preprocess' | 'timeout' | 'draw' |
+// 'context', ... } }. On start: { ready: true } or { ready: false, error }.
+import { createRenderer } from '../renderer.js';
+import { SHADER_FILES } from '../shaders.js';
+import { loadMesh } from '../mesh/load.js';
+import { withNormals } from '../mesh/prepare.js';
+
+const canvas = new OffscreenCanvas(16, 16);
+const gl = canvas.getContext('webgl', { antialias: false, depth: true, preserveDrawingBuffer: false, powerPreference: 'low-power' });
+const problem = !gl ? 'this browser gives a worker no WebGL context (OffscreenCanvas WebGL)'
+  : !gl.getExtension('OES_texture_float') ? 'this WebGL has no OES_texture_float: NaN output could not be seen' : null;
+const uploader = problem ? null : createRenderer(gl);
+const meshes = new Map(); // scene mesh + normals (JSON) -> { full, pieces: [gpu...], vertexCount }
+const targets = new Map(); // "w x h" -> { fb, pixels }
+
+function target(width, height) {
+  const key = `${width}x${height}`;
+  let t = targets.get(key);
+  if (!t) {
+    const tex = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, tex);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, width, height, 0, gl.RGBA, gl.FLOAT, null);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    const depth = gl.createRenderbuffer();
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT16, width, height);
+    const fb = gl.createFramebuffer();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new Error(`a ${key} float render target is not complete`);
+    t = { fb, pixels: new Float32Array(width * height * 4) };
+    targets.set(key, t);
+  }
+  gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);
+  return t;
+}
+
+// The scene's mesh, uploaded once, with the pieces the cost is measured on: its first triangle
+// and its first 32 (all of the mesh's vertices stay in the buffers; a draw transforms only the
+// vertices its triangles use).
+async function meshFor(scene) {
+  const key = JSON.stringify([scene.mesh, scene.normals]);
+  let m = meshes.get(key);
+  if (!m) {
+    const mesh = withNormals(await loadMesh(scene.mesh), scene.normals);
+    const piece = (n) => uploader.upload({ positions: mesh.positions, normals: mesh.normals, cells: mesh.cells.subarray(0, Math.min(mesh.cells.length, 3 * n)), closed: false });
+    m = { full: uploader.upload(mesh), pieces: [piece(1), piece(32)], triangles: mesh.cells.length / 3 };
+    meshes.set(key, m);
+  }
+  return m;
+}
+
+// Float RGBA (row 0 at the bottom) -> 8-bit RGBA (row 0 at the top), counting non-finite pixels.
+function toImage(px, width, height) {
+  const data = new Uint8Array(width * height * 4);
+  let nonFinite = 0, first = null;
+  for (let y = 0; y < height; y++) {
+    const src = (height - 1 - y) * width * 4, dst = y * width * 4;
+    for (let x = 0; x < width; x++) {
+      const s = src + x * 4, d = dst + x * 4;
+      let bad = false;
+      for (let c = 0; c < 3; c++) {
+        const v = px[s + c];
+        if (!Number.isFinite(v)) bad = true;
+        data[d + c] = Math.round((v > 1 ? 1 : v > 0 ? v : 0) * 255);
+      }
+      data[d + 3] = 255;
+      if (bad) { nonFinite++; if (!first) first = [x, y]; }
+    }
+  }
+  return { width, height, data, nonFinite, firstNonFinite: first };
+}
+
+// One draw, read back: readPixels waits until the GPU has finished it. Returns its time in ms.
+function timedDraw(renderer, gpu, scene, opts) {
+  const t = target(opts.width, opts.height);
+  const t0 = performance.now();
+  renderer.draw(gpu, scene, opts);
+  gl.readPixels(0, 0, opts.width, opts.height, gl.RGBA, gl.FLOAT, t.pixels);
+  return { ms: performance.now() - t0, pixels: t.pixels };
+}
+
+class TimeLimit extends Error {}
+
+/**
+ * Draw `scene` at full size only when the pieces say it fits in the time left (see the top).
+ * `budget` is { deadline } (performance.now() ms), shared by a job's scenes.
+ */
+function guardedDraw(renderer, m, scene, opts, budget) {
+  const full = opts.width * opts.height;
+  const steps = [
+    { gpu: m.pieces[0], w: 1, h: 1, work: 3 },        // warm-up: the driver compiles the shader on its first draw
+    { gpu: m.pieces[0], w: 1, h: 1, work: 3 },
+    { gpu: m.pieces[1], w: 1, h: 1, work: 3 * Math.min(32, m.triangles) },
+    { gpu: m.full, w: 2, h: 2, work: Math.max(3 * m.triangles, 4) },
+    { gpu: m.full, w: 6, h: 6, work: Math.max(3 * m.triangles, 36) },
+    { gpu: m.full, w: 16, h: 16, work: Math.max(3 * m.triangles, 256) },
+  ].filter((s) => s.w * s.h < full);
+  let last = null;
+  for (const s of [...steps, { gpu: m.full, w: opts.width, h: opts.height, work: Math.max(3 * m.triangles, full), final: true }]) {
+    const left = budget.deadline - performance.now();
+    // How much more work this piece is than the last: by its vertices and by its pixels.
+    if (last) {
+      const growth = Math.max(s.work / last.work, (s.w * s.h) / (last.w * last.h), 1);
+      if (last.ms * growth > left) throw new TimeLimit(`at this speed the picture would take about ${((last.ms * growth) / 1000).toFixed(1)} s (measured on a part of it: ${last.ms.toFixed(0)} ms for ${last.w * last.h} pixel${last.w * last.h === 1 ? '' : 's'})`);
+    } else if (left <= 0) throw new TimeLimit('no time left');
+    const r = timedDraw(renderer, s.gpu, scene, { ...opts, width: s.w, height: s.h });
+    if (s.final) return r;
+    last = { ...s, ms: r.ms };
+  }
+  throw new Error('unreachable');
+}
+
+const otherBackground = (bg) => bg.map((c) => (c < 0.5 ? c + 0.4 : c - 0.4));
+
+async function run(job) {
+  const t0 = performance.now();
+  const budget = { deadline: t0 + job.limitMs };
+  const renderer = createRenderer(gl, { files: { ...SHADER_FILES, ...job.files } });
+  try {
+    const images = [];
+    for (const s of job.scenes) {
+      const m = await meshFor(s.scene);
+      const opts = { width: s.width, height: s.height, mode: s.mode ?? s.scene.shading, pitfalls: s.pitfalls };
+      const image = toImage(guardedDraw(renderer, m, s.scene, opts, budget).pixels, s.width, s.height);
+      if (s.coverage) {
+        // Where a pixel changes with the background, nothing was drawn there.
+        const other = toImage(guardedDraw(renderer, m, { ...s.scene, background: otherBackground(s.scene.background) }, opts, budget).pixels, s.width, s.height);
+        const coverage = new Uint8Array(s.width * s.height);
+        for (let k = 0; k < coverage.length; k++) {
+          const o = k * 4;
+          coverage[k] = image.data[o] === other.data[o] && image.data[o + 1] === other.data[o + 1] && image.data[o + 2] === other.data[o + 2] ? 1 : 0;
+        }
+        image.coverage = coverage;
+        image.background = s.scene.background.map((c) => Math.round(Math.min(Math.max(c, 0), 1) * 255));
+      }
+      images.push(image);
+    }
+    if (gl.isContextLost()) return { error: { kind: 'context', message: 'the WebGL context was lost while drawing' } };
+    return { images, ms: performance.now() - t0 };
+  } catch (err) {
+    if (err instanceof TimeLimit) return { error: { kind: 'timeout', message: `drawing would take longer than ${(job.limitMs / 1000).toFixed(1)} s and was stopped: ${err.message}` } };
+    if (err.name === 'ShaderError') return { error: { kind: 'compile', stage: err.stage, file: err.file, log: err.log ?? '', source: err.source ?? '', lineOffset: 0 } };
+    if (/^shader /.test(err.message)) return { error: { kind: 'preprocess', message: err.message } };
+    return { error: { kind: gl.isContextLost() ? 'context' : 'draw', message: err.message } };
+  } finally {
+    renderer.dispose();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  }
+}
+
+self.onmessage = async ({ data: job }) => {
+  const result = await run(job);
+  const transfer = result.images ? result.images.flatMap((i) => [i.data.buffer, ...(i.coverage ? [i.coverage.buffer] : [])]) : [];
+  self.postMessage({ id: job.id, ...result }, transfer);
+};
+
+self.postMessage(problem ? { ready: false, error: problem } : { ready: true });
