@@ -1,17 +1,20 @@
 // The difference map, off the main thread: the pictures to compare are read back from the GPU
 // here (a few milliseconds), and the exact reference (a ray cast or a float64 rasterization,
 // up to a second) and the |A - B| heat map are computed in a Web Worker
-// (reference-worker.js). Buffers are transferred, not copied; a result that is not for the
-// latest request is dropped; while one is being computed the legend says so and how long it
-// has taken.
+// (reference-worker.js). Buffers are transferred, not copied; while the worker computes, newer
+// requests wait here and only the newest is read back and sent when it is free (the readback
+// is the map's only main-thread work, and the worker would drop all but the newest anyway); an
+// answer that is not for the latest request is dropped; while one is being computed the legend
+// says so and how long it has taken.
 import { readImage } from '../image.js';
 import { DIFFERENCE_PAIRS, drawnScene, drawPitfalls, anyPitfall, NO_PITFALL_SET, fitView } from './state.js';
 
-export function createDifference({ onResult, onProgress }) {
+export function createDifference({ onResult, onProgress, onStale }) {
   const worker = new Worker(new URL('./reference-worker.js', import.meta.url), { type: 'module' });
   let job = 0;
   let shownKey = null;      // the request whose map is on screen
   let pendingKey = null;    // the request being computed
+  let wantedKey = null;     // a newer request, sent when the worker is free
   let sentMesh = 0;
   let heat = null;
   let started = 0;
@@ -22,6 +25,11 @@ export function createDifference({ onResult, onProgress }) {
     if (data.job !== job) return; // a stale answer: a newer request is on its way
     if (data.type === 'progress') { onProgress?.({ stage: data.stage, started }); return; }
     pendingKey = null;
+    if (wantedKey !== null) {
+      // Stale: the state changed while it was computed. The next frame sends the newest request.
+      onStale?.();
+      return;
+    }
     if (data.type === 'error') {
       error = data.message;
       heat = null;
@@ -31,13 +39,19 @@ export function createDifference({ onResult, onProgress }) {
       heat = { image: { width: data.width, height: data.height, data: new Uint8ClampedArray(data.image) }, max: data.max, mean: data.mean, differing: data.differing, scale: data.scale, what: data.what, ms: performance.now() - started, workerMs: data.ms, referenceMs: data.referenceMs };
     }
     onResult?.(heat, error);
+    settle();
+  };
+  function settle() {
+    if (pendingKey !== null || wantedKey !== null) return;
     const w = waiters; waiters = [];
     w.forEach((r) => r());
-  };
+  }
   worker.onerror = (e) => {
     pendingKey = null;
+    wantedKey = null;
     error = `The difference worker failed: ${e.message ?? 'unknown error'}`;
     onResult?.(null, error);
+    settle();
   };
 
   function sendMesh(mesh) {
@@ -48,10 +62,14 @@ export function createDifference({ onResult, onProgress }) {
   }
 
   /**
-   * Draw what the map compares into the canvas and ask for the map when the request changed.
-   * Leaves picture A on the canvas. `draw(scene, mode, pitfalls)` draws one full-size picture.
+   * Ask for the map when the request changed: draw what it compares into the canvas, read it
+   * back and send it (leaving picture A on the canvas). Otherwise the canvas is left as it is —
+   * the map lies over it, or, while the first map is computed, the picture A sent for it — so
+   * the main thread draws nothing while the worker computes (SwiftShader would draw on the
+   * cores the worker is using), unless `always` (a readback of the canvas follows). Returns
+   * whether it drew. `draw(scene, mode, pitfalls)` draws one full-size picture.
    */
-  function update(state, size, mesh, draw, gl) {
+  function update(state, size, mesh, draw, gl, { always = false } = {}) {
     const { view } = state;
     const scene = drawnScene(state.scene, view);
     const pit = drawPitfalls(view.pitfalls);
@@ -64,7 +82,22 @@ export function createDifference({ onResult, onProgress }) {
     const withPit = anyPitfall(view.pitfalls) ? ' with pitfalls' : '';
     const what = exact ? `|${scene.shading}${withPit} − exact|` : `|${a}${pair ? '' : withPit} − ${b}|`;
     const key = JSON.stringify([view.difference, scene, view.pitfalls, size.width, size.height, mesh?.id]);
-    if (key === shownKey || key === pendingKey || !mesh) { draw(scene, a, pitA); return; }
+    // With no map on screen and none coming (an error, no mesh), the canvas shows picture A.
+    const show = always || (heat === null && pendingKey === null);
+    if (key === shownKey || key === pendingKey || !mesh) {
+      // On screen or being computed: nothing to send (an answer in flight for another state is stale).
+      wantedKey = pendingKey !== null && key !== pendingKey ? key : null;
+      if (show) draw(scene, a, pitA);
+      settle();
+      return show;
+    }
+    if (pendingKey !== null) {
+      // The worker is busy: keep the newest request for when it is free.
+      wantedKey = key;
+      if (always) draw(scene, a, pitA);
+      return always;
+    }
+    wantedKey = null;
     let imgB = null;
     if (!exact) { draw(scene, b, drawPitfalls(NO_PITFALL_SET)); imgB = readImage(gl); }
     draw(scene, a, pitA);
@@ -83,17 +116,18 @@ export function createDifference({ onResult, onProgress }) {
       reference: exact ? { scene: fitView(scene, size.width / size.height), meshId: mesh.id } : null,
     }, transfer);
     onProgress?.({ stage: exact ? 'reference' : 'map', started });
+    return true;
   }
 
   return {
     update,
     get heat() { return heat; },
     get error() { return error; },
-    get pending() { return pendingKey !== null; },
-    /** Resolves when no map is being computed. */
-    settled() { return pendingKey === null ? Promise.resolve() : new Promise((r) => waiters.push(r)); },
+    get pending() { return pendingKey !== null || wantedKey !== null; },
+    /** Resolves when no map is being computed or waiting to be. */
+    settled() { return pendingKey === null && wantedKey === null ? Promise.resolve() : new Promise((r) => waiters.push(r)); },
     /** Forget what is on screen (the map was switched off): the next request is computed anew. */
-    reset() { shownKey = null; },
+    reset() { shownKey = null; wantedKey = null; settle(); },
     terminate() { worker.terminate(); },
   };
 }

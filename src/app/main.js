@@ -81,7 +81,7 @@ function start() {
     if (title) { errorShown = true; showMessage(title, err, 'picture'); } else if (errorShown) { errorShown = false; hideMessage('picture'); }
   };
   let frameInfo = null;
-  const difference = createDifference({ onResult: () => { picture.paintHeat(); refreshText(); }, onProgress: () => refreshText() });
+  const difference = createDifference({ onResult: () => { picture.paintHeat(); refreshText(); }, onProgress: () => refreshText(), onStale: () => picture.request() });
   const picture = createPicture({
     store, glc, meshes, difference, canvas, heatCanvas: $('heat'), overlayCanvas: $('overlay'), onError,
     onFrame: (info) => { frameInfo = info; refreshText(); refreshProbe(); programView(store.state, glc.renderer); },

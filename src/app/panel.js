@@ -233,16 +233,34 @@ export function createPanel({ store, host, actions, meshChoices }) {
     creaseCtl.enable(ui.hardEdges);
     fovCtl.show(state.scene.camera.projection.type === 'perspective');
     const { layout, difference } = state.view;
-    shadingNote.textContent = layoutFixesMode(layout)
+    note(shadingNote, layoutFixesMode(layout)
       ? `The ${layout} views each draw their own mode (this is the mode of the single view); choosing one shows it alone.`
-      : DIFFERENCE_PAIRS[difference] ? `The ${difference} map compares two fixed modes; choosing one switches the map off and shows it.` : '';
-    shadingNote.hidden = !shadingNote.textContent;
-    specularNote.textContent = layoutFixesSpecular(layout) ? `The ${layout} views each draw their own specular model; choosing one shows it alone.` : '';
-    specularNote.hidden = !specularNote.textContent;
+      : DIFFERENCE_PAIRS[difference] ? `The ${difference} map compares two fixed modes; choosing one switches the map off and shows it.` : '');
+    note(specularNote, layoutFixesSpecular(layout) ? `The ${layout} views each draw their own specular model; choosing one shows it alone.` : '');
     showShapeControls();
     const s = structureOf(state);
     if (s !== structure) { structure = s; rebuildLights(); }
-    gui.controllersRecursive().forEach((c) => c.updateDisplay());
+    refreshDisplays();
+  }
+
+  // A note's text, written only when it changes (an empty one is hidden).
+  function note(el, text) {
+    if (el.textContent !== text) el.textContent = text;
+    el.hidden = !text;
+  }
+
+  // Show each controller's value when it changed since it was last shown: a commit (a drag, a
+  // key) changes one or two values, and writing all ~100 controllers' inputs and sliders each
+  // frame was 20 ms of the main thread (and reset a number half typed into another field).
+  const shown = new WeakMap();
+  function refreshDisplays() {
+    for (const c of gui.controllersRecursive()) {
+      const v = c.getValue();
+      const key = v !== null && typeof v === 'object' ? JSON.stringify(v) : v;
+      if (shown.has(c) && shown.get(c) === key) continue;
+      shown.set(c, key);
+      c.updateDisplay();
+    }
   }
 
   // Copy the state into the panel once per animation frame at most (a drag commits faster).

@@ -62,7 +62,8 @@ export function createPicture({ store, glc, meshes, difference, canvas, heatCanv
     heatCanvas.getContext('2d').putImageData(new ImageData(heat.image.data, heat.image.width, heat.image.height), 0, 0);
   }
 
-  function frame() {
+  // `always`: draw the picture even where the difference map need not (a readback follows).
+  function frame(always = false) {
     pending = false;
     if (glc.lost) return;
     const w0 = size.width, h0 = size.height;
@@ -82,18 +83,21 @@ export function createPicture({ store, glc, meshes, difference, canvas, heatCanv
     }
     const t0 = performance.now();
     let layout = { ps: [], rects: [] };
+    let drew = true;
     try {
       const gpu = glc.gpuFor(mesh);
       if (view.difference !== 'off') {
         const draw = (scene, mode, pitfalls) => glc.renderer.draw(gpu, fitView(scene, size.width / size.height), { x: 0, y: 0, width: size.width, height: size.height, mode, pitfalls });
-        difference.update(state, size, mesh, draw, gl);
+        drew = difference.update(state, size, mesh, draw, gl, { always });
         paintHeat();
       } else {
         difference.reset();
         layout = drawPanes(state, mesh, gpu);
       }
-      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, onePixel);
-      lastFrameMs = performance.now() - t0;
+      if (drew) {
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, onePixel);
+        lastFrameMs = performance.now() - t0;
+      }
       onError?.(null);
     } catch (err) {
       onError?.(err.name === 'ShaderError' ? 'A shader did not compile (the last good program is still drawing)' : 'Cannot draw this scene', err);
@@ -114,7 +118,7 @@ export function createPicture({ store, glc, meshes, difference, canvas, heatCanv
     // webglcontextrestored ask again.
     if (document.hidden || glc.lost || pending) return;
     pending = true;
-    requestAnimationFrame(frame);
+    requestAnimationFrame(() => frame(false));
   }
 
   store.subscribe(() => request());
@@ -122,14 +126,14 @@ export function createPicture({ store, glc, meshes, difference, canvas, heatCanv
   return {
     request,
     /** Draw now, synchronously (for a readPixels in the same task). */
-    now() { pending = false; frame(); },
+    now() { pending = false; frame(true); },
     paintHeat() { paintHeat(); heatCanvas.hidden = store.state.view.difference === 'off' || !difference.heat; },
-    setSize(width, height) { fixedSize = width ? { width, height } : null; frame(); },
+    setSize(width, height) { fixedSize = width ? { width, height } : null; frame(true); },
     get size() { return { ...size }; },
     get lastFrameMs() { return lastFrameMs; },
     get wireframeDrawn() { return wireframeDrawn; },
     /** The canvas as drawn: { width, height, data } with row 0 at the top. */
-    snapshot() { frame(); return readImage(gl); },
+    snapshot() { frame(true); return readImage(gl); },
     drawnScene: () => drawnScene(store.state.scene, store.state.view),
   };
 }

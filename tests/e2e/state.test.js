@@ -314,50 +314,161 @@ describe('one state in Chromium', () => {
     await page.evaluate(() => window.lab.setSize(null));
   });
 
-  it('computes the exact difference map in a worker: no long task over 50 ms, progress shown, stale results dropped', async () => {
+  it('does no needless main-thread work per commit: no drawing or readback while the worker computes, only the panel controllers that changed are rewritten', async () => {
+    await page.evaluate(() => window.lab.loadPreset('several-lights'));
+    await commit({ scene: { shading: 'gouraud' } });
+    await page.evaluate(() => window.lab.setSize(480, 360));
+    await settled();
+    await openFolders();
+    await new Promise((r) => setTimeout(r, 300));
+    // Count the WebGL calls of the app's context: draws, and readbacks larger than the frame's 1 pixel.
+    await page.evaluate(() => {
+      const gl = document.getElementById('view').getContext('webgl');
+      window.glCalls = { draws: 0, readbacks: 0 };
+      for (const name of ['drawArrays', 'drawElements']) { const f = gl[name].bind(gl); gl[name] = (...a) => { window.glCalls.draws++; return f(...a); }; }
+      const read = gl.readPixels.bind(gl);
+      gl.readPixels = (x, y, w, h, ...rest) => { if (w * h > 1) window.glCalls.readbacks++; return read(x, y, w, h, ...rest); };
+    });
+    // The map on, then three changes while its first answer is computed (each a frame).
+    await commit({ view: { difference: 'mode vs exact reference' } });
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+    const first = await page.evaluate(() => ({ ...window.glCalls }));
+    const t0 = Date.now();
+    for (const alpha of [32, 34, 36]) {
+      await commit({ scene: { material: { alpha } } });
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
+    }
+    const during = await page.evaluate(() => ({ ...window.glCalls }));
+    const loopMs = Date.now() - t0;
+    await settled();
+    const after = await page.evaluate(() => ({ ...window.glCalls }));
+    const { referenceMs } = await page.evaluate(() => window.lab.heat);
+    const busy = loopMs < 0.8 * referenceMs; // the three commits came while the first reference was computed
+    console.log(`GL calls: first request ${JSON.stringify(first)}, after three commits in ${loopMs} ms (a reference takes ${referenceMs.toFixed(0)} ms) ${JSON.stringify(during)}, settled ${JSON.stringify(after)}`);
+    expect(first.readbacks).toBe(1); // picture A for the first request
+    if (busy) {
+      expect(during).toEqual(first); // nothing drawn or read while the worker computes
+      expect(after.readbacks).toBe(2); // and the newest state's picture once it is free: not one per commit
+    }
+    expect(after.readbacks).toBeLessThan(4);
+    expect(await page.evaluate(() => window.lab.heat.what)).toBe('|gouraud − exact|');
+    await commit({ view: { difference: 'off' } });
+    await settled();
+    // The panel: a change of α rewrites the α controller, not the ~100 others.
+    const touched = await page.evaluate(async () => {
+      const changed = new Set();
+      const observer = new MutationObserver((list) => { for (const m of list) { const c = (m.target.nodeType === 1 ? m.target : m.target.parentElement)?.closest('.lil-controller'); if (c) changed.add(c); } });
+      observer.observe(document.getElementById('gui-host'), { subtree: true, attributes: true, childList: true, characterData: true });
+      window.lab.commit({ scene: { material: { alpha: 40 } } });
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r())));
+      observer.disconnect();
+      return [...changed].map((c) => c.querySelector('.lil-name')?.textContent);
+    });
+    console.log(`controllers rewritten for a change of α: ${touched.join(', ')}`);
+    expect(touched).toEqual(['α (shininess)']);
+    await page.evaluate(() => window.lab.setSize(null));
+  });
+
+  it('computes the exact difference map in a worker: beside the same commits with the map off, it adds no task over 50 ms; progress shown, stale results dropped', async () => {
     // The torus's exact reference is a ray cast of its quartic, lit by four lights: heavy work
     // beside a light draw (SwiftShader draws on the same two cores).
     // Drawn in Gouraud: the page's own frame is then cheap (its colours interpolated), while the
-    // exact reference it is compared with still lights every pixel of the torus per light. (A
-    // heavy frame on SwiftShader is a long task of its own, whatever the worker does.)
+    // exact reference it is compared with still lights every pixel of the torus per light.
     await page.evaluate(() => window.lab.loadPreset('several-lights'));
     await commit({ scene: { shading: 'gouraud' } });
-    await page.evaluate(() => window.lab.setSize(320, 240));
+    const [W, H] = [480, 360];
+    await page.evaluate(([w, h]) => window.lab.setSize(w, h), [W, H]);
     await settled();
-    await page.evaluate(() => {
-      window.longTasks = [];
-      window.longTaskObserver = new PerformanceObserver((list) => { for (const e of list.getEntries()) window.longTasks.push(e.duration); });
-      window.longTaskObserver.observe({ type: 'longtask' });
-    });
-    await commit({ view: { difference: 'mode vs exact reference' } });
+    // The long tasks of the page while `run` makes its commits and the page settles.
+    const longTasksOf = async (run) => {
+      await page.evaluate(() => {
+        window.longTasks = [];
+        window.longTaskObserver = new PerformanceObserver((list) => { for (const e of list.getEntries()) window.longTasks.push(e.duration); });
+        window.longTaskObserver.observe({ type: 'longtask' });
+      });
+      await run();
+      await settled();
+      await new Promise((r) => setTimeout(r, 50)); // the observer hears of the last task
+      return page.evaluate(() => { window.longTaskObserver.disconnect(); return window.longTasks; });
+    };
+    // The CPU the map's worker takes, without the map: a worker of the page computes the exact
+    // reference of the state at the start and then of the newest one, as the map asks for
+    // them, and tells the app nothing.
+    const startLoad = () => page.evaluate(([width, height]) => {
+      const m = window.lab.mesh, size = { width, height };
+      const w = new Worker('/src/app/reference-worker.js', { type: 'module' });
+      w.postMessage({ type: 'mesh', id: 1, mesh: { positions: m.positions.slice(), cells: m.cells.slice(), normals: m.normals.slice(), closed: m.closed } });
+      const ask = (job) => w.postMessage({ type: 'difference', job, key: String(job), what: 'load', ...size, a: new ArrayBuffer(size.width * size.height * 4), b: null, reference: { scene: window.lab.scene, meshId: 1 } });
+      window.loadDone = new Promise((resolve) => {
+        w.onmessage = ({ data }) => {
+          if (data.type === 'progress') return;
+          if (data.job === 1) ask(2); else { w.terminate(); resolve(data.referenceMs); }
+        };
+      });
+      ask(1);
+    }, [W, H]);
+    // The machine is shared (CI runs the whole suite on two cores), so a task of the page's own
+    // frame can run long however little it does, and longer while a worker takes one of the two
+    // cores. So each round makes the same commits twice on this page: once with the map off and
+    // the same references computed by a worker beside it (the control), once with the exact map
+    // on; the map must add no task over 50 ms beyond the longest of its control. Rounds
+    // alternate which runs first, and the map must pass in most of them (a map that blocks the
+    // main thread, as the reference on the page's own thread below does, fails every round).
+    const ROUNDS = 5;
+    const rounds = [];
+    for (let r = 0; r < ROUNDS; r++) {
+      const alphas = [32, 34, 36].map((a) => ({ scene: { material: { alpha: a + 6 * r } } }));
+      const control = () => longTasksOf(async () => {
+        await startLoad();
+        for (const c of [{ view: { difference: 'off' } }, ...alphas]) await commit(c);
+        await page.evaluate(() => window.loadDone);
+      });
+      const map = async () => {
+        const t = await longTasksOf(async () => { for (const c of [{ view: { difference: 'mode vs exact reference' } }, ...alphas]) await commit(c); });
+        await commit({ view: { difference: 'off' } });
+        await settled();
+        return t;
+      };
+      const round = {};
+      if (r % 2) { round.control = await control(); round.map = await map(); } else { round.map = await map(); round.control = await control(); }
+      round.allowed = Math.max(50, ...round.control);
+      round.added = round.map.filter((d) => d > round.allowed);
+      rounds.push(round);
+    }
+    const ms = (list) => (list.length ? list.map((d) => d.toFixed(0)).join(', ') : 'none');
+    for (const [k, r] of rounds.entries()) console.log(`round ${k + 1}: long tasks with the map off and a worker computing ${ms(r.control)} ms, with the exact map ${ms(r.map)} ms; over ${r.allowed.toFixed(0)} ms: ${ms(r.added)}`);
+    expect(rounds.filter((r) => r.added.length === 0).length, 'rounds in which the map added no task over 50 ms beyond its control').toBeGreaterThan(ROUNDS / 2);
+
     // While it is computed the legend says so.
+    await commit({ scene: { material: { alpha: 30 } } });
+    await settled();
+    await commit({ view: { difference: 'mode vs exact reference' } });
     const progress = await page.evaluate(() => !document.getElementById('heat-progress').hidden || window.lab.heat !== null);
     expect(progress).toBe(true);
     // Three changes in a row: the first two answers are stale when they come back.
     for (const alpha of [32, 34, 36]) await commit({ scene: { material: { alpha } } });
     await settled();
     const heat = await page.evaluate(() => ({ what: window.lab.heat.what, max: window.lab.heat.max, mean: window.lab.heat.mean, workerMs: window.lab.heat.workerMs, referenceMs: window.lab.heat.referenceMs }));
-    const longTasks = await page.evaluate(() => { window.longTaskObserver.disconnect(); return window.longTasks; });
-    console.log(`exact difference map at 320×240: reference ${heat.referenceMs.toFixed(0)} ms and map ${heat.workerMs.toFixed(0)} ms in the worker; long tasks on the page: ${longTasks.length ? longTasks.map((d) => d.toFixed(0)).join(', ') : 'none'} ms`);
-    expect(Math.max(0, ...longTasks)).toBeLessThan(50);
+    console.log(`exact difference map at ${W}×${H}: reference ${heat.referenceMs.toFixed(0)} ms and map ${heat.workerMs.toFixed(0)} ms in the worker`);
+    expect(heat.what).toBe('|gouraud − exact|');
     // The control: the same reference on the page's own thread is a long task the observer sees.
     // (A string: vitest would rewrite an import() in a function's source.)
-    const onPage = await page.evaluate(`(async () => {
+    const onPage = await page.evaluate(`(async ([width, height]) => {
       const { referenceImage } = await import('/src/reference/reference.js');
       const seen = [];
       const observer = new PerformanceObserver((list) => { for (const e of list.getEntries()) seen.push(e.duration); });
       observer.observe({ type: 'longtask' });
       const t0 = performance.now();
-      referenceImage(window.lab.scene, window.lab.mesh, { width: 320, height: 240 });
+      referenceImage(window.lab.scene, window.lab.mesh, { width, height });
       const ms = performance.now() - t0;
       await new Promise((r) => setTimeout(r, 100));
       observer.disconnect();
       return { ms, longest: Math.max(0, ...seen) };
-    })()`);
+    })([${W}, ${H}])`);
     console.log(`the same reference on the page's thread: ${onPage.ms.toFixed(0)} ms, a long task of ${onPage.longest.toFixed(0)} ms`);
     expect(onPage.ms).toBeGreaterThan(50);
     expect(onPage.longest).toBeGreaterThan(50);
-    expect(heat.what).toBe('|gouraud − exact|');
+    console.log(`a reference on the page's thread would have gone past the allowance of ${rounds.filter((r) => onPage.longest > r.allowed).length} of the ${ROUNDS} rounds`);
     // What is shown is the answer for the last state: asking again for it gives the same map.
     await commit({ view: { difference: 'off' } });
     await settled();
