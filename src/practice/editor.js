@@ -8,7 +8,7 @@
 //   ed.text; ed.setText(t); ed.setMessages([{ line, severity, message }]); ed.destroy();
 import { EditorView, keymap, lineNumbers, highlightActiveLineGutter, highlightSpecialChars, drawSelection, highlightActiveLine } from '@codemirror/view';
 import { EditorState } from '@codemirror/state';
-import { StreamLanguage, syntaxHighlighting, defaultHighlightStyle, bracketMatching, indentOnInput } from '@codemirror/language';
+import { StreamLanguage, HighlightStyle, syntaxHighlighting, defaultHighlightStyle, bracketMatching, indentOnInput } from '@codemirror/language';
 import { history, defaultKeymap, historyKeymap } from '@codemirror/commands';
 import { lintGutter, setDiagnostics, lintKeymap } from '@codemirror/lint';
 import { shader } from '@codemirror/legacy-modes/mode/clike';
@@ -16,13 +16,38 @@ import { javascript } from '@codemirror/lang-javascript';
 
 const glsl = StreamLanguage.define(shader);
 
+const BACKGROUND = [0xfd, 0xfd, 0xfb];
+const ACTIVE_LINE = [0xf1, 0xf4, 0xfa];
+
+// WCAG's contrast ratio of two sRGB colours [r, g, b] (0-255).
+function contrast(a, b) {
+  const lum = ([r, g, b]) => {
+    const f = (c) => { const x = c / 255; return x <= 0.03928 ? x / 12.92 : ((x + 0.055) / 1.055) ** 2.4; };
+    return 0.2126 * f(r) + 0.7152 * f(g) + 0.0722 * f(b);
+  };
+  const [hi, lo] = [lum(a), lum(b)].sort((x, y) => y - x);
+  return (hi + 0.05) / (lo + 0.05);
+}
+
+// CodeMirror's default colours, darkened where they are too light to read (WCAG AA, 4.5:1)
+// on the editor's background and its active line: #085 for types, #e40, #f00.
+function readable(color) {
+  const m = /^#([0-9a-f]{3}|[0-9a-f]{6})$/i.exec(color ?? '');
+  if (!m) return color;
+  const h = m[1].length === 3 ? [...m[1]].map((c) => c + c).join('') : m[1];
+  let rgb = [0, 2, 4].map((k) => parseInt(h.slice(k, k + 2), 16));
+  while (Math.min(contrast(rgb, BACKGROUND), contrast(rgb, ACTIVE_LINE)) < 4.6) rgb = rgb.map((c) => Math.floor(c * 0.9));
+  return `#${rgb.map((c) => c.toString(16).padStart(2, '0')).join('')}`;
+}
+const highlightStyle = HighlightStyle.define(defaultHighlightStyle.specs.map((spec) => ({ ...spec, color: readable(spec.color) })));
+
 const theme = EditorView.theme({
   '&': { fontSize: '13px', backgroundColor: '#fdfdfb', color: '#1a1a1a', border: '1px solid #556', borderRadius: '4px' },
   '&.cm-focused': { outline: '2px solid #6cf', outlineOffset: '1px' },
   '.cm-scroller': { fontFamily: 'ui-monospace, SFMono-Regular, Menlo, Consolas, monospace', lineHeight: '1.45' },
   '.cm-content': { caretColor: '#000' },
   '.cm-gutters': { backgroundColor: '#eeeeea', color: '#444', borderRight: '1px solid #ccc' },
-  '.cm-activeLine': { backgroundColor: '#f1f4fa' },
+  '.cm-activeLine': { backgroundColor: '#f1f4fa' }, // ACTIVE_LINE
   '.cm-activeLineGutter': { backgroundColor: '#dde4f0' },
   '.cm-diagnostic': { whiteSpace: 'pre-wrap' },
 });
@@ -36,7 +61,7 @@ export function createEditor(parent, { text, language = 'glsl', label = 'code', 
       extensions: [
         lineNumbers(), highlightActiveLineGutter(), highlightSpecialChars(), history(), drawSelection(),
         indentOnInput(), bracketMatching(), highlightActiveLine(), lintGutter(),
-        syntaxHighlighting(defaultHighlightStyle, { fallback: true }),
+        syntaxHighlighting(highlightStyle),
         language === 'js' ? javascript() : glsl,
         keymap.of([...defaultKeymap, ...historyKeymap, ...lintKeymap]),
         theme,

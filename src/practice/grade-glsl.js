@@ -85,7 +85,7 @@ export async function gradeGlsl(gpu, ex, refs, files, { limitMs } = {}) {
       return failAll(ex, 'compile', `does not compile (${e.stage} shader ${e.file}):\n${lead}${formatMessages(shown)}${clash}`, marks);
     }
     if (e.kind === 'preprocess') return failAll(ex, 'compile', untag(e.message));
-    if (e.kind === 'timeout') return failAll(ex, 'timeout', `time limit: ${e.message}: a loop that runs too long (the GPU runs the fragment shader once per pixel), or one that never ends`);
+    if (e.kind === 'timeout') return failAll(ex, 'timeout', `${e.message}: a loop that runs too long (the GPU runs the fragment shader once per pixel), or one that never ends`);
     return failAll(ex, e.kind, e.message);
   }
   const max = pointsEach(ex);

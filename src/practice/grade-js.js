@@ -133,7 +133,7 @@ export async function gradeJs(ex, refs, files, { limitMs = 2000 } = {}) {
   return {
     drawn: !run.failure && !first,
     reason: run.failure ? (run.failure.kind === 'timeout' ? 'timeout' : run.failure.kind) : first ? 'threw' : null,
-    message: run.failure ? `${run.failure.kind === 'timeout' ? 'time limit: ' : ''}${outcomes.find((o) => o?.harness)?.error ?? run.failure.message}` : first ? first.error : null,
+    message: run.failure ? `${outcomes.find((o) => o?.harness)?.error ?? run.failure.message}` : first ? first.error : null,
     messages: first ? [{ line: line ? Number(line[1]) : null, severity: 'error', message: first.error }] : [],
     tests: refs.cases.map((c, ci) => entry(c.spec.name, max, verdicts[ci])),
   };

@@ -35,6 +35,9 @@ try {
 }
 const byId = new Map(exercises.map((e) => [e.id, e]));
 const gpu = createRenderClient({ limitMs: STUDENT_LIMIT_MS, onRestart: () => { lab.restarts++; } });
+Object.defineProperty(lab, 'busy', { get: () => gpu.busy }); // a shader being drawn now
+// Whether the verdict on screen is for the text in the editor (nothing waiting to be graded).
+lab.settled = () => Boolean(current && !current.timer && lab.gradedFiles === JSON.stringify(filesOf(current)));
 const references = new Map(); // id -> Promise<refs>
 
 let current = null; // { ex, editors: [{ file, editor }], timer, seq, lastDrawn, changedAt }
@@ -68,6 +71,8 @@ function open(id) {
   const c = { ex, editors: [], timer: null, lastDrawn: null, changedAt: null };
   current = c;
   lab.current = ex.id;
+  lab.gradedFiles = null;
+  lab.ready = false; // until this exercise's first verdict is on screen
   markCurrent(nav, ex.id);
   renderText(text, ex);
   editors.replaceChildren();
@@ -100,6 +105,7 @@ function changed(c) {
 
 async function grade(c) {
   const mine = ++seq;
+  c.timer = null;
   const files = filesOf(c);
   const changedAt = c.changedAt;
   c.changedAt = null;
@@ -124,6 +130,7 @@ async function grade(c) {
   const pass = graded.tests.every((t) => t.pass);
   status.textContent = `${pass ? 'Pass' : graded.drawn ? 'Not yet' : 'Not graded'}: ${graded.total.score} of ${graded.total.max} points.${graded.drawn ? '' : ` ${graded.message.split('\n')[0]}`}`;
   lab.verdicts++;
+  lab.gradedFiles = JSON.stringify(files);
   if (changedAt !== null) {
     lab.lastLatencyMs = performance.now() - changedAt;
     lab.latencies.push(lab.lastLatencyMs);
@@ -131,7 +138,12 @@ async function grade(c) {
   lab.ready = true;
 }
 
-renderList(nav, exercises, (id) => open(id));
+// How long a click on the list waited for the main thread, and took: the e2e tests read it.
+renderList(nav, exercises, (id, event) => {
+  const t0 = performance.now();
+  open(id);
+  lab.lastPick = { id, waitedMs: t0 - event.timeStamp, tookMs: performance.now() - t0 };
+});
 window.addEventListener('hashchange', () => open(location.hash.slice(1)));
 
 $('reset').addEventListener('click', () => {

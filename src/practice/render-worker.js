@@ -127,7 +127,10 @@ function guardedDraw(renderer, m, scene, opts, budget) {
     // How much more work this piece is than the last: by its vertices and by its pixels.
     if (last) {
       const growth = Math.max(s.work / last.work, (s.w * s.h) / (last.w * last.h), 1);
-      if (last.ms * growth > left) throw new TimeLimit(`at this speed the picture would take about ${((last.ms * growth) / 1000).toFixed(1)} s (measured on a part of it: ${last.ms.toFixed(0)} ms for ${last.w * last.h} pixel${last.w * last.h === 1 ? '' : 's'})`);
+      if (last.ms * growth > left) {
+        const whole = last.ms * Math.max(Math.max(3 * m.triangles, full) / last.work, full / (last.w * last.h), 1);
+        throw new TimeLimit(`a part of the picture (${last.w * last.h} pixel${last.w * last.h === 1 ? '' : 's'}, ${last.work} vertices) took ${last.ms.toFixed(0)} ms, so the whole ${opts.width}x${opts.height} would take about ${whole >= 10_000 ? Math.round(whole / 1000) : (whole / 1000).toFixed(1)} s`);
+      }
     } else if (left <= 0) throw new TimeLimit('no time left');
     const r = timedDraw(renderer, s.gpu, scene, { ...opts, width: s.w, height: s.h });
     if (s.final) return r;

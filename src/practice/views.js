@@ -28,7 +28,7 @@ export function renderList(nav, exercises, onPick) {
     a.addEventListener('click', (e) => {
       if (e.button !== 0 || e.metaKey || e.ctrlKey || e.shiftKey) return;
       e.preventDefault();
-      onPick(ex.id);
+      onPick(ex.id, e);
     });
     list.append(el('li', {}, a));
   });

@@ -1,0 +1,348 @@
+// The Practice page (practice.html) as a student uses it, in Chromium: paste the lab's solution
+// and score full; type a known mistake and see it named, fix it and see it pass; a compile
+// error marked at the student's own line while the last picture that drew stays; a 10^7-
+// iteration loop stopped with a time-limit verdict while the page goes on answering clicks;
+// work that survives a reload and a reset that asks first; the downloaded submission graded by
+// `npm run grade` to the score the page showed; the JS exercises run in a worker; an axe-core
+// scan. The expected texts, lines and scores come from the exercise files and the batch grader,
+// not from the page. Screenshots (1280×800, 390×844) land in $SCREENSHOT_DIR (default: a
+// temporary folder, printed).
+import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { readFileSync, mkdirSync, mkdtempSync, existsSync, readdirSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { startApp, ROOT } from '../helpers/app-page.js';
+
+const SHOTS = process.env.SCREENSHOT_DIR ?? mkdtempSync(path.join(tmpdir(), 'shading-lab-practice-shots-'));
+mkdirSync(SHOTS, { recursive: true });
+const DOWNLOADS = mkdtempSync(path.join(tmpdir(), 'shading-lab-practice-downloads-'));
+const read = (rel) => readFileSync(path.join(ROOT, rel), 'utf8');
+const DIFFUSE_SOLUTION = read('exercises/diffuse/solution/phong-reflection.glsl');
+const DIFFUSE_STARTER = read('exercises/diffuse/phong-reflection.glsl');
+
+let app, page;
+
+beforeAll(async () => {
+  app = await startApp({ width: 1280, height: 800 });
+  page = app.page;
+  const cdp = await page.createCDPSession();
+  await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: DOWNLOADS });
+  console.log(`screenshots: ${SHOTS}`);
+});
+
+afterAll(async () => {
+  await app?.close();
+});
+
+// A real load (a hash change alone would not reload the page), then its first verdict.
+async function openPractice(hash) {
+  await page.goto('about:blank');
+  await page.goto(`${app.url}practice.html#${hash}`, { waitUntil: 'load' });
+  await page.waitForFunction(() => Boolean(window.practice?.ready), { timeout: 60_000 });
+}
+
+const verdicts = () => page.evaluate(() => window.practice.verdicts);
+// The next verdict, for the text now in the editor.
+const nextVerdict = (n, timeout = 30_000) => page.waitForFunction((k) => window.practice.verdicts > k && window.practice.settled(), { timeout }, n);
+const summary = () => page.evaluate(() => {
+  const s = document.getElementById('summary');
+  return { score: Number(s.dataset.score), max: Number(s.dataset.max), reason: s.dataset.reason, text: s.textContent };
+});
+const scenes = () => page.evaluate(() => [...document.querySelectorAll('#results .scene')].map((s) => ({ pass: s.dataset.pass === 'true', mistake: s.dataset.mistake ?? null, stale: s.classList.contains('stale'), text: s.textContent })));
+const editorText = () => page.evaluate(() => window.practice.editors[0].view.state.doc.toString());
+
+// Replace the editor's text as a paste does (select all, then a paste event with the text).
+async function paste(text) {
+  await page.click('.cm-content');
+  await page.keyboard.down('Control');
+  await page.keyboard.press('KeyA');
+  await page.keyboard.up('Control');
+  await page.evaluate((t) => {
+    const dt = new DataTransfer();
+    dt.setData('text/plain', t);
+    document.querySelector('.cm-content').dispatchEvent(new ClipboardEvent('paste', { clipboardData: dt, bubbles: true, cancelable: true }));
+  }, text);
+}
+
+// Select the first occurrence of `what` in the editor (the selection only; the typing is the keyboard's).
+async function select(what, { after = false } = {}) {
+  const found = await page.evaluate((w, end) => {
+    const v = window.practice.editors[0].view;
+    const at = v.state.doc.toString().indexOf(w);
+    if (at < 0) return false;
+    v.focus();
+    v.dispatch({ selection: end ? { anchor: at + w.length } : { anchor: at, head: at + w.length }, scrollIntoView: true });
+    return true;
+  }, what, after);
+  expect(found, `"${what}" is in the editor`).toBe(true);
+}
+
+// The pixels of scene k's picture `which` (0 yours, 1 reference, 2 difference).
+const pixels = (k, which = 0) => page.evaluate((s, w) => {
+  const c = document.querySelectorAll(`#results .scene[data-scene="${s}"] canvas`)[w];
+  return Array.from(c.getContext('2d').getImageData(0, 0, c.width, c.height).data);
+}, k, which);
+
+describe('Practice page', () => {
+  it('starts on the first exercise in lecture order with its text, and the lab\'s solution scores full on every scene', async () => {
+    await page.goto(`${app.url}practice.html`, { waitUntil: 'load' });
+    await page.evaluate(() => localStorage.clear());
+    await openPractice('diffuse');
+    const list = await page.$$eval('#exercise-nav a', (as) => as.map((a) => a.dataset.id));
+    const order = readdirSync(path.join(ROOT, 'exercises')).map((id) => [id, JSON.parse(read(`exercises/${id}/exercise.json`)).order]).sort((a, b) => a[1] - b[1]).map((x) => x[0]);
+    expect(list).toEqual(order);
+    const ex = JSON.parse(read('exercises/diffuse/exercise.json'));
+    const text = await page.$eval('#exercise-text', (s) => s.textContent);
+    expect(text).toContain(ex.title);
+    expect(text).toContain(ex.lecture);
+    expect(text).toContain(ex.task);
+    expect(await editorText()).toBe(DIFFUSE_STARTER);
+    // The starter does not pass.
+    expect((await summary()).score).toBeLessThan(10);
+
+    const n = await verdicts();
+    await paste(DIFFUSE_SOLUTION);
+    await nextVerdict(n);
+    expect(await editorText()).toBe(DIFFUSE_SOLUTION);
+    expect(await summary()).toMatchObject({ score: 10, max: 10, reason: 'pass' });
+    const s = await scenes();
+    expect(s.map((x) => x.pass)).toEqual(ex.scenes.map(() => true));
+    // The picture is the reference's, pixel for pixel within the tolerance, and not blank.
+    const [mine, ref] = [await pixels(0, 0), await pixels(0, 1)];
+    let maxDelta = 0, lit = 0;
+    for (let k = 0; k < mine.length; k += 4) {
+      maxDelta = Math.max(maxDelta, Math.abs(mine[k] - ref[k]), Math.abs(mine[k + 1] - ref[k + 1]), Math.abs(mine[k + 2] - ref[k + 2]));
+      if (mine[k] > 100) lit++;
+    }
+    expect(maxDelta).toBeLessThanOrEqual(ex.tolerance.pixel);
+    expect(lit).toBeGreaterThan(100);
+    await page.screenshot({ path: path.join(SHOTS, 'practice-1280-solution.png') });
+  });
+
+  it('typing a known mistake (max(costheta, 0.0) -> costheta) turns the verdict red and names it within a second; fixing it turns it green', async () => {
+    let n = await verdicts();
+    await select('max(costheta, 0.0)');
+    await page.keyboard.type('costheta');
+    await nextVerdict(n);
+    const latency = await page.evaluate(() => window.practice.lastLatencyMs);
+    console.log(`keystroke to verdict (mistake): ${latency.toFixed(0)} ms (300 ms of it the debounce)`);
+    const bad = await summary();
+    expect(bad.reason).toBe('differs');
+    expect(bad.score).toBeLessThan(10);
+    const s = await scenes();
+    expect(s.every((x) => !x.pass)).toBe(true);
+    expect(s.every((x) => x.mistake === 'noMax')).toBe(true);
+    expect(s[0].text).toContain('Looks like a known mistake: no max(cos θ, 0).');
+    expect(s[0].text).toContain('Diffuse Reflection ("Why use max(cos θ, 0)?")');
+    expect(await page.$eval('#results .scene.fail .badge', (b) => getComputedStyle(b).backgroundColor)).toBe('rgb(168, 50, 50)');
+    expect(latency).toBeLessThan(1000);
+    await page.screenshot({ path: path.join(SHOTS, 'practice-1280-mistake.png') });
+
+    n = await verdicts();
+    await select('costheta;', { after: false });
+    await page.keyboard.type('max(costheta, 0.0);');
+    await nextVerdict(n);
+    expect(await summary()).toMatchObject({ score: 10, reason: 'pass' });
+    expect((await scenes()).every((x) => x.pass)).toBe(true);
+    expect(await page.evaluate(() => window.practice.lastLatencyMs)).toBeLessThan(1000);
+  });
+
+  it('a compile error shows inline at the student\'s own line, while the last picture that drew stays on screen', async () => {
+    const before = await pixels(0, 0);
+    const n = await verdicts();
+    await select('max(costheta, 0.0)', { after: true });
+    await page.keyboard.type(' + oops');
+    await nextVerdict(n);
+    // The line is counted in the text the test typed into, not taken from the page.
+    const line = (await editorText()).split('\n').findIndex((l) => l.includes('oops')) + 1;
+    expect(line).toBe(DIFFUSE_SOLUTION.split('\n').findIndex((l) => l.includes('max(costheta, 0.0);')) + 1);
+    const s = await summary();
+    expect(s.reason).toBe('compile');
+    expect(s.score).toBe(0);
+    expect(s.text).toContain(`phong-reflection.glsl:${line}: error: 'oops' : undeclared identifier`);
+    await page.waitForSelector('.cm-lintRange-error');
+    console.log(`the compile error as the page shows it: ${s.text}`);
+    const marked = await page.evaluate(() => {
+      const v = window.practice.editors[0].view;
+      return [...document.querySelectorAll('.cm-lintRange-error')].map((el) => v.state.doc.lineAt(v.posAtDOM(el)).number);
+    });
+    expect(marked).toEqual([line]);
+    expect(await page.$$eval('.cm-lint-marker-error', (m) => m.length)).toBe(1);
+    // The pictures of the last version that drew are still there, marked as such.
+    expect(await pixels(0, 0)).toEqual(before);
+    expect((await scenes()).every((x) => x.stale)).toBe(true);
+    expect(s.text).toContain('your last version that drew (10 / 10)');
+    await page.hover('.cm-lintRange-error');
+    await page.waitForSelector('.cm-tooltip-hover .cm-diagnostic', { timeout: 5000 }).catch(() => null);
+    await page.screenshot({ path: path.join(SHOTS, 'practice-1280-compile-error.png') });
+  });
+
+  it('a constant loop of 10^7 iterations gets a time-limit verdict; meanwhile a click on another exercise is handled within 200 ms, and the next version draws at once', async () => {
+    // Clear the error, then put the loop where the diffuse scenes' program runs it (SPECULAR is 0 there).
+    let n = await verdicts();
+    await select(' + oops');
+    await page.keyboard.press('Backspace');
+    await nextVerdict(n);
+    expect((await summary()).reason).toBe('pass');
+    await page.evaluate(() => {
+      window.gaps = [];
+      let last = performance.now();
+      window.gapTimer = setInterval(() => { const now = performance.now(); window.gaps.push(now - last); last = now; }, 16);
+    });
+    n = await verdicts();
+    await select('return Ra + Rd;\n#endif');
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.type('for (int q = 0; q < 10000000; q++) { Ra.x += sin(float(q) + Ra.y) * 1e-9; } ');
+    const loopText = await editorText();
+    // Let the debounce send it: the worker is drawing it now.
+    await page.waitForFunction(() => window.practice.busy, { timeout: 5000, polling: 5 });
+    await page.click('#exercise-nav a[data-id="specular"]');
+    const pick = await page.evaluate(() => window.practice.lastPick);
+    console.log(`click on another exercise while the loop ran: waited ${pick.waitedMs.toFixed(1)} ms, took ${pick.tookMs.toFixed(1)} ms`);
+    expect(pick.id).toBe('specular');
+    expect(pick.waitedMs + pick.tookMs).toBeLessThan(200);
+    expect(await page.$eval('#exercise-title', (h) => h.textContent)).toBe(JSON.parse(read('exercises/specular/exercise.json')).title);
+    // Back to the loop (kept in this browser): it is graded again and stopped.
+    const t0 = Date.now();
+    await page.click('#exercise-nav a[data-id="diffuse"]');
+    expect(await editorText()).toBe(loopText);
+    await page.waitForFunction(() => document.getElementById('summary')?.dataset.reason === 'timeout', { timeout: 20_000 });
+    const verdictMs = Date.now() - t0;
+    const s = await summary();
+    console.log(`10^7-iteration loop: time-limit verdict ${verdictMs} ms after the click; ${s.text.split('\n')[0]}`);
+    expect(s.score).toBe(0);
+    expect(s.text).toMatch(/Time limit:/);
+    expect(s.text).toMatch(/would take about \d+(\.\d)? s/);
+    const gaps = await page.evaluate(() => { clearInterval(window.gapTimer); return Math.max(...window.gaps); });
+    console.log(`longest pause of the page's main thread meanwhile: ${gaps.toFixed(0)} ms`);
+    expect(gaps).toBeLessThan(500);
+    // The loop did not leave the GPU stuck: the fixed version draws and passes.
+    n = await verdicts();
+    await paste(DIFFUSE_SOLUTION);
+    const t1 = Date.now();
+    await nextVerdict(n, 10_000);
+    console.log(`the next version's verdict: ${Date.now() - t1} ms`);
+    expect(await summary()).toMatchObject({ score: 10, reason: 'pass' });
+  });
+
+  it('keeps the work through a reload, and resets to the starter only when asked twice', async () => {
+    const n = await verdicts();
+    await select('max(costheta, 0.0)');
+    await page.keyboard.type('costheta');
+    await nextVerdict(n);
+    const typed = await editorText();
+    expect(typed).not.toBe(DIFFUSE_SOLUTION);
+    await page.reload({ waitUntil: 'load' });
+    await page.waitForFunction(() => Boolean(window.practice?.ready), { timeout: 60_000 });
+    expect(await editorText()).toBe(typed);
+    expect((await scenes()).every((x) => x.mistake === 'noMax')).toBe(true);
+    // Reset asks first: "Keep my work" keeps it.
+    await page.click('#reset');
+    await page.waitForSelector('#reset-dialog[open]');
+    await page.click('#reset-dialog button[value="keep"]');
+    await page.waitForSelector('#reset-dialog:not([open])');
+    expect(await editorText()).toBe(typed);
+    // Download the submission now: the next test grades it.
+    await page.click('#download');
+    const file = path.join(DOWNLOADS, 'diffuse-submission.json');
+    for (let k = 0; k < 100 && !existsSync(file); k++) await new Promise((r) => setTimeout(r, 100));
+    expect(existsSync(file)).toBe(true);
+    // "Reset" resets.
+    const m = await verdicts();
+    await page.click('#reset');
+    await page.waitForSelector('#reset-dialog[open]');
+    await page.click('#reset-confirm');
+    await nextVerdict(m);
+    expect(await editorText()).toBe(DIFFUSE_STARTER);
+    await page.reload({ waitUntil: 'load' });
+    await page.waitForFunction(() => Boolean(window.practice?.ready), { timeout: 60_000 });
+    expect(await editorText()).toBe(DIFFUSE_STARTER);
+  });
+
+  it('the downloaded submission, graded by `npm run grade`, gets the score the page showed', async () => {
+    const file = path.join(DOWNLOADS, 'diffuse-submission.json');
+    const doc = JSON.parse(readFileSync(file, 'utf8'));
+    expect(Object.keys(doc.files)).toEqual(['phong-reflection.glsl']);
+    expect(doc.files['phong-reflection.glsl']).toContain('m.kd * Id * costheta;');
+    const shown = doc.page.score;
+    expect(shown).toBeGreaterThan(0);
+    expect(shown).toBeLessThan(10);
+    const out = mkdtempSync(path.join(tmpdir(), 'shading-lab-practice-grades-'));
+    const r = spawnSync(process.execPath, [path.join(ROOT, 'scripts', 'grade.mjs'), '--exercise', 'diffuse', file, '--out', out], { cwd: ROOT, encoding: 'utf8', timeout: 120_000 });
+    expect(r.status, r.stderr).toBe(0);
+    const results = JSON.parse(readFileSync(path.join(out, 'results.json'), 'utf8'));
+    console.log(`page: ${shown}/10, npm run grade: ${results.score}/10`);
+    expect(results.score).toBe(shown);
+    expect(results.tests.every((t) => /no max\(cos θ, 0\)/.test(t.output))).toBe(true);
+  });
+
+  it('a JS exercise runs in a worker: the solution scores full, a known mistake is named, an endless loop gets a time limit', async () => {
+    await openPractice('face-normals');
+    let n = await verdicts();
+    await paste(read('exercises/face-normals/solution/normals.js'));
+    await nextVerdict(n);
+    expect(await summary()).toMatchObject({ score: 10, reason: 'pass' });
+    n = await verdicts();
+    await select('const s = len > 0 ? 1 / len : 0;');
+    await page.keyboard.type('const s = 1;');
+    await nextVerdict(n);
+    expect((await summary()).score).toBeLessThan(10);
+    expect((await scenes()).some((x) => x.mistake === 'notNormalized')).toBe(true);
+    await page.screenshot({ path: path.join(SHOTS, 'practice-1280-js.png') });
+    n = await verdicts();
+    await paste('export function faceNormals(positions, cells) { for (;;) {} }\n');
+    await nextVerdict(n, 15_000);
+    const s = await summary();
+    console.log(`an endless JS loop: ${s.text}`);
+    expect(s.reason).toBe('timeout');
+    expect(s.text).toMatch(/did not finish within 2 s/);
+    // A module that reaches for the network or the page finds nothing there.
+    n = await verdicts();
+    await paste('export function faceNormals(positions, cells) { fetch("/"); return new Float32Array(cells.length); }\n');
+    await nextVerdict(n, 15_000);
+    expect((await scenes())[0].text).toMatch(/fetch is not a function/);
+  });
+
+  it('passes an axe-core scan with no serious or critical violation (an exercise graded, a compile error, the reset dialog)', async () => {
+    await page.setBypassCSP(true); // axe-core's source is injected as an inline script
+    await openPractice('diffuse');
+    await page.addScriptTag({ content: read('node_modules/axe-core/axe.min.js') });
+    const scan = () => page.evaluate(async () => {
+      const r = await window.axe.run(document, { resultTypes: ['violations'] });
+      return r.violations.map((v) => ({ id: v.id, impact: v.impact, nodes: v.nodes.length, help: v.help, target: v.nodes[0]?.target?.join(' ') }));
+    });
+    const results = [...(await scan())];
+    const n = await verdicts();
+    await select('vec3 Ra = m.ka * Ia;', { after: true });
+    await page.keyboard.type(' oops');
+    await nextVerdict(n);
+    results.push(...(await scan()));
+    await page.click('#reset');
+    await page.waitForSelector('#reset-dialog[open]');
+    results.push(...(await scan()));
+    await page.keyboard.press('Escape');
+    console.log(`axe violations (any impact): ${JSON.stringify(results)}`);
+    expect(results.filter((v) => v.impact === 'serious' || v.impact === 'critical')).toEqual([]);
+  });
+
+  it('on a 390×844 phone: one column, nothing wider than the screen, the verdict and pictures below the editor', async () => {
+    await page.setViewport({ width: 390, height: 844, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+    await page.evaluate(() => localStorage.clear());
+    await openPractice('specular');
+    const box = await page.evaluate(() => {
+      const r = (id) => { const b = document.getElementById(id).getBoundingClientRect(); return { top: b.top, bottom: b.bottom, left: b.left, right: b.right }; };
+      return { scroll: document.documentElement.scrollWidth, vw: innerWidth, editor: r('editors'), results: r('results'), nav: r('exercise-nav') };
+    });
+    expect(box.scroll).toBeLessThanOrEqual(box.vw);
+    expect(box.results.top).toBeGreaterThanOrEqual(box.editor.bottom);
+    expect(box.nav.bottom).toBeLessThanOrEqual(box.editor.top);
+    await page.screenshot({ path: path.join(SHOTS, 'practice-390-top.png') });
+    await page.evaluate(() => document.getElementById('results').scrollIntoView());
+    await page.screenshot({ path: path.join(SHOTS, 'practice-390-results.png') });
+    // The list scrolls sideways; a tap picks an exercise.
+    await page.tap('#exercise-nav a[data-id="gouraud"]');
+    expect(await page.$eval('#exercise-title', (h) => h.textContent)).toBe(JSON.parse(read('exercises/gouraud/exercise.json')).title);
+    await page.setViewport({ width: 1280, height: 800 });
+  });
+});
