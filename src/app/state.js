@@ -146,6 +146,8 @@ export function panes(state, size = null) {
   const drawn = drawnScene(scene, view);
   const pit = drawPitfalls(view.pitfalls);
   const kinds = VIEW_LAYOUTS[view.layout] ?? VIEW_LAYOUTS.single;
+  // The panel's number of each drawn light (a switched-off one keeps its number).
+  const numbers = scene.lights.map((_, k) => k + 1).filter((_, k) => !view.lightsOff.includes(k));
   return kinds.map((kind, k) => {
     const m = drawn.material;
     let s = drawn, mode = drawn.shading, pitfalls = pit;
@@ -155,8 +157,8 @@ export function panes(state, size = null) {
     else if (kind !== 'scene') mode = kind;
     const pane = { kind, scene: s, mode, pitfalls };
     const name = MODE_CAPTIONS[mode].name;
-    const title = { 'phong-specular': `${name}, Phong specular`, 'blinn-specular': `${name}, Blinn-Phong specular (4α)`, correct: `${name}, correct` }[kind] ?? null;
-    pane.caption = paneCaption(pane, { title: title ?? (view.layout === 'correct | with pitfalls' ? `${name}, with the pitfalls` : null) });
+    const title = { 'phong-specular': `${name} shading, specular r·v (Phong)`, 'blinn-specular': `${name} shading, specular n·h (Blinn-Phong, 4α)`, correct: `${name}, correct` }[kind] ?? null;
+    pane.caption = paneCaption(pane, { title: title ?? (view.layout === 'correct | with pitfalls' ? `${name}, with the pitfalls` : null), numbers });
     if (size) {
       pane.rect = paneRect(k, kinds.length, size.width);
       pane.scene = fitView(pane.scene, pane.rect.width / size.height);

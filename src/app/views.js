@@ -1,7 +1,7 @@
 // The smaller views of the state: the page's layout classes (panel open, picture only), the
 // help, the probe's numbers, the generated GLSL, the falloff plots, and the status line that
 // tells a screen reader what changed (a mode, a layout, a pitfall; never a frame).
-import { MODE_CAPTIONS, PITFALL_CAPTIONS } from './captions.js';
+import { MODE_CAPTIONS, PITFALL_CAPTIONS, clampsVertexColor } from './captions.js';
 import { panes as panesOf, drawnScene, anyPitfall } from './state.js';
 import { probePixel, projectionOf } from './engine.js';
 import { plotAttenuation, plotSpot } from './plots.js';
@@ -85,19 +85,25 @@ export function probeText(state, probe) {
   if (on.length) lines.push(`with ${on.map((p) => PITFALL_CAPTIONS[p].replace('pitfall: ', '')).join('; ')}`);
   if (r.vertexColors) {
     lines.push('Gouraud lit the three vertices of this triangle and blends their colours:');
+    const clamps = clampsVertexColor(pane.scene);
     r.vertexColors.forEach((c, k) => {
       const t = split(r.vertexTerms[k]);
-      lines.push(`  vertex ${k + 1}: ${f3(c)} = ambient ${f3(t.ambient)} + diffuse ${f3(t.diffuse)} + specular ${f3(t.specular)} (clamped to 1)`);
+      const sum = [0, 1, 2].map((j) => t.ambient[j] + t.diffuse[j] + t.specular[j]);
+      const outside = sum.some((x) => x > 1 || x < 0);
+      // Said only where it happens: a corner outside [0, 1], clamped there or (the textbook's
+      // gouraud.clampVertexColor: false) blended as it is.
+      const note = !outside ? '' : clamps ? ` (the sum ${f3(sum)}, clamped to [0, 1] at the vertex)` : ' (outside [0, 1] and not clamped: blended as it is; each pixel is clamped)';
+      lines.push(`  vertex ${k + 1}: ${f3(c)} = ambient ${f3(t.ambient)} + diffuse ${f3(t.diffuse)} + specular ${f3(t.specular)}${note}`);
     });
     lines.push(`  blended with weights ${f3(r.barycentric)}.`);
     lines.push('The per-pixel terms below are what Phong would compute at this pixel; Gouraud never computes them here:');
   }
-  lines.push(`N = ${f3(r.normal)}   V = ${f3(r.view)}`);
+  lines.push(`n = ${f3(r.normal)}   v = ${f3(r.view)}`);
   // The probe sees the drawn lights only; each keeps the number the panel gives it.
   const number = state.scene.lights.map((_, k) => k + 1).filter((_, k) => !state.view.lightsOff.includes(k));
   r.lights.forEach((L, k) => {
     if (L.type === 'ambient') { lines.push(`light ${number[k]} (ambient): ka·Ia = ${f3(L.ambient)}`); return; }
-    lines.push(`light ${number[k]} (${L.type}): L = ${f3(L.i)}  cos θ = ${L.costheta.toFixed(3)}  ${blinn ? `H = ${f3(L.h)}` : `R = ${f3(L.r)}`}  factor ${L.attenuation.toFixed(3)}`);
+    lines.push(`light ${number[k]} (${L.type}): i = ${f3(L.i)}  cos θ = i·n = ${L.costheta.toFixed(3)}  ${blinn ? `h = ${f3(L.h)}` : `r = ${f3(L.r)}`}  f = ${L.attenuation.toFixed(3)}`);
     lines.push(`    ambient ${f3(L.ambient)}  diffuse ${f3(L.diffuse)}  specular ${f3(L.specular)}`);
   });
   lines.push(`colour = ${f3(r.color)} (×255: ${r.color.map((x) => Math.round(Math.min(1, Math.max(0, x)) * 255)).join(', ')})`);

@@ -157,8 +157,8 @@ describe('panes', () => {
       const [a, b] = panes(state({ layout: 'Phong | Blinn-Phong (4α)' }, scene({ material: { alpha: 12, specular } })));
       expect(a.scene.material).toMatchObject({ specular: 'phong', alpha: 12 });
       expect(b.scene.material).toMatchObject({ specular: 'blinn-phong', alpha: 48 });
-      expect(a.caption.name).toBe('Gouraud, Phong specular');
-      expect(b.caption.name).toBe('Gouraud, Blinn-Phong specular (4α)');
+      expect(a.caption.name).toBe('Gouraud shading, specular r·v (Phong)');
+      expect(b.caption.name).toBe('Gouraud shading, specular n·h (Blinn-Phong, 4α)');
       expect(b.caption.formula).toMatch(/\^48\b/);
     }
   });

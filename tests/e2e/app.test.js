@@ -180,8 +180,8 @@ describe('the app in Chromium', () => {
     // One caption per pane, each naming its own specular term.
     const captions = await page.$$eval('#captions .pane-caption', (els) => els.map((e) => e.textContent));
     expect(captions).toHaveLength(2);
-    expect(captions[0]).toMatch(/^Phong, Phong specular:.*max\(r·v, 0\)\^10/);
-    expect(captions[1]).toMatch(/^Phong, Blinn-Phong specular \(4α\):.*max\(n·h, 0\)\^40/);
+    expect(captions[0]).toMatch(/^Phong shading, specular r·v \(Phong\):.*max\(r·v, 0\)\^10/);
+    expect(captions[1]).toMatch(/^Phong shading, specular n·h \(Blinn-Phong, 4α\):.*max\(n·h, 0\)\^40/);
     expect(captions[1]).toMatch(/h = \(i \+ v\)\/\|i \+ v\|/);
     await layout.select('flat | Gouraud | Phong');
     await nextFrame();
@@ -253,14 +253,15 @@ describe('the app in Chromium', () => {
     await nextFrame();
   });
 
-  it('probes a pixel on click: N, L, V, R and each term', async () => {
+  it('probes a pixel on click: n, v, i, cos θ = i·n, r and each term, in the lecture\'s letters', async () => {
     const box = await page.$eval('#view', (el) => { const r = el.getBoundingClientRect(); return { x: r.left + r.width / 2, y: r.top + r.height / 2 }; });
     await page.mouse.click(box.x, box.y);
     await page.waitForFunction(() => !document.getElementById('probe').hidden);
     const text = await page.$eval('#probe-text', (el) => el.textContent);
     expect(text).toMatch(/^Phong, triangle \d+/);
-    expect(text).toMatch(/N = \(/);
-    expect(text).toMatch(/light 1 \(point\): L = \(.*R = \(/);
+    expect(text).toMatch(/\nn = \(.*v = \(/);
+    expect(text).toMatch(/light 1 \(point\): i = \(.*cos θ = i·n = [-0-9.]+ {2}r = \(/);
+    expect(text).not.toMatch(/\b[NLVRH] = /);
     expect(text).toMatch(/ambient \(.*diffuse \(.*specular \(/);
     // The probe's colour is the JS twin's; the canvas pixel under the click is the GPU's.
     const r = await page.evaluate(({ x, y }) => window.lab.probeAt(x, y), box);
