@@ -93,7 +93,9 @@ const fmt = (x) => String(Math.round(x * 100) / 100);
 export function renderResults(section, ex, graded, shown) {
   const { score, max } = graded.total;
   const pass = graded.tests.every((t) => t.pass);
-  const summary = el('div', { id: 'summary', class: `summary ${pass ? 'pass' : 'fail'}`, 'data-score': score, 'data-max': max, 'data-reason': graded.reason ?? (pass ? 'pass' : 'differs') },
+  // Why it is not full: the whole file's reason (does not compile, time limit), or the first failing scene's.
+  const reason = graded.reason ?? (pass ? 'pass' : graded.tests.find((t) => !t.pass).verdict.reason);
+  const summary = el('div', { id: 'summary', class: `summary ${pass ? 'pass' : 'fail'}`, 'data-score': score, 'data-max': max, 'data-reason': reason },
     el('p', { class: 'total' }, el('span', { class: 'badge', text: pass ? 'Pass' : 'Not yet' }), ` ${fmt(score)} / ${fmt(max)} points`));
   if (!graded.drawn && graded.message) {
     const title = { compile: 'Does not compile', rejected: 'Not accepted', timeout: 'Time limit', threw: 'Does not run', crash: 'Does not run' }[graded.reason] ?? 'Not graded';

@@ -128,7 +128,7 @@ describe('Practice page', () => {
     const latency = await page.evaluate(() => window.practice.lastLatencyMs);
     console.log(`keystroke to verdict (mistake): ${latency.toFixed(0)} ms (300 ms of it the debounce)`);
     const bad = await summary();
-    expect(bad.reason).toBe('differs');
+    expect(bad.reason).toBe('mistake');
     expect(bad.score).toBeLessThan(10);
     const s = await scenes();
     expect(s.every((x) => !x.pass)).toBe(true);
@@ -302,6 +302,45 @@ describe('Practice page', () => {
     await paste('export function faceNormals(positions, cells) { fetch("/"); return new Float32Array(cells.length); }\n');
     await nextVerdict(n, 15_000);
     expect((await scenes())[0].text).toMatch(/fetch is not a function/);
+  });
+
+  it('a hostile shader gets its own clear verdict, as the batch gives it: NaN, infinity, discard, no main, #extension, #include out of the lab, a name the lab uses, 100 KB', async () => {
+    await openPractice('phong');
+    const solution = read('exercises/phong/solution/phong.frag');
+    const colour = (expr) => solution.replace(/gl_FragColor = [^;]*;/, `gl_FragColor = ${expr};`);
+    // [what, file text, the reason and the message the batch's hostile-submission test expects]
+    const CASES = [
+      ['NaN', colour('vec4(vec3(sqrt(-1.0 - abs(R.x))), 1.0)'), 'non-finite', /NaN or infinite/],
+      ['infinity', colour('vec4(vec3(1.0 / (R.x - R.x)), 1.0)'), 'non-finite', /NaN or infinite/],
+      ['discard everywhere', solution.replace(/gl_FragColor = [^;]*;/, 'if (v_position.z < 1e9) discard; gl_FragColor = vec4(1.0);'), 'differs', /leaves 100% of the surface undrawn/],
+      ['a bare discard', solution.replace(/gl_FragColor = [^;]*;/, 'discard;'), 'rejected', /never writes gl_FragColor/],
+      ['no main', solution.replace('void main()', 'void notMain()'), 'rejected', /there is no void main\(\)/],
+      ['#extension', `#extension GL_OES_standard_derivatives : enable\n${solution}`, 'rejected', /phong\.frag:1: #extension is not allowed/],
+      ['#include out of the lab', `#include "../../../etc/passwd"\n${solution}`, 'compile', /no such shader file/],
+      ['a name the lab uses', `${solution}\nuniform float u_material;\n`, 'compile', /redefinition|already|redeclar|overloaded|function|differ|mismatch|does not link/i],
+      ['100 KB', `${solution}\n${'// padding\n'.repeat(10_000)}`, 'rejected', /phong\.frag is [\d,]+ bytes; a shader file may have at most 65,536/],
+    ];
+    const seen = [];
+    for (const [what, text, reason, message] of CASES) {
+      const n = await verdicts();
+      await paste(text);
+      await nextVerdict(n);
+      const s = await summary();
+      const cards = await scenes();
+      seen.push(`${what}: ${reason} — ${(s.text + cards.map((c) => c.text).join(' ')).slice(0, 160).replace(/\s+/g, ' ')}`);
+      expect(s.reason, what).toBe(reason);
+      expect(s.score, what).toBe(0);
+      expect(`${s.text} ${cards.map((c) => c.text).join(' ')}`, what).toMatch(message);
+    }
+    console.log(`hostile shaders in the page:\n${seen.join('\n')}`);
+    // A #extension line is marked in the editor where it is.
+    const n = await verdicts();
+    await paste(CASES[5][1]);
+    await nextVerdict(n);
+    expect(await page.evaluate(() => {
+      const v = window.practice.editors[0].view;
+      return [...document.querySelectorAll('.cm-lintRange-error')].map((el) => v.state.doc.lineAt(v.posAtDOM(el)).number);
+    })).toEqual([1]);
   });
 
   it('passes an axe-core scan with no serious or critical violation (an exercise graded, a compile error, the reset dialog)', async () => {
