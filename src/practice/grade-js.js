@@ -129,12 +129,18 @@ export async function gradeJs(ex, refs, files, { limitMs = 2000 } = {}) {
       : gradeValues(student, c.reference, mistakes, { tolerance: ex.tolerance, item: ex.fn.item, label: c.label, short: (k) => `${ex.fn.per} ${k}`, partialCredit: ex.partialCredit });
   }), refs.invisible);
   const first = outcomes.find((o) => o?.structural) ?? null;
-  const line = first && /\(at line (\d+)\)/.exec(first.error);
+  // The editor marks each line an error names ("(at line N)": where it was thrown), once.
+  const marks = new Map();
+  for (const o of outcomes) {
+    const at = o?.error && /\(at line (\d+)\)/.exec(o.error);
+    if (at && !marks.has(at[1])) marks.set(at[1], { line: Number(at[1]), severity: 'error', message: o.error.replace(/^not run: /, '') });
+  }
+  if (first && !marks.size) marks.set('top', { line: null, severity: 'error', message: first.error });
   return {
     drawn: !run.failure && !first,
     reason: run.failure ? (run.failure.kind === 'timeout' ? 'timeout' : run.failure.kind) : first ? 'threw' : null,
     message: run.failure ? `${outcomes.find((o) => o?.harness)?.error ?? run.failure.message}` : first ? first.error : null,
-    messages: first ? [{ line: line ? Number(line[1]) : null, severity: 'error', message: first.error }] : [],
+    messages: [...marks.values()],
     tests: refs.cases.map((c, ci) => entry(c.spec.name, max, verdicts[ci])),
   };
 }

@@ -13,7 +13,9 @@
 // last one took, scaled by how much more work the next one is, fits in the time left. A program
 // that would run past the limit is stopped after a piece that took about as long as the limit
 // allows, and answers { error: { kind: 'timeout' } }. The page still terminates this worker when
-// it does not answer in time (a shader whose cost the pieces misjudge, a compile that hangs).
+// it does not answer in time (a compile that hangs, or a shader whose cost the pieces misjudge:
+// one that is slow only where gl_FragCoord is large, say; its last draw then keeps the GPU
+// process busy until it ends, while the page itself stays responsive).
 //
 // Pictures are drawn into a float render target, so a colour that is NaN or infinite before it
 // becomes 8 bits can be seen and named; the 8-bit picture is made from it the way the GPU

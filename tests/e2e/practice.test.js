@@ -301,7 +301,8 @@ describe('Practice page', () => {
     n = await verdicts();
     await paste('export function faceNormals(positions, cells) { fetch("/"); return new Float32Array(cells.length); }\n');
     await nextVerdict(n, 15_000);
-    expect((await scenes())[0].text).toMatch(/fetch is not a function/);
+    expect((await scenes())[0].text).toMatch(/fetch is not a function \(at line 1\)/);
+    await page.waitForSelector('.cm-lintRange-error');
   });
 
   it('a hostile shader gets its own clear verdict, as the batch gives it: NaN, infinity, discard, no main, #extension, #include out of the lab, a name the lab uses, 100 KB', async () => {
