@@ -207,7 +207,11 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
   const BW = Math.max(0, BX1 - BX0 + 1), BH = Math.max(0, BY1 - BY0 + 1);
   const depth = new Float64Array(BW * BH).fill(1);
   const winner = new Int32Array(BW * BH).fill(-1);
-  const weights = new Float64Array(BW * BH * 2);
+  // Per raster triangle, what its perspective-correct weights at a pixel come from: the
+  // fragment stage recomputes them for the winning triangle alone (weightsAt), with the very
+  // expressions of the visibility pass, instead of storing two doubles for every pixel.
+  const TRI = 12;
+  let triData = new Float64Array(TRI * 1024);
   const rasterTris = []; // [v0, v1, v2, face] per raster triangle
   const snap = Number.isFinite(subpixelBits) ? 2 ** subpixelBits : 0;
   const snapped = (x) => (snap ? Math.round(x * snap) / snap : x);
@@ -280,14 +284,31 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
         if (!(z < depth[pix])) continue;
         depth[pix] = z;
         winner[pix] = record;
-        const q0 = b0 * w0, q1 = b1 * w1, q2 = b2 * w2;
-        const sum = q0 + q1 + q2;
-        weights[pix * 2] = q1 / sum;
-        weights[pix * 2 + 1] = q2 / sum;
         used = true;
       }
     }
-    if (used) rasterTris.push(order[0], order[1], order[2], face);
+    if (!used) return;
+    rasterTris.push(order[0], order[1], order[2], face);
+    if ((record + 1) * TRI > triData.length) { const bigger = new Float64Array(triData.length * 2); bigger.set(triData); triData = bigger; }
+    const o = record * TRI;
+    triData[o] = bx0; triData[o + 1] = by0; triData[o + 2] = bx1; triData[o + 3] = by1;
+    triData[o + 4] = ux1; triData[o + 5] = ux2; triData[o + 6] = uy1; triData[o + 7] = uy2;
+    triData[o + 8] = uarea; triData[o + 9] = w0; triData[o + 10] = w1; triData[o + 11] = w2;
+  }
+
+  // The perspective-correct weights (l1, l2) of raster triangle r at pixel (i, j) (j up), into
+  // lw: drawTriangle's expressions, in its order, so they are the weights it depth-tested with.
+  const lw = [0, 0];
+  function weightsAt(r, i, j) {
+    const o = r * TRI;
+    const px = i + 0.5, py = j + 0.5;
+    const b0 = (triData[o] * (py - triData[o + 6]) - triData[o + 1] * (px - triData[o + 4])) / triData[o + 8];
+    const b1 = (triData[o + 2] * (py - triData[o + 7]) - triData[o + 3] * (px - triData[o + 5])) / triData[o + 8];
+    const b2 = 1 - b0 - b1;
+    const q0 = b0 * triData[o + 9], q1 = b1 * triData[o + 10], q2 = b2 * triData[o + 11];
+    const sum = q0 + q1 + q2;
+    lw[0] = q1 / sum; lw[1] = q2 / sum;
+    return lw;
   }
 
   for (let f = 0; f < F; f++) {
@@ -313,10 +334,11 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
   }
   const image = blankImage(W, H, scene.background);
   const D = store.data;
-  for (let local = 0; local < BW * BH; local++) {
+  for (let local = 0, lr = 0; lr < BH; lr++) {
+   for (let lc = 0; lc < BW; lc++, local++) {
     const r = winner[local];
     if (r < 0) continue;
-    const pix = (H - 1 - BY1 + Math.floor(local / BW)) * W + BX0 + (local % BW); // in the image
+    const pix = (H - 1 - BY1 + lr) * W + BX0 + lc; // in the image
     const t = r * 4;
     if (mode === 'flat') {
       const f = rasterTris[t + 3];
@@ -324,7 +346,8 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
       putPixel(image, pix, c);
       continue;
     }
-    const l1 = weights[local * 2], l2 = weights[local * 2 + 1], l0 = 1 - l1 - l2;
+    weightsAt(r, BX0 + lc, BY1 - lr);
+    const l1 = lw[0], l2 = lw[1], l0 = 1 - l1 - l2;
     const o0 = rasterTris[t] * S + 4, o1 = rasterTris[t + 1] * S + 4, o2 = rasterTris[t + 2] * S + 4;
     if (mode === 'gouraud') {
       c[0] = Rf(l0 * D[o0] + l1 * D[o1] + l2 * D[o2]);
@@ -349,6 +372,7 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
       shade(c, fs, p, n, varyings);
     }
     putPixel(image, pix, c);
+   }
   }
   // For a pixel probe: what the fragment stage received at pixel (px, py), row 0 at the top.
   image.fragmentAt = (px, py) => {
@@ -360,7 +384,8 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
     const t = r * 4;
     const face = rasterTris[t + 3];
     if (mode === 'flat') return { face, color: Array.from(faceColor.subarray(face * 3, face * 3 + 3)) };
-    const l1 = weights[pix * 2], l2 = weights[pix * 2 + 1], l0 = 1 - l1 - l2;
+    weightsAt(r, px, H - 1 - py);
+    const l1 = lw[0], l2 = lw[1], l0 = 1 - l1 - l2;
     const o = [rasterTris[t] * S + 4, rasterTris[t + 1] * S + 4, rasterTris[t + 2] * S + 4];
     const all = Array.from({ length: K }, (_, j) => l0 * D[o[0] + j] + l1 * D[o[1] + j] + l2 * D[o[2] + j]);
     return mode === 'gouraud'
