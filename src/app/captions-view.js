@@ -9,6 +9,9 @@ import { WIREFRAME_LIMIT } from './overlay2d.js';
 
 const $ = (id) => document.getElementById(id);
 
+// What the exact reference is, for the map against it (src/reference/reference.js).
+const EXACT = 'The exact reference is the same equation evaluated at every pixel on the true surface — ray-cast where the mesh is an analytic shape (sphere, ellipsoid, torus), else the mesh rasterized in float64 — with nothing interpolated but the position and the normal: the picture the shading modes approximate.';
+
 function el(tag, cls, text) {
   const e = document.createElement(tag);
   if (cls) e.className = cls;
@@ -34,13 +37,24 @@ export function createCaptionsView({ store }) {
     return world.positions;
   }
 
+  // Under each pane its caption's short line, in a band of fixed height (a pitfall switched on
+  // must not move the picture); the whole formula of every pane in the panel's "What each pane
+  // draws", opened by a click on a caption or the Formulas button.
+  const formulas = $('formulas-list');
   function paneCaptions(state, difference) {
     const { view } = state;
     let list;
     if (view.difference !== 'off') {
-      list = [{ name: 'Difference map:', formula: `${view.difference} — ${difference.heat?.what ?? '…'} per pixel, the largest of |ΔR|, |ΔG|, |ΔB| in 1/255 steps (${view.layout === 'single' ? '' : `the ${view.layout} layout returns when the map is off; `}d switches it off)` }];
+      const what = difference.heat?.what ?? '…';
+      const exact = view.difference === 'mode vs exact reference';
+      list = [{
+        name: 'Difference map:',
+        short: `${what} per pixel, the largest of |ΔR|, |ΔG|, |ΔB|${exact ? ' (exact: the lecture\'s equation on the true surface)' : ''}`,
+        formula: `${view.difference} — ${what} per pixel, the largest of |ΔR|, |ΔG|, |ΔB| in 1/255 steps (${view.layout === 'single' ? '' : `the ${view.layout} layout returns when the map is off; `}d switches it off)` +
+          (exact ? `. ${EXACT}` : ''),
+      }];
     } else {
-      list = panesOf(state).map((p) => ({ name: `${p.caption.name}:`, formula: p.caption.formula }));
+      list = panesOf(state).map((p) => ({ name: `${p.caption.name}:`, short: p.caption.short, formula: p.caption.formula }));
     }
     const key = JSON.stringify(list);
     if (key === shown) return;
@@ -48,16 +62,24 @@ export function createCaptionsView({ store }) {
     // The first caption keeps its ids (#mode-name, #formula): the single view's caption.
     const nodes = list.map((c, k) => {
       const d = k === 0 && box.firstElementChild ? box.firstElementChild : el('div', 'pane-caption');
-      d.tabIndex = 0; // a caption taller than its box scrolls, by keyboard too
+      d.tabIndex = 0;
+      d.setAttribute('role', 'button');
+      d.setAttribute('aria-controls', 'formulas');
+      d.title = `${c.name} ${c.formula}`;
       let name = d.querySelector('.pane-name'), formula = d.querySelector('.pane-formula');
       if (!name) { d.replaceChildren(); name = el('strong', 'pane-name'); formula = el('span', 'pane-formula'); d.append(name, ' ', formula); }
       if (k === 0) { name.id = 'mode-name'; formula.id = 'formula'; }
       name.textContent = c.name;
-      formula.textContent = c.formula;
+      formula.textContent = c.short;
       return d;
     });
     box.replaceChildren(...nodes);
     box.dataset.panes = String(list.length);
+    formulas.replaceChildren(...list.map((c) => {
+      const p = el('p', 'formula-entry');
+      p.append(el('strong', '', c.name), ' ', el('span', 'pane-formula', c.formula));
+      return p;
+    }));
   }
 
   function legend(state, difference) {

@@ -30,7 +30,8 @@ export const fallsOff = (L) => Boolean(L.attenuation) && !(L.attenuation[0] === 
 export const clampsVertexColor = (scene) => scene.gouraud?.clampVertexColor !== false;
 
 /**
- * { name, formula } of a pane ({ scene, mode, pitfalls }); `title` overrides the mode's name.
+ * { name, formula, short } of a pane ({ scene, mode, pitfalls }): the formula drawn, whole, and
+ * `short`, the line under the pane that leads to it. `title` overrides the mode's name.
  * `numbers`: the panel's number of each of the scene's lights (a switched-off light keeps its
  * number; default 1, 2, ...).
  */
@@ -79,5 +80,28 @@ export function paneCaption({ scene, mode, pitfalls }, { title = null, numbers =
   if (noRenorm) parts.push(PITFALL_CAPTIONS.noRenormalize);
   if (pitfalls.noMax) parts.push(PITFALL_CAPTIONS.noMax);
   if (pitfalls.noSpecularGuard && hasSpecular) parts.push(PITFALL_CAPTIONS.noSpecularGuard);
-  return { name: title ?? MODE_CAPTIONS[mode].name, formula: parts.join('; ') };
+  // The line that fits under a narrow pane: where it is lit, the specular term, what else
+  // shapes the light, and each pitfall drawn; the formula is a click away.
+  // The pitfalls come first after where it is lit: they are what a narrow pane must not cut.
+  const short = [SHORT_WHERE[mode](scene, noRenorm)];
+  const drawnPitfalls = [pitfalls.modelMatrixNormals && 'modelMatrixNormals', noRenorm && 'noRenormalize', pitfalls.noMax && 'noMax', pitfalls.noSpecularGuard && hasSpecular && 'noSpecularGuard'].filter(Boolean);
+  if (drawnPitfalls.length) short.push(`${drawnPitfalls.length === 1 ? 'pitfall' : 'pitfalls'}: ${drawnPitfalls.map((p) => PITFALL_SHORT[p]).join(', ')}`);
+  short.push(hasSpecular ? `specular ${blinn ? `(${n}·h)` : '(r·v)'}^${fmt(m.alpha)}` : 'no specular term');
+  const extras = [falloff && 'falloff f(d)', spots.length && 'spot cone', fixed.length && 'light fixed to the camera', m.twoSided && 'two-sided'].filter(Boolean);
+  if (extras.length) short.push(extras.join(', '));
+  return { name: title ?? MODE_CAPTIONS[mode].name, formula: parts.join('; '), short: short.join(' · ') };
 }
+
+const SHORT_WHERE = {
+  flat: () => 'one colour per face (n_f)',
+  gouraud: (scene) => (clampsVertexColor(scene) ? 'lit per vertex, colours interpolated' : 'lit per vertex, colours interpolated unclamped'),
+  phong: (scene, noRenorm) => (noRenorm ? 'lit per pixel' : 'lit per pixel, n renormalized'),
+};
+
+// Each pitfall in a word or two, for the short caption.
+export const PITFALL_SHORT = Object.freeze({
+  noRenormalize: 'n not renormalized',
+  modelMatrixNormals: 'normals by M, not M^-T',
+  noMax: 'no max(…, 0)',
+  noSpecularGuard: 'no i·n > 0 guard',
+});

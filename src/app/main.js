@@ -128,6 +128,19 @@ function start() {
     $('probe').scrollTop = 0;
   }
   $('probe-close').addEventListener('click', () => store.commit({ view: { probe: null } }));
+  // The whole formulas: a click on a caption (or Enter on it), the Formulas button; they are in
+  // the panel, which opens for them.
+  const toggleFormulas = () => {
+    const on = !store.state.view.formulas;
+    store.commit({ view: on ? { formulas: true, panelOpen: true } : { formulas: false } });
+    if (on) $('formulas').scrollIntoView({ block: 'nearest' });
+  };
+  $('captions').addEventListener('click', (e) => { if (e.target.closest('.pane-caption')) toggleFormulas(); });
+  $('captions').addEventListener('keydown', (e) => {
+    if ((e.key === 'Enter' || e.key === ' ') && e.target.closest('.pane-caption')) { e.preventDefault(); toggleFormulas(); }
+  });
+  $('formulas-toggle').addEventListener('click', toggleFormulas);
+  $('formulas-close').addEventListener('click', () => store.commit({ view: { formulas: false } }));
   $('auto-close').addEventListener('click', () => { $('auto-result').hidden = true; });
   $('help-close').addEventListener('click', () => store.commit({ view: { help: false } }));
   $('panel-toggle').addEventListener('click', () => store.commit({ view: { panelOpen: !store.state.view.panelOpen } }));
@@ -178,13 +191,14 @@ function start() {
     resetCamera: () => actions.resetCamera(),
     screenshot: () => actions.screenshot(),
     help: toggle('help'),
-    // The topmost overlay first: help, an error, picture-only mode, the probe, Auto's table, the drawer.
+    // The topmost overlay first: help, an error, picture-only mode, the probe, the formulas, Auto's table, the drawer.
     escape() {
       const v = store.state.view;
       if (v.help) { store.commit({ view: { help: false } }); return true; }
       if (!$('message').hidden) { hideMessage(); return true; }
       if (!v.chrome) { store.commit({ view: { chrome: true } }); return true; }
       if (v.probe) { store.commit({ view: { probe: null } }); return true; }
+      if (v.formulas) { store.commit({ view: { formulas: false } }); return true; }
       if (!$('auto-result').hidden) { $('auto-result').hidden = true; return true; }
       if (v.panelOpen && NARROW.matches) { store.commit({ view: { panelOpen: false } }); return true; }
       return false;

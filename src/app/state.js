@@ -39,6 +39,7 @@ export const VIEW_DEFAULTS = Object.freeze({
   plots: true,
   selectedLight: 0,
   probe: null,          // { pane, u, v }: the probed pixel, in the pane's 0..1 coordinates
+  formulas: false,      // every pane's whole formula shown in the panel
   panelOpen: true,
   chrome: true,         // false: everything but the picture hidden (projecting in a lecture)
   help: false,

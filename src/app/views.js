@@ -22,6 +22,11 @@ export function layoutView(state) {
   t.textContent = state.view.panelOpen ? 'Hide controls' : 'Controls';
   $('chrome-hint').hidden = state.view.chrome;
   $('help').hidden = !state.view.help;
+  $('formulas').hidden = !state.view.formulas;
+  const f = String(state.view.formulas);
+  $('formulas-toggle').setAttribute('aria-expanded', f);
+  $('formulas-toggle').textContent = state.view.formulas ? 'Hide formulas' : 'Formulas';
+  for (const c of document.querySelectorAll('#captions .pane-caption')) c.setAttribute('aria-expanded', f);
 }
 
 export function fillHelp() {

@@ -180,9 +180,11 @@ describe('the app in Chromium', () => {
     // One caption per pane, each naming its own specular term.
     const captions = await page.$$eval('#captions .pane-caption', (els) => els.map((e) => e.textContent));
     expect(captions).toHaveLength(2);
-    expect(captions[0]).toMatch(/^Phong shading, specular r·v \(Phong\):.*max\(r·v, 0\)\^10/);
-    expect(captions[1]).toMatch(/^Phong shading, specular n·h \(Blinn-Phong, 4α\):.*max\(n·h, 0\)\^40/);
-    expect(captions[1]).toMatch(/h = \(i \+ v\)\/\|i \+ v\|/);
+    expect(captions[0]).toMatch(/^Phong shading, specular r·v \(Phong\):.*\(r·v\)\^10/);
+    expect(captions[1]).toMatch(/^Phong shading, specular n·h \(Blinn-Phong, 4α\):.*\(n·h\)\^40/);
+    // And their whole formulas, in the panel's "What each pane draws".
+
+    expect(await page.$$eval('#formulas .formula-entry', (els) => els.map((e) => e.textContent))).toEqual([expect.stringMatching(/^Phong shading, specular r·v \(Phong\):.*max\(r·v, 0\)\^10/), expect.stringMatching(/max\(n·h, 0\)\^40.*h = \(i \+ v\)\/\|i \+ v\|/)]);
     await layout.select('flat | Gouraud | Phong');
     await nextFrame();
     const labels = await page.$$eval('#captions .pane-name', (els) => els.map((e) => e.textContent.split(':')[0]));

@@ -76,6 +76,54 @@ describe('the layout', () => {
     }
   });
 
+  it('does not move the picture when a pitfall adds to the captions; each caption\'s line names its pitfalls and ends in … where it is cut, the whole formula a click away beside the picture', async () => {
+    const box = () => page.evaluate(() => {
+      const r = (el) => { const b = el.getBoundingClientRect(); return [b.left, b.top, b.width, b.height].map((x) => Math.round(x * 10) / 10); };
+      return { canvas: r(document.getElementById('view')), captions: [...document.querySelectorAll('#captions .pane-caption')].map(r) };
+    });
+    for (const [w, h, touch] of [[1280, 800], [800, 600], [390, 844, true]]) {
+      await page.setViewport({ width: w, height: h, deviceScaleFactor: touch ? 2 : 1, isMobile: !!touch, hasTouch: !!touch });
+      if (touch) await openApp(page, app.url); // a touch screen is a new page
+      await page.evaluate(() => window.lab.loadPreset('lost-highlight'));
+      await page.evaluate(() => window.lab.commit({ view: { layout: 'flat | Gouraud | Phong', formulas: false, panelOpen: innerWidth > 720 } }));
+      await settled();
+      const before = await box();
+      for (const pitfalls of [{ noMax: true }, { noMax: true, noSpecularGuard: true, modelMatrixNormals: true, noRenormalize: true }]) {
+        await page.evaluate((p) => window.lab.commit({ view: { pitfalls: p } }), pitfalls);
+        await settled();
+        expect(await box(), `${w}×${h} with ${Object.keys(pitfalls)}`).toEqual(before);
+        const lines = await page.$$eval('#captions .pane-caption', (els) => els.map((e) => ({
+          text: e.textContent,
+          // Cut: its text is taller than its box; then the browser draws the … of line-clamp.
+          cut: e.scrollHeight > e.clientHeight + 1, clamp: getComputedStyle(e).webkitLineClamp,
+        })));
+        for (const [k, l] of lines.entries()) {
+          // The pitfalls come right after where the pane is lit, so even a cut line shows them.
+          expect(l.text, `${w}×${h} pane ${k}`).toMatch(/^\w+: [^·]+ · pitfalls?: /);
+          if (l.cut) expect(Number(l.clamp), `${w}×${h} pane ${k} is cut with an ellipsis`).toBeGreaterThan(0);
+        }
+        console.log(`${w}×${h}, pitfalls ${Object.keys(pitfalls).join(', ')}: captions ${lines.map((l) => (l.cut ? 'cut …' : 'whole')).join(', ')}`);
+      }
+      // A click (a tap) on a caption: its whole formula, in the panel, not over the picture.
+      if (touch) await page.tap('#captions .pane-caption'); else await page.click('#captions .pane-caption');
+      await settled();
+      const shown = await page.evaluate(() => {
+        const f = document.getElementById('formulas'), b = f.getBoundingClientRect(), c = document.getElementById('view').getBoundingClientRect();
+        const overlaps = b.left < c.right && b.right > c.left && b.top < c.bottom && b.bottom > c.top;
+        return { hidden: f.hidden, overlaps, top: b.top, vh: innerHeight, text: [...f.querySelectorAll('.formula-entry')].map((e) => e.textContent), hit: document.elementFromPoint(b.left + 30, b.top + 10)?.closest('#formulas') !== null };
+      });
+      expect(shown.hidden).toBe(false);
+      expect(shown.overlaps).toBe(false);
+      expect(shown.hit).toBe(true);
+      expect(shown.top).toBeLessThan(shown.vh - 60);
+      expect(shown.text[0]).toMatch(/^Flat: one colour per face, lit at its centroid.*pitfall: no max\(…, 0\) on the diffuse term/);
+      await page.screenshot({ path: path.join(SHOTS, `formulas-${w}x${h}.png`) });
+      await page.evaluate(() => window.lab.commit({ view: { pitfalls: { noMax: false, noSpecularGuard: false, modelMatrixNormals: false, noRenormalize: false }, formulas: false, layout: 'single' } }));
+    }
+    await page.setViewport({ width: 1280, height: 800 });
+    await openApp(page, app.url);
+  });
+
   it('keeps the difference map and its legend (a colour bar with numbers) off the captions', async () => {
     await page.setViewport({ width: 1024, height: 768 });
     await page.evaluate(() => window.lab.commit({ view: { difference: 'mode vs exact reference' } }));

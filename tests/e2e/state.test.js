@@ -173,39 +173,47 @@ describe('one state in Chromium', () => {
     await page.evaluate(() => window.lab.setSize(null));
   });
 
-  it('names in each pane\'s caption what that pane draws, for each pitfall and each specular model', async () => {
+  it('names in each pane\'s caption what that pane draws, for each pitfall and each specular model: in its short line, and in its whole formula a click away', async () => {
     await page.evaluate(() => window.lab.loadPreset('lost-highlight'));
-    await commit({ view: { layout: 'flat | Gouraud | Phong', wireframe: 'off' } });
+    await commit({ view: { layout: 'flat | Gouraud | Phong', wireframe: 'off', formulas: false } });
     await settled();
-    const captions = () => page.$$eval('#captions .pane-caption', (els) => els.map((e) => e.textContent));
+    // The short lines under the panes, and the whole formulas the first caption's click opens.
+    const shorts = () => page.$$eval('#captions .pane-caption', (els) => els.map((e) => e.textContent));
+    const whole = () => page.$$eval('#formulas .formula-entry', (els) => els.map((e) => e.textContent));
+    await page.click('#captions .pane-caption');
+    expect(await page.$eval('#formulas', (el) => el.hidden)).toBe(false);
     const PHRASES = {
-      noRenormalize: /not renormalized/,
-      modelMatrixNormals: /normals by M, not M\^-T/,
-      noMax: /no max\(…, 0\) on the diffuse term/,
-      noSpecularGuard: /no i·n > 0 guard/,
+      noRenormalize: [/n not renormalized/, /not renormalized/],
+      modelMatrixNormals: [/normals by M, not M\^-T/, /normals by M, not M\^-T/],
+      noMax: [/no max\(…, 0\)/, /no max\(…, 0\) on the diffuse term/],
+      noSpecularGuard: [/no i·n > 0 guard/, /no i·n > 0 guard/],
     };
     for (const specular of ['phong', 'blinn-phong']) {
       await commit({ scene: { material: { specular } } });
-      const term = specular === 'phong' ? /max\(r·v, 0\)\^32/ : /max\(n(_f)?·h, 0\)\^32/;
-      const plain = await captions();
-      expect(plain.map((c) => c.split(':')[0])).toEqual(['Flat', 'Gouraud', 'Phong']);
+      const [shortTerm, term] = specular === 'phong' ? [/specular \(r·v\)\^32/, /max\(r·v, 0\)\^32/] : [/specular \(n(_f)?·h\)\^32/, /max\(n(_f)?·h, 0\)\^32/];
+      const [plainShort, plain] = [await shorts(), await whole()];
+      for (const list of [plainShort, plain]) expect(list.map((c) => c.split(':')[0])).toEqual(['Flat', 'Gouraud', 'Phong']);
+      for (const c of plainShort) { expect(c).toMatch(shortTerm); expect(c).not.toMatch(/pitfall/); }
       for (const c of plain) { expect(c).toMatch(term); expect(c).not.toMatch(/pitfall/); }
       if (specular === 'blinn-phong') for (const c of plain) expect(c).toMatch(/h = \(i \+ v\)\/\|i \+ v\|/);
+      expect(plainShort.map((c) => c.split(':')[1].split('·')[0].trim())).toEqual(['one colour per face (n_f)', 'lit per vertex, colours interpolated', 'lit per pixel, n renormalized']);
       expect(plain[1]).toMatch(/lit at each vertex/);
       expect(plain[2]).toMatch(/renormalized; lit per pixel/);
-      for (const [name, phrase] of Object.entries(PHRASES)) {
+      for (const [name, [shortPhrase, phrase]] of Object.entries(PHRASES)) {
         await commit({ view: { pitfalls: { [name]: true } } });
-        const c = await captions();
+        const [cs, c] = [await shorts(), await whole()];
         // No renormalization exists only where something is interpolated and used per pixel: Phong.
         const panes = name === 'noRenormalize' ? [2] : [0, 1, 2];
         for (let k = 0; k < 3; k++) {
-          if (panes.includes(k)) expect(c[k], `${specular} ${name} pane ${k}`).toMatch(phrase);
-          else expect(c[k], `${specular} ${name} pane ${k}`).not.toMatch(phrase);
+          if (panes.includes(k)) { expect(c[k], `${specular} ${name} pane ${k}`).toMatch(phrase); expect(cs[k], `${specular} ${name} short ${k}`).toMatch(shortPhrase); }
+          else { expect(c[k], `${specular} ${name} pane ${k}`).not.toMatch(phrase); expect(cs[k], `${specular} ${name} short ${k}`).not.toMatch(/pitfall/); }
         }
         if (name === 'noRenormalize') expect(c[2]).not.toMatch(/interpolated and renormalized/);
         await commit({ view: { pitfalls: { [name]: false } } });
       }
     }
+    await page.keyboard.press('Escape');
+    expect(await page.$eval('#formulas', (el) => el.hidden)).toBe(true);
     // And the picture agrees with the captions: no renormalization changes the Phong pane only.
     await commit({ scene: { material: { specular: 'phong' } } });
     await settled();
