@@ -114,7 +114,9 @@ export function createCaptionsView({ store }) {
       $('darkness').textContent = dark ?? '';
       if (mesh) {
         const wf = state.view.wireframe !== 'off' && !wireframeDrawn && state.view.difference === 'off' ? ` · wireframe not drawn: over ${WIREFRAME_LIMIT} triangles` : '';
-        $('stats').textContent = `${mesh.triangleCount} triangles, ${mesh.vertexCount} vertices${mesh.notes.length ? ` (${mesh.notes.join('; ')})` : ''}${wf} · frame ${(frame?.ms ?? 0).toFixed(1)} ms`;
+        const stats = `${mesh.triangleCount} triangles, ${mesh.vertexCount} vertices${mesh.notes.length ? ` (${mesh.notes.join('; ')})` : ''}${wf} · frame ${(frame?.ms ?? 0).toFixed(1)} ms`;
+        $('stats').textContent = stats;
+        $('stats').title = stats;
       }
     },
   };

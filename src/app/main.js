@@ -141,6 +141,15 @@ function start() {
   });
   $('formulas-toggle').addEventListener('click', toggleFormulas);
   $('formulas-close').addEventListener('click', () => store.commit({ view: { formulas: false } }));
+  // What only the status region said (zoom limits), shown for a moment beside the stats too.
+  let noticeTimer = 0;
+  function notice(text) {
+    $('status').textContent = text;
+    $('notice').textContent = text;
+    $('notice').hidden = false;
+    clearTimeout(noticeTimer);
+    noticeTimer = setTimeout(() => { $('notice').hidden = true; }, 2500);
+  }
   $('auto-close').addEventListener('click', () => { $('auto-result').hidden = true; });
   $('help-close').addEventListener('click', () => store.commit({ view: { help: false } }));
   $('panel-toggle').addEventListener('click', () => store.commit({ view: { panelOpen: !store.state.view.panelOpen } }));
@@ -156,7 +165,9 @@ function start() {
 
   // The views that are cheap and follow every commit at once.
   let lastSaid = '';
+  let lastMap = store.state.view.difference !== 'off' ? store.state.view.difference : 'Gouraud vs Phong'; // what d switches on
   store.subscribe((state, previous) => {
+    if (state.view.difference !== 'off') lastMap = state.view.difference;
     layoutView(state);
     plotsView(state);
     refreshText();
@@ -175,14 +186,14 @@ function start() {
     canvas, store, meshes,
     panesCount: () => (store.state.view.difference === 'off' ? VIEW_LAYOUTS[store.state.view.layout].length : 1),
     onProbe: (probe) => openProbe(probe),
-    onLimit: (limit) => { $('status').textContent = limit === 'near' ? 'Closest zoom: the eye is just outside the mesh.' : 'Farthest zoom: 20 times the mesh\'s radius.'; },
+    onLimit: (limit) => notice(limit === 'near' ? 'Closest zoom: the eye is just outside the mesh.' : 'Farthest zoom: 20 times the mesh\'s radius.'),
   });
   const toggle = (key) => () => store.commit({ view: { [key]: !store.state.view[key] } });
   bindShortcuts(window, {
     mode: (m) => store.commit(modeChange(store.state, m)),
     toggleSpecular: () => store.commit(specularChange(store.state, store.state.scene.material.specular === 'phong' ? 'blinn-phong' : 'phong')),
     cycleLayout: () => { const keys = Object.keys(VIEW_LAYOUTS); store.commit({ view: { layout: keys[(keys.indexOf(store.state.view.layout) + 1) % keys.length] } }); },
-    toggleDifference: () => store.commit({ view: { difference: store.state.view.difference === 'off' ? 'Gouraud vs Phong' : 'off' } }),
+    toggleDifference: () => store.commit({ view: { difference: store.state.view.difference === 'off' ? lastMap : 'off' } }),
     toggleMarkers: toggle('markers'),
     cycleWireframe: () => store.commit({ view: { wireframe: WIREFRAMES[(WIREFRAMES.indexOf(store.state.view.wireframe) + 1) % WIREFRAMES.length] } }),
     toggleGlsl: toggle('glsl'),

@@ -6,7 +6,7 @@ export const SHORTCUTS = Object.freeze([
   ['3', 'Phong shading'],
   ['b', 'Phong / Blinn-Phong specular'],
   ['v', 'next view layout (side by side)'],
-  ['d', 'difference map Gouraud vs Phong on / off'],
+  ['d', 'difference map on / off (the one chosen last; Gouraud vs Phong at first)'],
   ['m', 'light markers on / off'],
   ['w', 'wireframe: off, edges, edges + vertices'],
   ['g', 'generated GLSL on / off'],

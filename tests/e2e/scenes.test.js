@@ -249,7 +249,12 @@ describe('scenes and lights', () => {
     const near = await dist();
     expect(near).toBeGreaterThan(1); // the sphere's radius
     expect(near).toBeLessThan(1.3);
+    // The stop is said where a student looks, not only to a screen reader.
+    const seen = () => page.evaluate(() => { const n = document.getElementById('notice'); const b = n.getBoundingClientRect(); return { shown: !n.hidden && b.width > 20 && b.bottom <= innerHeight, text: n.textContent }; });
+    expect(await seen()).toEqual({ shown: true, text: 'Closest zoom: the eye is just outside the mesh.' });
     for (let k = 0; k < 40; k++) await page.mouse.wheel({ deltaY: 400 });
+    await settled();
+    expect(await seen()).toEqual({ shown: true, text: 'Farthest zoom: 20 times the mesh\'s radius.' });
     await settled();
     expect(await dist()).toBeCloseTo(20, 3);
     // The keyboard on the focused picture: + zooms in, the arrows orbit.

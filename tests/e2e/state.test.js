@@ -74,6 +74,22 @@ describe('one state in Chromium', () => {
     await commit({ scene: { material: { alpha: 10 } } });
   });
 
+  it('d switches on the difference map chosen last, and off', async () => {
+    await page.evaluate(() => document.activeElement?.blur());
+    await page.keyboard.press('d');
+    expect(await page.evaluate(() => window.lab.view.difference)).toBe('Gouraud vs Phong'); // at first
+    await page.keyboard.press('d');
+    await openFolders();
+    await (await control('difference map', 'select')).select('flat vs Phong');
+    await page.evaluate(() => document.activeElement?.blur());
+    await page.keyboard.press('d');
+    expect(await page.evaluate(() => window.lab.view.difference)).toBe('off');
+    await page.keyboard.press('d');
+    expect(await page.evaluate(() => window.lab.view.difference)).toBe('flat vs Phong');
+    await page.keyboard.press('d');
+    await settled();
+  });
+
   it('announces a change of mode or layout in the status region, and not every frame', async () => {
     await page.evaluate(() => document.activeElement?.blur());
     expect(await page.$eval('#status', (el) => [el.getAttribute('role'), el.getAttribute('aria-live')])).toEqual(['status', 'polite']);
