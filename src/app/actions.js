@@ -13,8 +13,19 @@ import { chooseCheapest } from './auto.js';
 
 export const SCENE_FILE_LIMIT = 1048576; // bytes: a scene file is a few hundred
 
-// Lights added from the panel: tints that tell them apart, placed around the view direction.
-const TINTS = [[1, 0.9, 0.75], [0.75, 0.85, 1], [0.8, 1, 0.8], [1, 0.8, 0.95], [1, 1, 0.7], [0.7, 1, 1], [1, 0.75, 0.75], [0.9, 0.9, 0.9]];
+// Lights added from the panel: saturated hues that tell their highlights and markers apart,
+// placed around the view direction.
+const TINTS = [[1, 0.55, 0.15], [0.25, 0.55, 1], [0.3, 1, 0.35], [1, 0.3, 0.85], [1, 0.9, 0.2], [0.2, 0.95, 1], [1, 0.25, 0.25], [0.65, 0.4, 1]];
+
+/**
+ * How bright a new light is: what the lights already there leave of the picture's range (the
+ * sum of their strongest Id), between 0.25 and 0.6 — so the fourth light added to a lit sphere
+ * does not wash it out white, and a light added to an empty scene still lights it.
+ */
+export function newLightStrength(scene) {
+  const used = scene.lights.filter((L) => L.type !== 'ambient' && L.Id).reduce((s, L) => s + Math.max(...L.Id), 0);
+  return Math.min(0.6, Math.max(0.25, 1 - used));
+}
 
 /**
  * A new light of `type` for `scene`: in view (three quarters of the way to the edge of the
@@ -24,7 +35,8 @@ const TINTS = [[1, 0.9, 0.75], [0.75, 0.85, 1], [0.8, 1, 0.8], [1, 0.8, 0.95], [
  */
 export function newLight(type, scene, wb) {
   const k = scene.lights.filter((L) => L.type !== 'ambient').length;
-  const tint = TINTS[k % TINTS.length].map((x) => 0.7 * x);
+  const strength = newLightStrength(scene);
+  const tint = TINTS[k % TINTS.length].map((x) => Number((strength * x).toFixed(3)));
   if (type === 'ambient') return { type, Ia: [0.1, 0.1, 0.1] };
   const cam = scene.camera;
   const unit = (v) => { const l = Math.hypot(...v); return v.map((x) => x / l); };

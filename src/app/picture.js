@@ -7,7 +7,7 @@ import { lightMarkers } from '../markers.js';
 import { normalLines } from '../normal-overlay.js';
 import { readImage } from '../image.js';
 import { fitCanvas } from './canvas.js';
-import { panes as panesOf, drawnScene, fitView } from './state.js';
+import { panes as panesOf, drawnScene, fitView, markerLights } from './state.js';
 import { createOverlay2d } from './overlay2d.js';
 
 export function createPicture({ store, glc, meshes, difference, canvas, heatCanvas, overlayCanvas, onFrame, onError, onResize }) {
@@ -33,8 +33,9 @@ export function createPicture({ store, glc, meshes, difference, canvas, heatCanv
 
   function markerLines(scene, view, mesh) {
     const r = mesh ? mesh.bounds.radius * Math.max(...scene.transform.scale.map(Math.abs)) : 1;
-    // Switched-off lights keep a grey marker, so they can be found and switched on again.
-    const lights = scene.lights.map((L, k) => (view.lightsOff.includes(k) && L.Id ? { ...L, Id: [0, 0, 0] } : L));
+    // Each light in its own colour; switched-off lights keep a grey marker, so they can be
+    // found and switched on again.
+    const lights = markerLights(scene, view);
     glc.overlayLines('markers', JSON.stringify([lights, r]), () => lightMarkers(lights, { size: 0.04 * r, coneLength: 0.7 * r }));
   }
 

@@ -105,6 +105,21 @@ export function drawnScene(scene, view) {
   return { ...scene, lights: scene.lights.filter((_, k) => !view.lightsOff.includes(k)) };
 }
 
+/**
+ * The lights as their markers draw them: each in its own colour at full brightness (its Id over
+ * its largest component), so a dim light's marker shows its hue as brightly as a strong one's
+ * and two lights of different tints never look alike; a switched-off light has no colour (its
+ * marker is grey, src/markers.js).
+ */
+export function markerLights(scene, view) {
+  return scene.lights.map((L, k) => {
+    if (!L.Id) return L;
+    const top = Math.max(...L.Id);
+    const Id = view.lightsOff.includes(k) || !(top > 0) ? [0, 0, 0] : L.Id.map((x) => x / top);
+    return { ...L, Id };
+  });
+}
+
 /** Why the picture has no shading, or null: no light at all, or ambient light only. */
 export function darkness(scene, view) {
   const on = drawnScene(scene, view).lights;

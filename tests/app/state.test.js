@@ -4,7 +4,7 @@ import { describe, it, expect } from 'vitest';
 import {
   VIEW_DEFAULTS, VIEW_LAYOUTS, LINK_VIEW_KEYS, NO_PITFALL_SET, DIFFERENCES, DIFFERENCE_PAIRS,
   drawPitfalls, anyPitfall, drawnScene, darkness, fitView, panes, paneRect, glare, withScenePitfalls,
-  modeChange, specularChange,
+  modeChange, specularChange, markerLights,
 } from '../../src/app/state.js';
 import { readScene } from '../../src/scene.js';
 import { PITFALL_NAMES, SHADING_MODES } from '../../src/program-features.js';
@@ -235,6 +235,26 @@ describe('modeChange and specularChange', () => {
         expect(next.view.layout).toBe(layout === 'Phong | Blinn-Phong (4α)' ? 'single' : layout);
       }
     }
+  });
+});
+
+describe('markerLights', () => {
+  it('gives each light its hue at full brightness, a switched-off one none, and leaves the scene alone', () => {
+    const s = scene({ lights: [
+      { type: 'ambient', Ia: [0.1, 0.1, 0.1] },
+      { type: 'point', position: [1, 1, 1], Id: [0.25, 0.1, 0.05] },       // dim and warm
+      { type: 'directional', direction: [0, -1, 0], Id: [0.2, 0.4, 0.8] }, // cool
+      { type: 'point', position: [-1, 1, 1], Id: [0.9, 0.9, 0.9] },
+      { type: 'point', position: [0, 1, 1], Id: [0, 0, 0] },
+    ] });
+    const m = markerLights(s, { lightsOff: [3] });
+    expect(m[0]).toBe(s.lights[0]);
+    expect(m[1].Id).toEqual([1, 0.4, 0.2]);
+    expect(m[2].Id).toEqual([0.25, 0.5, 1]);
+    expect(m[3].Id).toEqual([0, 0, 0]); // off
+    expect(m[4].Id).toEqual([0, 0, 0]); // black stays black
+    expect(m[1].position).toEqual([1, 1, 1]);
+    expect(s.lights[1].Id).toEqual([0.25, 0.1, 0.05]);
   });
 });
 

@@ -33,16 +33,17 @@ const button = (label) => page.evaluate((l) => [...document.querySelectorAll('.l
 // Fractions of the picture that are surface (not the background colour) and surface clipped
 // white.
 const exposure = (img, background = [0, 0, 0]) => {
-  let surface = 0, white = 0;
+  let surface = 0, white = 0, pale = 0;
   const bg = background.map((x) => Math.round(x * 255));
   for (let i = 0; i < img.data.length; i += 4) {
     const s = Math.abs(img.data[i] - bg[0]) + Math.abs(img.data[i + 1] - bg[1]) + Math.abs(img.data[i + 2] - bg[2]);
     if (s <= 12) continue;
     surface++;
     if (img.data[i] > 250 && img.data[i + 1] > 250 && img.data[i + 2] > 250) white++;
+    if (Math.min(img.data[i], img.data[i + 1], img.data[i + 2]) > 225) pale++;
   }
   const n = img.width * img.height;
-  return { surface: surface / n, white: white / n };
+  return { surface: surface / n, white: white / n, pale: pale / n };
 };
 
 describe('scenes and lights', () => {
@@ -202,6 +203,45 @@ describe('scenes and lights', () => {
     await settled();
     expect(await page.$eval('#darkness', (el) => el.textContent)).toMatch(/^No lights: the surface reflects nothing/);
     await commit({ view: { lightsOff: [], markers: true } });
+  });
+
+  it('adds lights that keep the picture in range, each told apart by the colour of its highlight and marker', async () => {
+    await page.evaluate(() => window.lab.loadPreset('lost-highlight'));
+    await commit({ view: { layout: 'single', wireframe: 'off', markers: false } });
+    await page.evaluate(() => window.lab.setSize(400, 300));
+    await settled();
+    await page.evaluate(() => document.querySelectorAll('.lil-gui.lil-closed > .lil-title').forEach((t) => t.click()));
+    const before = exposure(await snapshot());
+    // As the tester did: point, point, spot, directional.
+    for (const type of ['point', 'point', 'spot', 'directional']) {
+      await select('new light type', type);
+      await button('add light');
+      await settled();
+    }
+    const after = exposure(await snapshot());
+    console.log(`lost highlight: surface ${(100 * before.surface).toFixed(1)}% of the picture, clipped white ${(100 * before.white).toFixed(2)}% (near white ${(100 * before.pale).toFixed(2)}%) before, ${(100 * after.white).toFixed(2)}% (${(100 * after.pale).toFixed(2)}%) with four lights added`);
+    // The sphere stays shaded: no more than a twentieth of it clipped white or near it.
+    expect(after.white / after.surface).toBeLessThan(0.05);
+    expect(after.pale / after.surface).toBeLessThan(0.05);
+    // Each added light is a hue of its own, and its marker shows it bright (not a pale grey).
+    const { lights } = await page.evaluate(() => window.lab.scene);
+    const hue = (c) => { const m = Math.max(...c); return c.map((x) => x / m); };
+    const added = lights.slice(1).map((L) => hue(L.Id));
+    for (let a = 0; a < added.length; a++) for (let b = 0; b < a; b++) expect(Math.hypot(...added[a].map((x, i) => x - added[b][i])), `lights ${a + 2} and ${b + 2}`).toBeGreaterThan(0.3);
+    // The markers: each light's marker drawn in its hue at full brightness (src/markers.js lifts
+    // a colour c to 0.4 + 0.6 c), found in the picture pixel by pixel.
+    await commit({ view: { markers: true } });
+    await settled();
+    const img = await snapshot();
+    const marker = added.map((h) => h.map((x) => 255 * (0.4 + 0.6 * x)));
+    const seen = added.map(() => 0);
+    for (let i = 0; i < img.data.length; i += 4) {
+      const c = [img.data[i], img.data[i + 1], img.data[i + 2]];
+      marker.forEach((m, k) => { if (m.every((x, j) => Math.abs(x - c[j]) <= 12)) seen[k]++; });
+    }
+    console.log(`saturated marker pixels per added light: ${seen.join(', ')}`);
+    for (const [k, n] of seen.entries()) expect(n, `light ${k + 2}'s marker`).toBeGreaterThan(3);
+    await page.evaluate(() => window.lab.setSize(null));
   });
 
   it('says when a pitfall changes no pixel here, and opens the preset where it does', async () => {
