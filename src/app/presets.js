@@ -101,13 +101,15 @@ export const PRESETS = Object.freeze([
   {
     id: 'light-behind',
     name: 'light behind the surface',
-    teaches: 'A light behind the sphere: i·n < 0 on the side you see. max(i·n, 0) keeps that side at ambient and the i·n > 0 guard keeps it free of highlights; without them (right) it goes darker than ambient and a false highlight appears at the rim.',
+    teaches: 'A light behind the sphere: i·n < 0 on the side you see. max(i·n, 0) keeps that side at ambient and the i·n > 0 guard keeps it free of highlights; without them (right) it goes darker than ambient — black, against the grey background — and a false highlight appears at the rim.',
     scene: {
       mesh: { shape: 'sphere', segments: 64, rings: 32 },
       camera: { eye: [0, 0.3, 3], at: [0, 0, 0], up: [0, 1, 0] },
       material: { ka: white(0.5), kd: white(0.6), ks: white(1), alpha: 4, specular: 'blinn-phong' },
       lights: [point([-1.6, 0.6, -2.2], 0.9, [1, 0, 0], 0.2)],
       shading: 'phong',
+      // Grey, not black: the side the pitfalls darken below ambient (to black) stands out.
+      background: white(0.3),
     },
     view: { layout: 'correct | with pitfalls', pitfalls: { noMax: true, noSpecularGuard: true } },
   },

@@ -244,6 +244,33 @@ describe('scenes and lights', () => {
     await page.evaluate(() => window.lab.setSize(null));
   });
 
+  it('shows "darker than ambient" in the light-behind preset: the pitfalls\' black side stands out from the background', async () => {
+    await page.evaluate(() => window.lab.loadPreset('light-behind'));
+    await commit({ view: { markers: false } });
+    await page.evaluate(() => window.lab.setSize(400, 200));
+    await settled();
+    const s = await page.evaluate(() => window.lab.scene);
+    const img = await snapshot();
+    const bg = s.background.map((x) => Math.round(255 * x));
+    // The lecture's ambient term: ka·Ia, the least a surface point gets with max(i·n, 0).
+    const ambient = Math.round(255 * s.material.ka[0] * s.lights[0].Ia[0]);
+    const count = (x0, x1) => {
+      let seen = 0;
+      for (let y = 0; y < img.height; y++) for (let x = x0; x < x1; x++) {
+        const o = (y * img.width + x) * 4, c = [img.data[o], img.data[o + 1], img.data[o + 2]];
+        const surface = c.some((v, k) => Math.abs(v - bg[k]) > 20);
+        if (surface && Math.max(...c) < ambient - 4) seen++;
+      }
+      return seen;
+    };
+    const [correct, pitfalls] = [count(0, 200), count(200, 400)];
+    console.log(`pixels darker than ambient (${ambient}/255) and told from the background ${bg}: correct pane ${correct}, with the pitfalls ${pitfalls}`);
+    expect(correct).toBe(0);
+    expect(pitfalls).toBeGreaterThan(500);
+    await commit({ view: { markers: true } });
+    await page.evaluate(() => window.lab.setSize(null));
+  });
+
   it('says when a pitfall changes no pixel here, and opens the preset where it does', async () => {
     await page.evaluate(() => window.lab.loadPreset('teapot'));
     await settled();
