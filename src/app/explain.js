@@ -1,12 +1,17 @@
-// Does a pitfall that is switched on change any pixel of the current scene? Each pane is drawn
-// twice into a small offscreen framebuffer, with the pitfall and without it, and the two read
-// back and compared; a pitfall under which no pixel moves by more than 1/255 (rounding) is
-// reported as changing nothing, so the panel can say so and offer a scene where it shows.
-// Measured after the picture settles (a short idle), never while dragging.
+// Does a pitfall that is switched on change any pixel of the current scene, as it is drawn? Each
+// pane is drawn at its own size on screen, with the pitfall and without it, into an offscreen
+// framebuffer and read back and compared; a pitfall under which no pixel moves by more than
+// 1/255 (rounding) is reported as changing nothing, so the panel can say so and offer a scene
+// where it shows. The framebuffer has no multisampling, the canvas does: at a silhouette the
+// canvas shades a pixel whose centre is off the triangle with extrapolated varyings, so there a
+// pitfall can move a pixel by a few 1/255 that this does not see (the default teapot's missing
+// guard: two edge pixels by 2/255 at 959 × 711); the panel says so.
+// The panes are drawn band by band, rows of BAND pixels at a time, each band a short task of its
+// own, after the picture settles (a short idle), never while dragging; a new commit starts over.
 import { PITFALL_NAMES } from '../program-features.js';
 import { panes as panesOf } from './state.js';
 
-const WIDTH = 256;
+const BAND = 64;       // rows drawn and compared per step
 const IDLE_MS = 250;
 
 export function createExplainer({ store, glc, meshes, onEffects }) {
@@ -14,6 +19,7 @@ export function createExplainer({ store, glc, meshes, onEffects }) {
   let fbo = null, tex = null, depth = null, fw = 0, fh = 0;
   let timer = 0;
   let last = '';
+  let running = null; // the measurement under way, one band per task
 
   function target(w, h) {
     if (fbo && gl.isFramebuffer(fbo) && fw === w && fh === h) return fbo;
@@ -34,45 +40,82 @@ export function createExplainer({ store, glc, meshes, onEffects }) {
     return fbo;
   }
 
-  function measure() {
+  /**
+   * The measurement of the current state, as steps: each call of next() draws one band of one
+   * pane twice and compares it; done with { effects, size } (or null: nothing to report now).
+   */
+  function* measurement() {
     const state = store.state;
     const on = PITFALL_NAMES.filter((p) => state.view.pitfalls[p]);
     const mesh = meshes.current;
-    if (!on.length || !mesh || glc.lost) { onEffects({}); return; }
+    if (!on.length || !mesh || glc.lost) return { effects: {}, size: null };
     const canvas = gl.canvas;
-    const ps = panesOf(state, { width: canvas.width, height: canvas.height }).filter((p) => p.kind !== 'correct');
-    const key = JSON.stringify([state.scene, state.view.pitfalls, state.view.lightsOff, state.view.layout, mesh.id, canvas.width, canvas.height]);
-    if (key === last) return;
-    last = key;
-    const w = WIDTH, h = Math.max(16, Math.round((WIDTH * canvas.height) / Math.max(1, ps[0].rect.width)));
-    const gpu = glc.gpuFor(mesh);
-    const a = new Uint8Array(w * h * 4), b = new Uint8Array(w * h * 4);
+    const size = { width: canvas.width, height: canvas.height };
+    const ps = panesOf(state, size).filter((p) => p.kind !== 'correct');
+    const key = JSON.stringify([state.scene, state.view.pitfalls, state.view.lightsOff, state.view.layout, mesh.id, size.width, size.height]);
+    if (key === last) return null; // measured already
+    const H = size.height;
     const effects = {};
-    gl.bindFramebuffer(gl.FRAMEBUFFER, target(w, h));
-    try {
-      for (const name of on) {
-        let changes = false;
-        for (const p of ps) {
-          glc.renderer.draw(gpu, p.scene, { x: 0, y: 0, width: w, height: h, mode: p.mode, pitfalls: p.pitfalls });
-          gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, a);
-          glc.renderer.draw(gpu, p.scene, { x: 0, y: 0, width: w, height: h, mode: p.mode, pitfalls: { ...p.pitfalls, [name]: false } });
-          gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, b);
+    let a = null, b = null;
+    for (const name of on) {
+      let changes = false;
+      for (const p of ps) {
+        const W = p.rect.width;
+        for (let y0 = 0; y0 < H && !changes; y0 += BAND) {
+          const rows = Math.min(BAND, H - y0);
+          if (!a || a.length !== W * rows * 4) { a = new Uint8Array(W * rows * 4); b = new Uint8Array(W * rows * 4); }
+          // The whole pane's frame, W × H, with its viewport moved down so that rows y0 ..
+          // y0 + rows land in the band's framebuffer: only they are rasterized.
+          const view = { x: 0, y: -y0, width: W, height: H, mode: p.mode };
+          gl.bindFramebuffer(gl.FRAMEBUFFER, target(W, rows));
+          try {
+            const gpu = glc.gpuFor(mesh);
+            glc.renderer.draw(gpu, p.scene, { ...view, pitfalls: p.pitfalls });
+            gl.readPixels(0, 0, W, rows, gl.RGBA, gl.UNSIGNED_BYTE, a);
+            glc.renderer.draw(gpu, p.scene, { ...view, pitfalls: { ...p.pitfalls, [name]: false } });
+            gl.readPixels(0, 0, W, rows, gl.RGBA, gl.UNSIGNED_BYTE, b);
+          } catch {
+            return null; // a shader error is the picture's to report
+          } finally {
+            gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+          }
           for (let i = 0; i < a.length && !changes; i++) if (Math.abs(a[i] - b[i]) > 1) changes = true;
-          if (changes) break;
+          yield;
+          if (glc.lost) return null;
         }
-        effects[name] = changes;
+        if (changes) break;
       }
-    } catch {
-      return; // a shader error is the picture's to report
-    } finally {
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      effects[name] = changes;
     }
-    onEffects(effects);
+    return { effects, size, key };
+  }
+
+  function report(result) {
+    if (!result) return;
+    if (result.key) last = result.key; // a state is measured once; an abandoned one is measured again
+    onEffects(result.effects, result.size);
+  }
+
+  /** Measure the current state now, all of it in this task (a test, a caller that must know). */
+  function measure() {
+    running = null;
+    const steps = measurement();
+    let r = steps.next();
+    while (!r.done) r = steps.next();
+    report(r.value);
+  }
+
+  // The idle path: one band per task, so the page stays responsive; a commit abandons it.
+  function step() {
+    if (!running) return;
+    const r = running.next();
+    if (r.done) { running = null; report(r.value); } else setTimeout(step, 0);
   }
 
   store.subscribe(() => {
     clearTimeout(timer);
-    timer = setTimeout(measure, IDLE_MS);
+    running = null;
+    timer = setTimeout(() => { running = measurement(); step(); }, IDLE_MS);
   });
-  return { measure, reset() { last = ''; fbo = null; } };
+  return { measure, reset() { last = ''; fbo = null; running = null; } };
 }

@@ -159,7 +159,7 @@ function start() {
   let panel = null;
   const actions = createActions({ store, meshes, glc, picture, showMessage, hideMessage, getPanel: () => panel, userFiles, files });
   panel = createPanel({ store, host: $('gui-host'), actions, meshChoices: ['sphere', 'ellipsoid', 'torus', 'cube', 'teapot', 'teapot (Bézier patches)', 'bunny', ...objChoices] });
-  createExplainer({ store, glc, meshes, onEffects: (e) => panel.setPitfallEffects(e) });
+  createExplainer({ store, glc, meshes, onEffects: (e, size) => panel.setPitfallEffects(e, size) });
   createUrlView({ store, onLink: (hash) => actions.applyLink(hash) });
   fillHelp();
 

@@ -209,7 +209,7 @@ export function createPanel({ store, host, actions, meshChoices }) {
     offer.addEventListener('click', () => actions.loadPreset(preset.id, { pitfalls: { [name]: true } }));
     note.append(text, none, offer);
     c.domElement.after(note);
-    pitfallNotes[name] = { none, offer };
+    pitfallNotes[name] = { note, none, offer };
   }
   pit.close();
 
@@ -282,13 +282,15 @@ export function createPanel({ store, host, actions, meshChoices }) {
       gui.controllersRecursive().forEach((c) => c.updateDisplay());
     },
     /** effects: { pitfall: true (changes pixels) | false (changes none) | undefined (unknown, or off) }. */
-    setPitfallEffects(effects) {
+    setPitfallEffects(effects, size = null) {
       for (const name of PITFALL_NAMES) {
         const n = pitfallNotes[name];
         const none = effects[name] === false;
         n.none.hidden = !none;
         n.offer.hidden = !none;
-        if (none) n.none.textContent = 'In this scene it changes no pixel.';
+        n.note.dataset.effect = effects[name] === undefined ? '' : effects[name] ? 'changes' : 'none';
+        // What was measured: the picture as drawn, every pixel of it.
+        if (none) n.none.textContent = `In this scene it changes no pixel${size ? ` inside the surface as drawn (${size.width} × ${size.height}: none by more than the 1/255 of rounding; antialiased edges may move by a few 1/255)` : ''}.`;
       }
     },
     /** Open the folder titled `title` (a preset, a message pointing at it). */

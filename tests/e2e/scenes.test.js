@@ -271,6 +271,46 @@ describe('scenes and lights', () => {
     await page.evaluate(() => window.lab.setSize(null));
   });
 
+  it('says a pitfall changes no pixel only where no pixel of the picture as drawn changes (the teapot\'s missing guard at 959 × 711)', async () => {
+    await page.setViewport({ width: 1280, height: 800 });
+    await page.evaluate(() => window.lab.loadPreset('teapot'));
+    await commit({ view: { markers: false, pitfalls: { noSpecularGuard: false } } });
+    await settled();
+    const note = '.pitfall-note[data-pitfall="noSpecularGuard"]';
+    await page.waitForFunction((sel) => document.querySelector(sel).dataset.effect === '', { timeout: 20000 }, note); // measured with it off
+    // The truth, from the picture itself: the canvas with and without the guard, inside the
+    // surface (a pixel whose eight neighbours are surface too), and at its antialiased edge.
+    const changed = await page.evaluate(() => {
+      const a = window.lab.snapshot();
+      window.lab.commit({ view: { pitfalls: { noSpecularGuard: true } } });
+      const b = window.lab.snapshot();
+      const bg = window.lab.scene.background.map((x) => Math.round(255 * x));
+      const { width: w, height: h } = a;
+      const isBg = (x, y) => { const o = (y * w + x) * 4; return [0, 1, 2].every((c) => a.data[o + c] === bg[c]); };
+      let n = 0, edge = 0;
+      for (let y = 1; y < h - 1; y++) for (let x = 1; x < w - 1; x++) {
+        const o = (y * w + x) * 4;
+        let d = 0;
+        for (let c = 0; c < 3; c++) d = Math.max(d, Math.abs(a.data[o + c] - b.data[o + c]));
+        if (d <= 1) continue;
+        let inside = true;
+        for (let dy = -1; dy <= 1; dy++) for (let dx = -1; dx <= 1; dx++) if (isBg(x + dx, y + dy)) inside = false;
+        if (inside) n++; else edge++;
+      }
+      return { n, edge, width: w, height: h };
+    });
+    // What the panel says, once it has measured (after the picture is idle).
+    await page.waitForFunction((sel) => document.querySelector(sel).dataset.effect, { timeout: 20000 }, note);
+    const said = await page.$eval(note, (el) => ({ effect: el.dataset.effect, none: !el.querySelector('.no-effect').hidden, text: el.querySelector('.no-effect').textContent }));
+    console.log(`no guard on the teapot at ${changed.width}×${changed.height}: ${changed.n} pixels inside the surface and ${changed.edge} at its edge change by more than 1/255; the panel says ${said.effect}${said.none ? `: "${said.text}"` : ''}`);
+    expect(said.effect).toBe(changed.n > 0 ? 'changes' : 'none');
+    expect(said.none).toBe(changed.n === 0);
+    // It says what it measured: the picture at the size it is drawn, and where it may not look.
+    if (said.none) expect(said.text).toMatch(new RegExp(`inside the surface as drawn \\(${changed.width} × ${changed.height}:.*antialiased edges`));
+    await commit({ view: { markers: true, pitfalls: { noSpecularGuard: false } } });
+    await page.setViewport({ width: 1024, height: 700 });
+  });
+
   it('says when a pitfall changes no pixel here, and opens the preset where it does', async () => {
     await page.evaluate(() => window.lab.loadPreset('teapot'));
     await settled();
