@@ -3,27 +3,34 @@
 // axis. Canvas 2D; the curves come from the same JS functions the tests use (src/lighting.js).
 import { attenuation } from '../lighting.js';
 
+// The plot's box: the title has a band of its own above it (the curve starts at its top left,
+// where the title was drawn over it), the x label a band below.
+const TOP = 20;
+const top = (pad) => TOP + pad / 4;
+
 function axes(ctx, w, h, pad, title, xLabel) {
   ctx.clearRect(0, 0, w, h);
   ctx.fillStyle = 'rgba(0, 0, 0, 0.55)';
   ctx.fillRect(0, 0, w, h);
   ctx.strokeStyle = '#888';
   ctx.beginPath();
-  ctx.moveTo(pad, pad / 2); ctx.lineTo(pad, h - pad); ctx.lineTo(w - pad / 2, h - pad);
+  ctx.moveTo(pad, top(pad)); ctx.lineTo(pad, h - pad); ctx.lineTo(w - pad / 2, h - pad);
   ctx.stroke();
   ctx.fillStyle = '#ccc';
   ctx.font = '11px system-ui, sans-serif';
-  ctx.fillText(title, pad + 4, pad / 2 + 10);
-  ctx.fillText(xLabel, w - pad / 2 - ctx.measureText(xLabel).width, h - 4);
+  ctx.fillText(title, 4, 14, w - 8);
+  ctx.fillText(xLabel, w - pad / 2 - ctx.measureText(xLabel).width, h - 6);
 }
+
+// The curve's pixel at t in [0, 1] and y in [0, 1] of the box.
+const at = (w, h, pad, t, y) => [pad + t * (w - 1.5 * pad), h - pad - y * (h - pad - top(pad))];
 
 function curve(ctx, w, h, pad, n, f, yMax, color) {
   ctx.strokeStyle = color;
   ctx.beginPath();
   for (let k = 0; k <= n; k++) {
     const t = k / n;
-    const y = Math.min(f(t) / yMax, 1.05);
-    const px = pad + t * (w - 1.5 * pad), py = h - pad - y * (h - 1.5 * pad);
+    const [px, py] = at(w, h, pad, t, Math.min(f(t) / yMax, 1));
     if (k === 0) ctx.moveTo(px, py); else ctx.lineTo(px, py);
   }
   ctx.stroke();
@@ -39,9 +46,9 @@ export function plotAttenuation(canvas, abc, { dMax = 4, distance = null } = {})
   axes(ctx, w, h, pad, `1/(${abc[0]} + ${abc[1]}d + ${abc[2]}d²), up to ${yMax.toFixed(1)}`, `d → ${dMax}`);
   curve(ctx, w, h, pad, 120, (t) => attenuation(abc, t * dMax), yMax, '#ffd060');
   if (distance != null && distance <= dMax) {
-    const px = pad + (distance / dMax) * (w - 1.5 * pad);
+    const [px] = at(w, h, pad, distance / dMax, 0);
     ctx.strokeStyle = '#6cf';
-    ctx.beginPath(); ctx.moveTo(px, pad / 2); ctx.lineTo(px, h - pad); ctx.stroke();
+    ctx.beginPath(); ctx.moveTo(px, top(pad)); ctx.lineTo(px, h - pad); ctx.stroke();
   }
 }
 

@@ -124,6 +124,29 @@ describe('the layout', () => {
     await openApp(page, app.url);
   });
 
+  it('shows the whole falloff plot, its title clear of the curve, and keeps the info bar on one line', async () => {
+    await page.setViewport({ width: 1280, height: 800 });
+    await page.evaluate(() => window.lab.loadPreset('teapot'));
+    await settled();
+    const plot = await page.evaluate(() => {
+      const c = document.getElementById('plot-attenuation'), b = c.getBoundingClientRect();
+      const hit = (x, y) => document.elementFromPoint(x, y) === c;
+      // The curve's colour (#ffd060) in the title's band, the top 18 rows.
+      const d = c.getContext('2d').getImageData(0, 0, c.width, 18).data;
+      let curveInTitle = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i] > 200 && Math.abs(d[i + 1] - 208) < 40 && d[i + 2] < 150) curveInTitle++;
+      return { h: b.height, w: b.width, whole: hit(b.left + 5, b.top + 5) && hit(b.right - 5, b.bottom - 5), curveInTitle };
+    });
+    expect(plot.whole, 'the plot is all in view, not under or cut by anything').toBe(true);
+    expect(plot.h).toBeGreaterThanOrEqual(120);
+    expect(plot.curveInTitle).toBe(0);
+    const bar = await page.evaluate(() => ['infobar', 'panel-toggle', 'formulas-toggle'].map((id) => document.getElementById(id).getBoundingClientRect().height));
+    console.log(`info bar ${bar[0]} px tall, its buttons ${bar[1]} and ${bar[2]} px`);
+    expect(bar[1]).toBeLessThan(28); // one line of 12 px text and its padding
+    expect(bar[2]).toBe(bar[1]);
+    await page.screenshot({ path: path.join(SHOTS, 'plot-1280x800.png') });
+  });
+
   it('keeps the difference map and its legend (a colour bar with numbers) off the captions', async () => {
     await page.setViewport({ width: 1024, height: 768 });
     await page.evaluate(() => window.lab.commit({ view: { difference: 'mode vs exact reference' } }));
@@ -209,6 +232,23 @@ describe('the layout', () => {
     await settled();
     await checkPanes(3);
     await page.screenshot({ path: path.join(SHOTS, 'phone-390x844-split.png') });
+    // The help: nearly the phone's width, its Close button in view.
+    await page.evaluate(() => window.lab.commit({ view: { help: true } }));
+    await settled();
+    const help = await page.evaluate(() => {
+      const b = document.getElementById('help').getBoundingClientRect(), c = document.getElementById('help-close').getBoundingClientRect();
+      return { w: b.width, left: b.left, right: b.right, close: { top: c.top, bottom: c.bottom, hit: document.elementFromPoint(c.left + c.width / 2, c.top + c.height / 2)?.id }, vw: innerWidth, vh: innerHeight };
+    });
+    console.log(`phone help: ${help.w} px wide of ${help.vw}`);
+    expect(help.w).toBeGreaterThanOrEqual(0.85 * help.vw);
+    expect(help.left).toBeGreaterThanOrEqual(0);
+    expect(help.right).toBeLessThanOrEqual(help.vw);
+    expect(help.close.bottom).toBeLessThanOrEqual(help.vh);
+    expect(help.close.hit).toBe('help-close');
+    await page.screenshot({ path: path.join(SHOTS, 'phone-390x844-help.png') });
+    await page.tap('#help-close');
+    await settled();
+    expect(await page.$eval('#help', (el) => el.hidden)).toBe(true);
   });
 
   it('logged no console error', () => {
