@@ -114,22 +114,3 @@ export function caseCalls(spec, { args = 'mesh' } = {}) {
 export function encodeArgs(args) {
   return args.map((a) => (ArrayBuffer.isView(a) ? { typed: a.constructor.name, data: Array.from(a) } : a));
 }
-
-/** A function's return value as numbers, or a description of why it is not a list of numbers. */
-export function outcomeOf(result) {
-  if (result === null || typeof result !== 'object' || typeof result.length !== 'number') {
-    return { type: result === null ? 'null' : result === undefined ? 'undefined (nothing)' : typeof result === 'object' ? 'an object that is not an array' : `a ${typeof result}` };
-  }
-  const n = Math.min(result.length, 1e7);
-  const values = new Array(n);
-  for (let k = 0; k < n; k++) {
-    const x = result[k];
-    if (typeof x !== 'number') return { type: `an array whose element ${k} is ${Array.isArray(x) ? 'an array' : typeof x} (expected a flat list of numbers)` };
-    values[k] = x;
-  }
-  return { values };
-}
-
-/** Values with NaN and the infinities as strings, for JSON; and back. */
-export const encodeNumbers = (values) => values.map((x) => (Number.isFinite(x) ? x : String(x)));
-export const decodeNumbers = (values) => values.map((x) => (typeof x === 'number' ? x : Number(x)));

@@ -120,3 +120,34 @@ export function checkShaderFile(name, text, { stage = null, limit = SHADER_SIZE_
 export function stageOf(name) {
   return name.endsWith('.vert') ? 'vertex' : name.endsWith('.frag') ? 'fragment' : null;
 }
+
+/**
+ * A program that did not draw, as a verdict the batch (src/node/grade.js) and the page
+ * (src/practice/grade-glsl.js) word alike: `error` is the GPU worker's { kind: 'compile' |
+ * 'preprocess' | 'timeout' | ..., ... }, `names` the tagged files' names (tagFiles), `files` the
+ * exercise's (the student's) files. Returns { reason, message, marks }: marks are the editor's
+ * [{ file, line, severity, message }] (line null: the file's first line).
+ */
+export function drawFailure(error, names, files) {
+  const e = error;
+  if (e.kind === 'compile') {
+    if (e.stage === 'link') {
+      const log = untag(String(e.log ?? '')).trim();
+      return { reason: 'compile', message: `does not link: the vertex and the fragment shader compile, but do not fit together. A uniform or varying declared in both with different types, or a name the lab already uses (u_, a_ and v_ names are the lab's), does this.${log ? `\nThe driver says: ${log.slice(0, 600)}` : ' (The driver gave no message.)'}`, marks: [] };
+    }
+    const messages = explainLog(e.log, e.source, names, e.lineOffset ?? 0);
+    const mine = messages.filter((m) => files.includes(m.file));
+    const shown = (mine.length ? mine : messages).slice(0, 8);
+    const lead = mine.length ? ''
+      : shown.some((m) => m.file) ? `the lab's ${shown.find((m) => m.file).file} no longer compiles with your ${files.join(', ')} (a declaration it needs was renamed, removed or redefined, or a brace of yours is unbalanced):\n`
+        : `at the end of the program, after your ${files.join(', ')}: look for an unclosed { or ( in it:\n`;
+    const clash = shown.some((m) => /redefinition|already (has a body|defined)/i.test(m.message))
+      ? '\n(A name declared twice: u_, a_ and v_ names, and lighting, phongReflection, attenuation, Material, are the lab\'s. Rename yours.)' : '';
+    // The editor marks the student's own lines; a message about the lab's lines (or none) goes on their file's first line.
+    const marks = mine.length ? mine : [{ file: files[0], line: null, severity: 'error', message: `${lead}${formatMessages(shown)}`.trim() }];
+    return { reason: 'compile', message: `does not compile (${e.stage} shader ${e.file}):\n${lead}${formatMessages(shown)}${clash}`, marks };
+  }
+  if (e.kind === 'preprocess') return { reason: 'compile', message: untag(e.message), marks: [] };
+  if (e.kind === 'timeout') return { reason: 'timeout', message: `${e.message}: a loop that runs too long (the GPU runs the fragment shader once per pixel), or one that never ends`, marks: [] };
+  return { reason: e.kind, message: e.message, marks: [] };
+}

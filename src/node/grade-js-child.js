@@ -10,12 +10,13 @@
 // "@@<nonce> <json>", where json is { values } (NaN and the infinities as strings), { type }
 // (not a list of numbers) or { error, code }. The nonce arrives on stdin, so lines the student's
 // own code prints cannot pass for results; "@@<nonce> call k" before each call lets the parent say
-// which call hung. Self-contained on purpose: importing the lab's modules would need more reads.
+// which call hung. It imports only src/grade/outcome.js (what a result is, the page's rule too),
+// which imports nothing: the sandbox lets it read that file and its own script, nothing more.
 import { writeSync } from 'node:fs';
+import { outcomeOf, encodeNumber } from '../grade/outcome.js';
 
 // Kept before any student code runs, which may replace the globals.
 const stringify = JSON.stringify;
-const isView = ArrayBuffer.isView;
 function write(text) {
   const buf = Buffer.from(`${text}\n`);
   for (let at = 0; at < buf.length;) {
@@ -30,22 +31,6 @@ function describeError(err) {
   if (err.code === 'ERR_ACCESS_DENIED') message = `${message} (${err.permission ?? 'permission'}${err.resource ? `: ${err.resource}` : ''})`;
   const at = /data:text\/javascript[^:]*:(\d+):(\d+)/.exec(String(err.stack ?? ''));
   return { error: `${err.name ?? 'Error'}: ${message}${at ? ` (at line ${at[1]})` : ''}`, code: typeof err.code === 'string' ? err.code : undefined };
-}
-
-function outcomeOf(result) {
-  if (result !== null && typeof result === 'object' && typeof result.then === 'function') return { type: 'a Promise (return the array itself, not a promise)' };
-  if (result === null || typeof result !== 'object' || typeof result.length !== 'number') {
-    return { type: result === null ? 'null' : result === undefined ? 'undefined (nothing)' : typeof result === 'object' ? 'an object that is not an array' : `a ${typeof result}` };
-  }
-  const n = result.length;
-  if (!(n >= 0 && n <= 1e6)) return { type: `an array of ${n} elements (too many)` };
-  const values = new Array(n);
-  for (let k = 0; k < n; k++) {
-    const x = result[k];
-    if (typeof x !== 'number') return { type: `an array whose element ${k} is ${Array.isArray(x) || isView(x) ? 'an array' : typeof x} (expected a flat list of numbers)` };
-    values[k] = Number.isFinite(x) ? x : String(x);
-  }
-  return { values };
 }
 
 function decodeArg(a) {
@@ -79,7 +64,7 @@ for (let k = 0; k < calls.length; k++) {
   else if (typeof m.module[c.name] !== 'function') out = { error: `${c.file} does not export a function named ${c.name} (export function ${c.name}(...) { ... })`, structural: true };
   else {
     try {
-      out = outcomeOf(m.module[c.name](...c.args.map(decodeArg)));
+      out = outcomeOf(m.module[c.name](...c.args.map(decodeArg)), encodeNumber);
     } catch (err) {
       out = describeError(err);
     }

@@ -1,6 +1,7 @@
 // Running a student's JavaScript: one child process per submission, under Node's permission
-// model. The child (src/node/grade-js-child.js) may read its own script and nothing else: the
-// student's sources arrive on stdin, so no file of the submission, of another student or of the
+// model. The child (src/node/grade-js-child.js) may read its own script and the one lab module it
+// imports (src/grade/outcome.js, which imports nothing), and nothing else: the student's sources
+// arrive on stdin, so no file of the submission, of another student or of the
 // instructor is readable; no --allow-fs-write, --allow-child-process or --allow-worker, so
 // writing a file, spawning a process or starting a thread is refused (ERR_ACCESS_DENIED). A
 // wall-clock limit kills it (SIGKILL), --max-old-space-size bounds its heap, and what it prints
@@ -12,6 +13,7 @@ import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
 const CHILD = fileURLToPath(new URL('./grade-js-child.js', import.meta.url));
+const CHILD_IMPORTS = [fileURLToPath(new URL('../grade/outcome.js', import.meta.url))];
 const OUTPUT_LIMIT = 8 * 1024 * 1024;
 // --max-old-space-size bounds V8's heap but not typed arrays' memory, which a student's code can
 // ask for by the gigabyte: where util-linux's prlimit is there (Debian, Ubuntu), the child's
@@ -20,7 +22,8 @@ const PRLIMIT = ['/usr/bin/prlimit', '/bin/prlimit'].find((p) => existsSync(p)) 
 
 /** The command line the sandbox runs (for the docs and the tests). */
 export function sandboxArgs({ memoryMb = 256 } = {}) {
-  return ['--experimental-permission', `--allow-fs-read=${CHILD}`, `--max-old-space-size=${memoryMb}`, '--disable-warning=ExperimentalWarning', CHILD];
+  // One --allow-fs-read per file: Node 20 reads a comma in it as part of the path.
+  return ['--experimental-permission', ...[CHILD, ...CHILD_IMPORTS].map((f) => `--allow-fs-read=${f}`), `--max-old-space-size=${memoryMb}`, '--disable-warning=ExperimentalWarning', CHILD];
 }
 
 /**

@@ -14,21 +14,16 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { serialize, deserialize } from 'node:v8';
 import { SHADER_FILES } from '../shaders.js';
-import { faceNormals, vertexNormals } from '../normals.js';
-import { lookAtInverse } from '../camera.js';
 import { gradeImages, invisibleMistakes } from '../grade/images.js';
-import { gradeValues, sameValues } from '../grade/values.js';
 import { nameMistakes } from '../grade/diagnosis.js';
-import { caseCalls, encodeArgs, outcomeOf, decodeNumbers } from '../grade/cases.js';
-import { checkShaderFile, stageOf, tagFiles, explainLog, formatMessages, untag, SHADER_SIZE_LIMIT } from '../grade/glsl.js';
+import { encodeArgs } from '../grade/cases.js';
+import { decodeNumbers } from '../grade/outcome.js';
+import { JS_SIZE_LIMIT, labCase, concatOutcomes, invisibleCases, stoppedOutcome, notRun, stoppedIn, caseVerdicts } from '../grade/js.js';
+import { checkShaderFile, stageOf, tagFiles, explainLog, formatMessages, drawFailure, SHADER_SIZE_LIMIT } from '../grade/glsl.js';
 import { pointsEach } from '../grade/exercise.js';
 import { createPool } from './grade-pool.js';
 import { runSandboxed } from './grade-sandbox.js';
 
-/** The lab's own implementations: what a JS exercise's results are held against. */
-export const LAB_FUNCTIONS = Object.freeze({ faceNormals, vertexNormals, lookAtInverse });
-
-const JS_SIZE_LIMIT = 256 * 1024;
 const JSON_SUBMISSION_LIMIT = 4 * 1024 * 1024;
 
 const hash = (x) => createHash('sha256').update(JSON.stringify(x)).digest('hex');
@@ -167,21 +162,12 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
   // JS references: the lab's functions in this process, and the mistakes in one sandbox run.
   const jsRefs = new Map();
   for (const ex of js) {
-    const fn = LAB_FUNCTIONS[ex.fn.name];
-    if (!fn) throw new Error(`exercise ${ex.id}: the lab has no function ${ex.fn.name} to grade against (${Object.keys(LAB_FUNCTIONS).join(', ')})`);
-    const cases = ex.cases.map((c) => {
-      const { calls, expect } = caseCalls(c, { args: ex.fn.args });
-      const outcomes = calls.map((args) => {
-        try {
-          const o = outcomeOf(fn(...args));
-          return expect === 'throws' ? { error: 'returned', values: o.values } : o;
-        } catch (err) {
-          return expect === 'throws' ? { throws: true } : { error: err.message };
-        }
-      });
-      if (outcomes.some((o) => o.error !== undefined)) throw new Error(`exercise ${ex.id}, case "${c.name}": the lab's ${ex.fn.name} ${expect === 'throws' ? 'does not throw' : 'throws'} on it`);
-      return { spec: c, calls: calls.map(encodeArgs), expect, reference: concat(outcomes) };
-    });
+    let cases;
+    try {
+      cases = ex.cases.map((c) => labCase(ex, c)).map((c) => ({ ...c, calls: c.calls.map(encodeArgs) }));
+    } catch (err) {
+      throw new Error(`exercise ${ex.id}${/^case /.test(err.message) ? ', ' : ': '}${err.message}`);
+    }
     jsRefs.set(ex.id, { cases, mistakes: [] });
   }
   if (js.some((ex) => ex.mistakes.length)) {
@@ -203,8 +189,8 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
     });
     for (const ex of js) {
       const r = jsRefs.get(ex.id);
-      r.mistakes = ex.mistakes.map((m) => ({ ...m, outcomes: ex.cases.map((_, ci) => concat(got.get(`${ex.id}|${m.id}|${ci}`).map(decodeOutcome))) }));
-      r.invisible = r.cases.map((c, ci) => r.mistakes.filter((m) => (c.expect === 'throws' ? m.outcomes[ci].error !== undefined : sameValues(m.outcomes[ci], c.reference, ex.tolerance))).map((m) => m.id));
+      r.mistakes = ex.mistakes.map((m) => ({ ...m, outcomes: ex.cases.map((_, ci) => concatOutcomes(got.get(`${ex.id}|${m.id}|${ci}`).map(decodeOutcome))) }));
+      r.invisible = invisibleCases(ex, r.cases, r.mistakes);
     }
   }
 
@@ -243,25 +229,9 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
       glslCache.set(key, result);
     }
     if (result.error) {
-      const e = result.error;
-      if (e.kind === 'compile') {
-        if (e.stage === 'link') {
-          const log = untag(String(e.log ?? '')).trim();
-          return failAll(ex, names, 'compile', `does not link: the vertex and the fragment shader compile, but do not fit together. A uniform or varying declared in both with different types, or a name the lab already uses (u_, a_ and v_ names are the lab's), does this.${log ? `\nThe driver says: ${log.slice(0, 600)}` : ' (The driver gave no message.)'}`);
-        }
-        const messages = explainLog(e.log, e.source, result.names, e.lineOffset ?? 0);
-        const mine = messages.filter((m) => ex.files.includes(m.file));
-        const shown = (mine.length ? mine : messages).slice(0, 8);
-        const lead = mine.length ? ''
-          : shown.some((m) => m.file) ? `the lab's ${shown.find((m) => m.file).file} no longer compiles with your ${ex.files.join(', ')} (a declaration it needs was renamed, removed or redefined, or a brace of yours is unbalanced):\n`
-            : `at the end of the program, after your ${ex.files.join(', ')}: look for an unclosed { or ( in it:\n`;
-        const clash = shown.some((m) => /redefinition|already (has a body|defined)/i.test(m.message))
-          ? '\n(A name declared twice: u_, a_ and v_ names, and lighting, phongReflection, attenuation, Material, are the lab\'s. Rename yours.)' : '';
-        return failAll(ex, names, 'compile', `does not compile (${e.stage} shader${e.stage === 'link' ? '' : ` ${e.file}`}):\n${lead}${formatMessages(shown)}${clash}`);
-      }
-      if (e.kind === 'preprocess') return failAll(ex, names, 'compile', untag(e.message));
-      if (e.kind === 'timeout') { stats.timeouts++; return failAll(ex, names, 'timeout', `${e.message}: a loop that runs too long (the GPU runs the fragment shader once per pixel), or one that never ends`); }
-      return failAll(ex, names, e.kind, e.message);
+      if (result.error.kind === 'timeout') stats.timeouts++;
+      const { reason, message } = drawFailure(result.error, result.names, ex.files);
+      return failAll(ex, names, reason, message);
     }
     const ref = refs.get(ex.id);
     const max = pointsEach(ex);
@@ -296,12 +266,11 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
       if (!run.failure) break;
       const at = run.failure.call;
       const culprit = at !== null && at !== undefined ? pending[at] : null;
-      const what = culprit ? `${culprit.name} on the case "${culprit.ex.cases[culprit.ci].name}"` : `loading ${run.failure.loading ?? 'the module'}`;
-      const failed = { error: `${what} ${run.failure.message}`, code: run.failure.kind, harness: true };
+      const failed = stoppedOutcome(run.failure, culprit ? stoppedIn(culprit.ex, culprit.ex.cases[culprit.ci].name) : `loading ${run.failure.loading ?? 'the module'}`);
       const next = [];
       for (const c of pending) {
         if (outcomes.has(c)) continue;
-        if (c === culprit || (culprit && c.name === culprit.name && c.file === culprit.file) || (!culprit && c.file === (run.failure.loading ?? c.file))) outcomes.set(c, { ...failed, error: c === culprit || !culprit ? failed.error : `not run: ${failed.error}` });
+        if (c === culprit || (culprit && c.name === culprit.name && c.file === culprit.file) || (!culprit && c.file === (run.failure.loading ?? c.file))) outcomes.set(c, c === culprit || !culprit ? { ...failed } : notRun(failed));
         else next.push(c);
       }
       if (next.length === pending.length) { for (const c of next) outcomes.set(c, failed); break; }
@@ -311,17 +280,8 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
       if (out.has(ex.id)) continue;
       const ref = jsRefs.get(ex.id);
       const max = pointsEach(ex);
-      const studentOf = (ci) => concat(calls.filter((x) => x.ex === ex && x.ci === ci).sort((a, b) => a.k - b.k).map((x) => outcomes.get(x) ?? { error: 'not run', harness: true }));
-      // A function that throws on every input does not "throw where there is no answer".
-      const answersSomewhere = ref.cases.some((c, ci) => c.expect !== 'throws' && studentOf(ci).error === undefined);
-      const verdicts = nameMistakes(ref.cases.map((c, ci) => {
-        const student = studentOf(ci);
-        if (c.expect === 'throws' && !answersSomewhere && student.error !== undefined) student.throwsEverywhere = true;
-        const mistakes = ref.mistakes.map((m) => ({ ...m, outcome: m.outcomes[ci] }));
-        return c.expect === 'throws'
-          ? gradeValues(student, { throws: true }, [], {})
-          : gradeValues(student, c.reference, mistakes, { tolerance: ex.tolerance, item: ex.fn.item, label: labelOf(ex, c), short: (k) => `${ex.fn.per} ${k}`, partialCredit: ex.partialCredit });
-      }), ref.invisible ?? []);
+      const studentOf = (ci) => concatOutcomes(calls.filter((x) => x.ex === ex && x.ci === ci).sort((a, b) => a.k - b.k).map((x) => outcomes.get(x) ?? { error: 'not run', harness: true }));
+      const verdicts = caseVerdicts(ex, ref, studentOf);
       out.set(ex.id, ref.cases.map((c, ci) => entry(ex, c.spec.name, max, verdicts[ci])));
     }
     return out;
@@ -370,23 +330,6 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
 function decodeOutcome(o) {
   if (!o) return { error: 'no result' };
   return o.values ? { values: decodeNumbers(o.values) } : o;
-}
-
-// The outcomes of a case's calls as one: their numbers in order, or the first failure.
-function concat(outcomes) {
-  const bad = outcomes.find((o) => o.values === undefined);
-  if (bad) return bad;
-  return { values: outcomes.flatMap((o) => o.values) };
-}
-
-function labelOf(ex, c) {
-  const per = ex.fn.per;
-  if (ex.fn.args === 'camera') {
-    const calls = caseCalls(c.spec, { args: 'camera' }).calls;
-    const v = (a) => `(${a.map((x) => Number(x.toFixed(3))).join(', ')})`;
-    return (k) => `${per} ${k} (eye ${v(calls[k][0])}, at ${v(calls[k][1])}, up ${v(calls[k][2])})`;
-  }
-  return (k) => `${per} ${k}`;
 }
 
 /** Submissions from paths: names from the folder (or file) names, made unique. */

@@ -2,13 +2,13 @@
 // every verdict from the pure core (src/grade), exactly as the batch grader (src/node/grade.js)
 // makes them: the reference is the lab's own shaders on each scene (with coverage), each known
 // mistake is drawn once, the student's program is drawn with their files over the lab's, and
-// gradeImages + nameMistakes decide. The wording of a verdict that is not a picture (does not
-// compile, does not link, time limit) follows src/node/grade.js's, so the page and the batch say
-// the same thing about the same file.
+// gradeImages + nameMistakes decide. A verdict that is not a picture (does not compile, does not
+// link, time limit) is src/grade/glsl.js drawFailure's, the batch's own, so the page and the
+// batch say the same thing about the same file.
 import { SHADER_FILES } from '../shaders.js';
 import { gradeImages, invisibleMistakes } from '../grade/images.js';
 import { nameMistakes } from '../grade/diagnosis.js';
-import { checkShaderFile, stageOf, tagFiles, explainLog, formatMessages, untag } from '../grade/glsl.js';
+import { checkShaderFile, stageOf, tagFiles, drawFailure } from '../grade/glsl.js';
 import { pointsEach } from '../grade/exercise.js';
 
 const scenesOf = (ex, extra = {}) => ex.scenes.map((s) => ({ scene: s.scene, width: s.width, height: s.height, ...extra }));
@@ -66,27 +66,8 @@ export async function gradeGlsl(gpu, ex, refs, files, { limitMs } = {}) {
   const result = await gpu.render({ files: tagged.files, scenes: scenesOf(ex), limitMs, latest: 'student' });
   if (result.superseded) return result;
   if (result.error) {
-    const e = result.error;
-    if (e.kind === 'compile') {
-      if (e.stage === 'link') {
-        const log = untag(String(e.log ?? '')).trim();
-        return failAll(ex, 'compile', `does not link: the vertex and the fragment shader compile, but do not fit together. A uniform or varying declared in both with different types, or a name the lab already uses (u_, a_ and v_ names are the lab's), does this.${log ? `\nThe driver says: ${log.slice(0, 600)}` : ' (The driver gave no message.)'}`);
-      }
-      const messages = explainLog(e.log, e.source, tagged.names, e.lineOffset ?? 0);
-      const mine = messages.filter((m) => ex.files.includes(m.file));
-      const shown = (mine.length ? mine : messages).slice(0, 8);
-      const lead = mine.length ? ''
-        : shown.some((m) => m.file) ? `the lab's ${shown.find((m) => m.file).file} no longer compiles with your ${ex.files.join(', ')} (a declaration it needs was renamed, removed or redefined, or a brace of yours is unbalanced):\n`
-          : `at the end of the program, after your ${ex.files.join(', ')}: look for an unclosed { or ( in it:\n`;
-      const clash = shown.some((m) => /redefinition|already (has a body|defined)/i.test(m.message))
-        ? '\n(A name declared twice: u_, a_ and v_ names, and lighting, phongReflection, attenuation, Material, are the lab\'s. Rename yours.)' : '';
-      // The editor marks the student's own lines; a message about the lab's lines (or none) goes on their file's first line.
-      const marks = mine.length ? mine : [{ file: ex.files[0], line: null, severity: 'error', message: `${lead}${formatMessages(shown)}`.trim() }];
-      return failAll(ex, 'compile', `does not compile (${e.stage} shader ${e.file}):\n${lead}${formatMessages(shown)}${clash}`, marks);
-    }
-    if (e.kind === 'preprocess') return failAll(ex, 'compile', untag(e.message));
-    if (e.kind === 'timeout') return failAll(ex, 'timeout', `${e.message}: a loop that runs too long (the GPU runs the fragment shader once per pixel), or one that never ends`);
-    return failAll(ex, e.kind, e.message);
+    const { reason, message, marks } = drawFailure(result.error, tagged.names, ex.files);
+    return failAll(ex, reason, message, marks);
   }
   const max = pointsEach(ex);
   const verdicts = nameMistakes(ex.scenes.map((s, k) => {

@@ -2,18 +2,10 @@
 // (js-worker.js: no DOM, no page access, terminated at the time limit), their results are held
 // against the lab's own implementation (src/normals.js, src/camera.js) with the pure core's
 // gradeValues, and known mistakes are named across cases (diagnosis.js), as the batch grader
-// does (src/node/grade.js gradeJs): a call that hangs is charged to its case, and the calls
-// after it are not run.
-import { faceNormals, vertexNormals } from '../normals.js';
-import { lookAtInverse } from '../camera.js';
-import { caseCalls, outcomeOf } from '../grade/cases.js';
-import { gradeValues, sameValues } from '../grade/values.js';
-import { nameMistakes } from '../grade/diagnosis.js';
+// does (src/node/grade.js gradeJs), with the same rules (src/grade/js.js): a call that hangs is
+// charged to its case, and the calls after it are not run.
+import { JS_SIZE_LIMIT, labCase, concatOutcomes, invisibleCases, stoppedOutcome, notRun, stoppedIn, caseVerdicts } from '../grade/js.js';
 import { pointsEach } from '../grade/exercise.js';
-
-/** The lab's own implementations (src/node/grade.js LAB_FUNCTIONS). */
-const LAB_FUNCTIONS = Object.freeze({ faceNormals, vertexNormals, lookAtInverse });
-const JS_SIZE_LIMIT = 256 * 1024;
 
 /**
  * Run `modules` ({ file: text }) on `calls` in a fresh worker. Resolves { outcomes (per call,
@@ -45,51 +37,19 @@ export function runInWorker(modules, calls, { limitMs = 2000 } = {}) {
   });
 }
 
-// The outcomes of a case's calls as one: their numbers in order, or the first failure.
-function concat(outcomes) {
-  const bad = outcomes.find((o) => o.values === undefined);
-  if (bad) return bad;
-  return { values: outcomes.flatMap((o) => o.values) };
-}
-
-function labelOf(ex, spec) {
-  const per = ex.fn.per;
-  if (ex.fn.args === 'camera') {
-    const calls = caseCalls(spec, { args: 'camera' }).calls;
-    const v = (a) => `(${a.map((x) => Number(x.toFixed(3))).join(', ')})`;
-    return (k) => `${per} ${k} (eye ${v(calls[k][0])}, at ${v(calls[k][1])}, up ${v(calls[k][2])})`;
-  }
-  return (k) => `${per} ${k}`;
-}
-
 /** The exercise's references: the lab's results per case, and each known mistake's. */
 export async function prepareJsReferences(ex) {
-  const fn = LAB_FUNCTIONS[ex.fn.name];
-  if (!fn) throw new Error(`the lab has no function ${ex.fn.name} to grade against`);
-  const cases = ex.cases.map((spec) => {
-    const { calls, expect } = caseCalls(spec, { args: ex.fn.args });
-    const outcomes = calls.map((args) => {
-      try {
-        const o = outcomeOf(fn(...args));
-        return expect === 'throws' ? { error: 'returned', values: o.values } : o;
-      } catch (err) {
-        return expect === 'throws' ? { throws: true } : { error: err.message };
-      }
-    });
-    if (outcomes.some((o) => o.error !== undefined)) throw new Error(`case "${spec.name}": the lab's ${ex.fn.name} ${expect === 'throws' ? 'does not throw' : 'throws'} on it`);
-    return { spec, calls, expect, reference: concat(outcomes), label: labelOf(ex, spec) };
-  });
+  const cases = ex.cases.map((spec) => labCase(ex, spec));
   const mistakes = [];
   for (const m of ex.mistakes) {
     const file = ex.files[0];
     const flat = cases.flatMap((c, ci) => c.calls.map((args, k) => ({ ci, k, call: { file, name: ex.fn.name, args } })));
     const run = await runInWorker(m.files, flat.map((x) => x.call), { limitMs: 20_000 });
     if (run.failure) throw new Error(`the known mistake "${m.name}" did not run: ${run.failure.message}`);
-    const outcomes = cases.map((c, ci) => concat(flat.map((x, i) => (x.ci === ci ? run.outcomes[i] : null)).filter(Boolean)));
+    const outcomes = cases.map((c, ci) => concatOutcomes(flat.map((x, i) => (x.ci === ci ? run.outcomes[i] : null)).filter(Boolean)));
     mistakes.push({ ...m, outcomes });
   }
-  const invisible = cases.map((c, ci) => mistakes.filter((m) => (c.expect === 'throws' ? m.outcomes[ci].error !== undefined : sameValues(m.outcomes[ci], c.reference, ex.tolerance))).map((m) => m.id));
-  return { cases, mistakes, invisible };
+  return { cases, mistakes, invisible: invisibleCases(ex, cases, mistakes) };
 }
 
 function entry(name, max, verdict) {
@@ -114,20 +74,11 @@ export async function gradeJs(ex, refs, files, { limitMs = 2000 } = {}) {
   if (run.failure) {
     const at = run.failure.call;
     const culprit = at !== null && at !== undefined ? flat[at] : null;
-    const what = culprit ? `${ex.fn.name} on the case "${refs.cases[culprit.ci].spec.name}"` : `loading ${file}`;
-    const failed = { error: `${what} ${run.failure.message}`, code: run.failure.kind, harness: true };
-    flat.forEach((x, i) => { if (!outcomes[i]) outcomes[i] = i === at || !culprit ? failed : { ...failed, error: `not run: ${failed.error}` }; });
+    const failed = stoppedOutcome(run.failure, culprit ? stoppedIn(ex, refs.cases[culprit.ci].spec.name) : `loading ${file}`);
+    flat.forEach((x, i) => { if (!outcomes[i]) outcomes[i] = i === at || !culprit ? failed : notRun(failed); });
   }
-  const studentOf = (ci) => concat(flat.map((x, i) => (x.ci === ci ? outcomes[i] : null)).filter(Boolean));
-  const answersSomewhere = refs.cases.some((c, ci) => c.expect !== 'throws' && studentOf(ci).error === undefined);
-  const verdicts = nameMistakes(refs.cases.map((c, ci) => {
-    const student = studentOf(ci);
-    if (c.expect === 'throws' && !answersSomewhere && student.error !== undefined) student.throwsEverywhere = true;
-    const mistakes = refs.mistakes.map((m) => ({ ...m, outcome: m.outcomes[ci] }));
-    return c.expect === 'throws'
-      ? gradeValues(student, { throws: true }, [], {})
-      : gradeValues(student, c.reference, mistakes, { tolerance: ex.tolerance, item: ex.fn.item, label: c.label, short: (k) => `${ex.fn.per} ${k}`, partialCredit: ex.partialCredit });
-  }), refs.invisible);
+  const studentOf = (ci) => concatOutcomes(flat.map((x, i) => (x.ci === ci ? outcomes[i] : null)).filter(Boolean));
+  const verdicts = caseVerdicts(ex, refs, studentOf);
   const first = outcomes.find((o) => o?.structural) ?? null;
   // The editor marks each line an error names ("(at line N)": where it was thrown), once.
   const marks = new Map();

@@ -10,12 +10,14 @@
 // In: { nonce, modules: { file: source }, calls: [{ file, name, args }] } (typed arrays as they
 // are). Out, per call: { nonce, call: k } when it starts, { nonce, result: k, outcome } when it
 // is done, then { nonce, done: true }. An outcome is { values } (NaN and the infinities as
-// themselves), { type } (not a list of numbers) or { error, structural? }.
+// themselves), { type } (not a list of numbers) or { error, structural? }: the outcome rule is
+// src/grade/outcome.js, the batch's sandbox's too.
+import { outcomeOf } from '../grade/outcome.js';
+
 const post = self.postMessage.bind(self);
 const createURL = URL.createObjectURL.bind(URL);
 const revokeURL = URL.revokeObjectURL.bind(URL);
 const BlobCtor = Blob;
-const isView = ArrayBuffer.isView;
 
 const TAKEN = ['fetch', 'XMLHttpRequest', 'WebSocket', 'EventSource', 'WebTransport', 'importScripts', 'indexedDB', 'caches', 'Worker', 'SharedWorker', 'BroadcastChannel', 'Request', 'Response'];
 function lockDown() {
@@ -32,22 +34,6 @@ function describeError(err) {
   const message = String(err.message ?? err).slice(0, 500);
   const at = /blob:[^\s)]*?:(\d+):(\d+)/.exec(String(err.stack ?? ''));
   return { error: `${err.name ?? 'Error'}: ${message}${at ? ` (at line ${at[1]})` : ''}` };
-}
-
-function outcomeOf(result) {
-  if (result !== null && typeof result === 'object' && typeof result.then === 'function') return { type: 'a Promise (return the array itself, not a promise)' };
-  if (result === null || typeof result !== 'object' || typeof result.length !== 'number') {
-    return { type: result === null ? 'null' : result === undefined ? 'undefined (nothing)' : typeof result === 'object' ? 'an object that is not an array' : `a ${typeof result}` };
-  }
-  const n = result.length;
-  if (!(n >= 0 && n <= 1e6)) return { type: `an array of ${n} elements (too many)` };
-  const values = new Array(n);
-  for (let k = 0; k < n; k++) {
-    const x = result[k];
-    if (typeof x !== 'number') return { type: `an array whose element ${k} is ${Array.isArray(x) || isView(x) ? 'an array' : typeof x} (expected a flat list of numbers)` };
-    values[k] = x;
-  }
-  return { values };
 }
 
 self.onmessage = async ({ data }) => {

@@ -18,8 +18,7 @@
 // process busy until it ends, while the page itself stays responsive).
 //
 // Pictures are drawn into a float render target, so a colour that is NaN or infinite before it
-// becomes 8 bits can be seen and named; the 8-bit picture is made from it the way the GPU
-// converts to a normalized format (clamp, round to nearest).
+// becomes 8 bits can be seen and named (src/grade/float-target.js, the batch's worker's too).
 //
 // Protocol: in { id, files, scenes: [{ scene, width, height, mode, pitfalls, coverage }],
 // limitMs }; out { id, images: [{ width, height, data, nonFinite, firstNonFinite, coverage?,
@@ -29,6 +28,7 @@ import { createRenderer } from '../renderer.js';
 import { SHADER_FILES } from '../shaders.js';
 import { loadMesh } from '../mesh/load.js';
 import { withNormals } from '../mesh/prepare.js';
+import { floatTargets, floatToImage, otherBackground, addCoverage } from '../grade/float-target.js';
 
 const canvas = new OffscreenCanvas(16, 16);
 const gl = canvas.getContext('webgl', { antialias: false, depth: true, preserveDrawingBuffer: false, powerPreference: 'low-power' });
@@ -36,31 +36,7 @@ const problem = !gl ? 'this browser gives a worker no WebGL context (OffscreenCa
   : !gl.getExtension('OES_texture_float') ? 'this WebGL has no OES_texture_float: NaN output could not be seen' : null;
 const uploader = problem ? null : createRenderer(gl);
 const meshes = new Map(); // scene mesh + normals (JSON) -> { full, pieces: [gpu...], vertexCount }
-const targets = new Map(); // "w x h" -> { fb, pixels }
-
-function target(width, height) {
-  const key = `${width}x${height}`;
-  let t = targets.get(key);
-  if (!t) {
-    const tex = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, tex);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, width, height, 0, gl.RGBA, gl.FLOAT, null);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    const depth = gl.createRenderbuffer();
-    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT16, width, height);
-    const fb = gl.createFramebuffer();
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new Error(`a ${key} float render target is not complete`);
-    t = { fb, pixels: new Float32Array(width * height * 4) };
-    targets.set(key, t);
-  }
-  gl.bindFramebuffer(gl.FRAMEBUFFER, t.fb);
-  return t;
-}
+const target = floatTargets(gl); // each target is made at its first draw
 
 // The scene's mesh, uploaded once, with the pieces the cost is measured on: its first triangle
 // and its first 32 (all of the mesh's vertices stay in the buffers; a draw transforms only the
@@ -75,27 +51,6 @@ async function meshFor(scene) {
     meshes.set(key, m);
   }
   return m;
-}
-
-// Float RGBA (row 0 at the bottom) -> 8-bit RGBA (row 0 at the top), counting non-finite pixels.
-function toImage(px, width, height) {
-  const data = new Uint8Array(width * height * 4);
-  let nonFinite = 0, first = null;
-  for (let y = 0; y < height; y++) {
-    const src = (height - 1 - y) * width * 4, dst = y * width * 4;
-    for (let x = 0; x < width; x++) {
-      const s = src + x * 4, d = dst + x * 4;
-      let bad = false;
-      for (let c = 0; c < 3; c++) {
-        const v = px[s + c];
-        if (!Number.isFinite(v)) bad = true;
-        data[d + c] = Math.round((v > 1 ? 1 : v > 0 ? v : 0) * 255);
-      }
-      data[d + 3] = 255;
-      if (bad) { nonFinite++; if (!first) first = [x, y]; }
-    }
-  }
-  return { width, height, data, nonFinite, firstNonFinite: first };
 }
 
 // One draw, read back: readPixels waits until the GPU has finished it. Returns its time in ms.
@@ -141,8 +96,6 @@ function guardedDraw(renderer, m, scene, opts, budget) {
   throw new Error('unreachable');
 }
 
-const otherBackground = (bg) => bg.map((c) => (c < 0.5 ? c + 0.4 : c - 0.4));
-
 async function run(job) {
   const t0 = performance.now();
   const budget = { deadline: t0 + job.limitMs };
@@ -152,17 +105,11 @@ async function run(job) {
     for (const s of job.scenes) {
       const m = await meshFor(s.scene);
       const opts = { width: s.width, height: s.height, mode: s.mode ?? s.scene.shading, pitfalls: s.pitfalls };
-      const image = toImage(guardedDraw(renderer, m, s.scene, opts, budget).pixels, s.width, s.height);
+      const image = floatToImage(guardedDraw(renderer, m, s.scene, opts, budget).pixels, s.width, s.height);
       if (s.coverage) {
         // Where a pixel changes with the background, nothing was drawn there.
-        const other = toImage(guardedDraw(renderer, m, { ...s.scene, background: otherBackground(s.scene.background) }, opts, budget).pixels, s.width, s.height);
-        const coverage = new Uint8Array(s.width * s.height);
-        for (let k = 0; k < coverage.length; k++) {
-          const o = k * 4;
-          coverage[k] = image.data[o] === other.data[o] && image.data[o + 1] === other.data[o + 1] && image.data[o + 2] === other.data[o + 2] ? 1 : 0;
-        }
-        image.coverage = coverage;
-        image.background = s.scene.background.map((c) => Math.round(Math.min(Math.max(c, 0), 1) * 255));
+        const other = floatToImage(guardedDraw(renderer, m, { ...s.scene, background: otherBackground(s.scene.background) }, opts, budget).pixels, s.width, s.height);
+        addCoverage(image, other, s.scene.background);
       }
       images.push(image);
     }

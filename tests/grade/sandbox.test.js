@@ -33,12 +33,13 @@ beforeAll(async () => {
 afterAll(() => grader?.close());
 
 describe('the JavaScript sandbox', () => {
-  it('runs Node with the permission model on, reading only its own script: no writes, no processes, no threads', () => {
+  it('runs Node with the permission model on, reading only its own script and the outcome rule it imports: no writes, no processes, no threads', () => {
     const args = sandboxArgs();
     expect(args).toContain('--experimental-permission');
     const reads = args.filter((a) => a.startsWith('--allow-fs-read='));
-    expect(reads).toHaveLength(1);
-    expect(reads[0]).toMatch(/grade-js-child\.js$/);
+    expect(reads).toHaveLength(2);
+    expect(reads[0]).toMatch(/src\/node\/grade-js-child\.js$/);
+    expect(reads[1]).toMatch(/src\/grade\/outcome\.js$/);
     expect(args.some((a) => /--allow-(fs-write|child-process|worker|addons)/.test(a))).toBe(false);
     expect(args.some((a) => a.startsWith('--max-old-space-size='))).toBe(true);
   });

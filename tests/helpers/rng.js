@@ -1,12 +1,3 @@
 // A small deterministic generator (mulberry32): the same seed, the same numbers, so a failure
-// reproduces from its seed.
-export function rng(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+// reproduces from its seed. The grader's seeded cases use the same one: src/grade/cases.js owns it.
+export { seeded as rng } from '../../src/grade/cases.js';
