@@ -6,7 +6,8 @@
 //     printed and we stop.
 //  2. node_modules (npm ci) and a working headless-gl build (gl is an optional dependency, so
 //     an install without the X headers skipped it: build it now that they are there).
-//  3. vitest, under xvfb-run -a when there is no display. Extra arguments go to vitest.
+//  3. vitest, under xvfb-run -a when there is no display: the suite, then the browser tests one
+//     file at a time (see runVitest). Extra arguments go to vitest (one run of what they name).
 import { spawnSync } from 'node:child_process';
 import { existsSync, readFileSync, mkdtempSync, mkdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -96,28 +97,46 @@ function install() {
   }
 }
 
-function runVitest() {
+// One vitest run; returns { status, passed, failed, skipped, total } from its JSON report.
+function vitestRun(extra) {
   const report = path.join(mkdtempSync(path.join(tmpdir(), 'shading-lab-test-')), 'vitest.json');
-  const vitest = [path.join(root, 'node_modules', 'vitest', 'vitest.mjs'), 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${report}`, ...process.argv.slice(2)];
+  const vitest = [path.join(root, 'node_modules', 'vitest', 'vitest.mjs'), 'run', '--reporter=default', '--reporter=json', `--outputFile.json=${report}`, ...extra];
   const args = process.env.DISPLAY
     ? [process.execPath, ...vitest]
     : ['xvfb-run', '-a', '-s', '-screen 0 1280x1024x24', process.execPath, ...vitest];
-  if (!process.env.DISPLAY) say('no DISPLAY: running under xvfb-run -a');
   const r = run(args[0], args.slice(1));
+  const out = { status: r.status ?? 1, passed: 0, failed: 0, skipped: 0, total: 0 };
   if (existsSync(report)) {
     const j = JSON.parse(readFileSync(report, 'utf8'));
-    const skipped = (j.numPendingTests ?? 0) + (j.numTodoTests ?? 0);
-    process.stdout.write(`\ntests: ${j.numPassedTests} passed, ${j.numFailedTests} failed${skipped ? `, ${skipped} skipped` : ''}\n`);
-    if (skipped > 0 && r.status === 0) {
-      process.stderr.write('[test] skipped tests do not count as passing\n');
-      process.exit(1);
-    }
-    if (j.numTotalTests === 0) {
-      process.stderr.write('[test] no test ran\n');
-      process.exit(1);
-    }
+    Object.assign(out, { passed: j.numPassedTests, failed: j.numFailedTests, skipped: (j.numPendingTests ?? 0) + (j.numTodoTests ?? 0), total: j.numTotalTests });
   }
-  process.exit(r.status ?? 1);
+  return out;
+}
+
+// The whole suite runs in two phases: everything but the browser tests, in parallel; then the
+// browser tests (tests/e2e), one file at a time, so that what they time on the page (a frame,
+// a long task, a verdict within a second) is not measured beside another file's GPU work on
+// this 2-core machine. With arguments, one run of exactly what they name.
+function runVitest() {
+  if (!process.env.DISPLAY) say('no DISPLAY: running under xvfb-run -a');
+  const given = process.argv.slice(2);
+  const runs = given.length ? [vitestRun(given)] : [
+    vitestRun(['--exclude', 'tests/e2e/**']),
+    vitestRun(['tests/e2e', '--no-file-parallelism']),
+  ];
+  const sum = (k) => runs.reduce((n, r) => n + r[k], 0);
+  const skipped = sum('skipped');
+  process.stdout.write(`\ntests: ${sum('passed')} passed, ${sum('failed')} failed${skipped ? `, ${skipped} skipped` : ''}\n`);
+  const status = runs.every((r) => r.status === 0) ? 0 : 1;
+  if (skipped > 0 && status === 0) {
+    process.stderr.write('[test] skipped tests do not count as passing\n');
+    process.exit(1);
+  }
+  if (sum('total') === 0) {
+    process.stderr.write('[test] no test ran\n');
+    process.exit(1);
+  }
+  process.exit(status);
 }
 
 ensurePackages();
