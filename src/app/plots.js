@@ -63,3 +63,15 @@ export function plotSpot(canvas, exponent, cutoff) {
     return deg > cutoff ? 0 : Math.cos((deg * Math.PI) / 180) ** exponent;
   }, 1, '#ffd060');
 }
+
+/** A plot's place kept with a note in it, for a light that has no such falloff. */
+export function plotNote(canvas, text) {
+  const ctx = canvas.getContext('2d');
+  const { width: w, height: h } = canvas;
+  ctx.clearRect(0, 0, w, h);
+  ctx.fillStyle = 'rgba(0, 0, 0, 0.55)';
+  ctx.fillRect(0, 0, w, h);
+  ctx.fillStyle = '#999';
+  ctx.font = '11px system-ui, sans-serif';
+  ctx.fillText(text, 8, h / 2 + 4, w - 16);
+}

@@ -4,7 +4,7 @@
 import { MODE_CAPTIONS, PITFALL_CAPTIONS, clampsVertexColor } from './captions.js';
 import { panes as panesOf, drawnScene, anyPitfall } from './state.js';
 import { probePixel, projectionOf } from './engine.js';
-import { plotAttenuation, plotSpot } from './plots.js';
+import { plotAttenuation, plotSpot, plotNote } from './plots.js';
 import { SHORTCUTS } from './shortcuts.js';
 import { PITFALL_NAMES } from '../program-features.js';
 
@@ -136,20 +136,26 @@ export function programView(state, renderer) {
   if ($('glsl-fragment').textContent !== current.source.fragment) $('glsl-fragment').textContent = current.source.fragment;
 }
 
-// The falloff plots of the selected light (they mark the distance to the camera's `at`).
+// The falloff plots of the selected light (they mark the distance to the camera's `at`). The
+// section keeps its size whichever light is selected — a light without falloff or cone gets a
+// note in that plot's place — so a click on a light's control, which selects it, never moves
+// the panel under the pointer. Drawn again only when what they show changes.
+let plotted = '';
 export function plotsView(state) {
   const { scene, view } = state;
-  const L = scene.lights[view.selectedLight] ?? scene.lights.find((l) => l.attenuation);
-  const show = view.plots && L && (L.attenuation || L.type === 'spot');
-  $('plots').hidden = !show;
-  if (!show) return;
-  const k = scene.lights.indexOf(L);
-  $('plots-title').textContent = `Light ${k + 1} (${L.type})${view.lightsOff.includes(k) ? ', switched off' : ''}`;
-  const distance = L.position ? Math.hypot(...L.position.map((x, i) => x - scene.camera.at[i])) : null;
-  $('plot-attenuation').hidden = !L.attenuation;
-  if (L.attenuation) plotAttenuation($('plot-attenuation'), L.attenuation, { dMax: Math.max(4, Math.ceil((distance ?? 0) * 1.5)), distance });
-  $('plot-spot').hidden = L.type !== 'spot';
-  if (L.type === 'spot') plotSpot($('plot-spot'), L.exponent, L.cutoff);
+  $('plots').hidden = !view.plots;
+  if (!view.plots) { plotted = ''; return; }
+  const L = scene.lights[view.selectedLight] ?? scene.lights.find((l) => l.attenuation) ?? null;
+  const k = L ? scene.lights.indexOf(L) : -1;
+  const key = JSON.stringify([L, k, view.lightsOff.includes(k), scene.camera.at]);
+  if (key === plotted) return;
+  plotted = key;
+  $('plots-title').textContent = L ? `Light ${k + 1} (${L.type})${view.lightsOff.includes(k) ? ', switched off' : ''}` : 'No light';
+  const distance = L?.position ? Math.hypot(...L.position.map((x, i) => x - scene.camera.at[i])) : null;
+  if (L?.attenuation) plotAttenuation($('plot-attenuation'), L.attenuation, { dMax: Math.max(4, Math.ceil((distance ?? 0) * 1.5)), distance });
+  else plotNote($('plot-attenuation'), !L ? 'no light to plot' : L.type === 'directional' ? 'no falloff: a directional light is infinitely far' : 'no falloff: ambient light is the same everywhere');
+  if (L?.type === 'spot') plotSpot($('plot-spot'), L.exponent, L.cutoff);
+  else plotNote($('plot-spot'), !L ? '' : L.type === 'point' ? 'no cone: a point light shines every way' : L.type === 'directional' ? 'no cone: one direction, everywhere alike' : 'no cone');
 }
 
 // What a screen reader hears: a sentence when something the picture is about changes.

@@ -15,6 +15,7 @@ const NO_VISIBLE_CHANGE = {
   'error budget (/255, p99)': 'a parameter of "choose the cheapest", exercised next; tests/e2e/app.test.js checks its effect',
   'open scene file…': 'opens the system file picker; tests/e2e/scenes.test.js opens scene files through it',
   'save scene file': 'downloads a file; tests/e2e/scenes.test.js reads the scene file back',
+  'at.z': 'after the eye.x, eye.y, at.x and at.y edits before it, eye and at share x and y, so moving at.z slides it along the line of sight: the view direction, hence the picture, stays',
 };
 
 beforeAll(async () => {
@@ -40,9 +41,14 @@ afterAll(async () => {
 });
 
 // The page but the panel's own controls (canvas, overlays, captions, plots, probe, GLSL), as raw
-// RGBA: the lil-gui panel's box is blanked.
+// RGBA: the part of the lil-gui panel in view is blanked (its box runs on below the scrolled
+// host, over the plots and the GLSL, which must count).
 async function view() {
-  const r = await page.evaluate(() => { const b = document.querySelector('.lil-gui.lil-root').getBoundingClientRect(); return { x: Math.floor(b.left), y: Math.floor(b.top), w: Math.ceil(b.width), h: Math.ceil(b.height) }; });
+  const r = await page.evaluate(() => {
+    const b = document.querySelector('.lil-gui.lil-root').getBoundingClientRect(), h = document.getElementById('gui-host').getBoundingClientRect();
+    const top = Math.max(b.top, h.top), bottom = Math.min(b.bottom, h.bottom);
+    return { x: Math.floor(b.left), y: Math.floor(top), w: Math.ceil(b.width), h: Math.ceil(bottom - top) };
+  });
   const png = PNG.sync.read(await page.screenshot());
   for (let y = Math.max(0, r.y); y < Math.min(png.height, r.y + r.h); y++) png.data.fill(0, (y * png.width + Math.max(0, r.x)) * 4, (y * png.width + Math.min(png.width, r.x + r.w)) * 4);
   return png.data;
@@ -112,6 +118,9 @@ describe('every control in the panel', () => {
       // The pitfalls and the lights' highlights show best in Phong shading (no renormalization
       // is Phong's own): look at them there.
       if (c.id.includes('/ Pitfalls /') || c.id.includes('/ Lights /')) await page.evaluate(() => { window.lab.commit({ scene: { shading: 'phong' } }); window.lab.renderNow(); });
+      // A light is removed last, after the switches and the View folder may have turned it, the
+      // markers and the plots off (then its removal shows nothing): it is removed while it shines.
+      if (c.name === 'remove this light') await page.evaluate(() => window.lab.commit({ view: { lightsOff: [] } }));
       await settle();
       const before = await view();
       await act(c.id, c.type);

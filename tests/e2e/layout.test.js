@@ -145,6 +145,17 @@ describe('the layout', () => {
     expect(bar[1]).toBeLessThan(28); // one line of 12 px text and its padding
     expect(bar[2]).toBe(bar[1]);
     await page.screenshot({ path: path.join(SHOTS, 'plot-1280x800.png') });
+    // The plots keep their size whichever light is selected (a click on a light's control
+    // selects it: the panel must not move under the pointer).
+    await page.evaluate(() => window.lab.loadPreset('several-lights'));
+    await settled();
+    const heights = [];
+    for (let k = 0; k < 4; k++) {
+      await page.evaluate((j) => window.lab.commit({ view: { selectedLight: j } }), k);
+      heights.push(await page.evaluate(() => [document.getElementById('plots').getBoundingClientRect().height, document.getElementById('gui-host').getBoundingClientRect().height]));
+    }
+    console.log(`plots and panel heights with the ambient, point, directional and spot light selected: ${JSON.stringify(heights)}`);
+    for (const h of heights) expect(h).toEqual(heights[0]);
   });
 
   it('keeps the difference map and its legend (a colour bar with numbers) off the captions', async () => {
