@@ -43,7 +43,8 @@ export function plotAttenuation(canvas, abc, { dMax = 4, distance = null } = {})
   const pad = 24;
   const f0 = attenuation(abc, 0);
   const yMax = Number.isFinite(f0) ? Math.max(1, Math.min(f0, 4)) : 4;
-  axes(ctx, w, h, pad, `1/(${abc[0]} + ${abc[1]}d + ${abc[2]}d²), up to ${yMax.toFixed(1)}`, `d → ${dMax}`);
+  axes(ctx, w, h, pad, `1/(${abc[0]} + ${abc[1]}d + ${abc[2]}d²)`, `d → ${dMax}`);
+  ctx.fillText(yMax.toFixed(1), 2, top(pad) + 8); // the top of the y axis
   curve(ctx, w, h, pad, 120, (t) => attenuation(abc, t * dMax), yMax, '#ffd060');
   if (distance != null && distance <= dMax) {
     const [px] = at(w, h, pad, distance / dMax, 0);
@@ -73,5 +74,11 @@ export function plotNote(canvas, text) {
   ctx.fillRect(0, 0, w, h);
   ctx.fillStyle = '#999';
   ctx.font = '11px system-ui, sans-serif';
-  ctx.fillText(text, 8, h / 2 + 4, w - 16);
+  // Word-wrapped to the plot's width, centred.
+  const lines = [];
+  for (const word of text.split(' ')) {
+    const last = lines.length ? `${lines[lines.length - 1]} ${word}` : word;
+    if (lines.length && ctx.measureText(last).width <= w - 16) lines[lines.length - 1] = last; else lines.push(word);
+  }
+  lines.forEach((line, k) => ctx.fillText(line, 8, h / 2 + 4 + 14 * (k - (lines.length - 1) / 2)));
 }

@@ -138,7 +138,7 @@ describe('the layout', () => {
       return { h: b.height, w: b.width, whole: hit(b.left + 5, b.top + 5) && hit(b.right - 5, b.bottom - 5), curveInTitle };
     });
     expect(plot.whole, 'the plot is all in view, not under or cut by anything').toBe(true);
-    expect(plot.h).toBeGreaterThanOrEqual(120);
+    expect(plot.h).toBeGreaterThanOrEqual(110); // its whole 140 × 110 canvas
     expect(plot.curveInTitle).toBe(0);
     const bar = await page.evaluate(() => ['infobar', 'panel-toggle', 'formulas-toggle'].map((id) => document.getElementById(id).getBoundingClientRect().height));
     console.log(`info bar ${bar[0]} px tall, its buttons ${bar[1]} and ${bar[2]} px`);
