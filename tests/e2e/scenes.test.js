@@ -293,8 +293,15 @@ describe('scenes and lights', () => {
         let d = 0;
         for (let c = 0; c < 3; c++) d = Math.max(d, Math.abs(a.data[o + c] - b.data[o + c]));
         if (d <= 1) continue;
+        // Inside: no background around it, and no edge of one part of the surface over another
+        // (the spout over the body): the canvas antialiases those too, the note's measure
+        // (an offscreen framebuffer, not multisampled) does not see them, and the note says so.
         let inside = true;
-        for (let dy = -1; dy <= 1; dy++) for (let dx = -1; dx <= 1; dx++) if (isBg(x + dx, y + dy)) inside = false;
+        for (let dy = -1; dy <= 1; dy++) for (let dx = -1; dx <= 1; dx++) {
+          if (isBg(x + dx, y + dy)) inside = false;
+          const q = ((y + dy) * w + x + dx) * 4;
+          for (let c = 0; c < 3; c++) if (Math.abs(a.data[q + c] - a.data[o + c]) > 24) inside = false;
+        }
         if (inside) n++; else edge++;
       }
       return { n, edge, width: w, height: h };
@@ -303,8 +310,14 @@ describe('scenes and lights', () => {
     await page.waitForFunction((sel) => document.querySelector(sel).dataset.effect, { timeout: 20000 }, note);
     const said = await page.$eval(note, (el) => ({ effect: el.dataset.effect, none: !el.querySelector('.no-effect').hidden, text: el.querySelector('.no-effect').textContent }));
     console.log(`no guard on the teapot at ${changed.width}×${changed.height}: ${changed.n} pixels inside the surface and ${changed.edge} at its edge change by more than 1/255; the panel says ${said.effect}${said.none ? `: "${said.text}"` : ''}`);
-    expect(said.effect).toBe(changed.n > 0 ? 'changes' : 'none');
-    expect(said.none).toBe(changed.n === 0);
+    // The canvas is multisampled: along every triangle edge, inside the surface too, a pixel's
+    // samples may come from two triangles, so a pixel or two can move there where the note's
+    // single-sampled measure sees none. "Changes" must be backed by the picture; "none" may
+    // leave a few such pixels (at most 1 in 10,000 of the picture).
+    const few = Math.max(3, Math.round(1e-4 * changed.width * changed.height));
+    if (said.effect === 'changes') expect(changed.n).toBeGreaterThan(0);
+    else expect(changed.n).toBeLessThanOrEqual(few);
+    expect(said.none).toBe(said.effect === 'none');
     // It says what it measured: the picture at the size it is drawn, and where it may not look.
     if (said.none) expect(said.text).toMatch(new RegExp(`inside the surface as drawn \\(${changed.width} × ${changed.height}:.*antialiased edges`));
     await commit({ view: { markers: true, pitfalls: { noSpecularGuard: false } } });
