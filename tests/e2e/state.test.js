@@ -400,7 +400,7 @@ describe('one state in Chromium', () => {
     // exact reference it is compared with still lights every pixel of the torus per light.
     await page.evaluate(() => window.lab.loadPreset('several-lights'));
     await commit({ scene: { shading: 'gouraud' } });
-    const [W, H] = [480, 360];
+    const [W, H] = [640, 480];
     await page.evaluate(([w, h]) => window.lab.setSize(w, h), [W, H]);
     await settled();
     // The long tasks of the page while `run` makes its commits and the page settles.
@@ -432,12 +432,15 @@ describe('one state in Chromium', () => {
       ask(1);
     }, [W, H]);
     // The machine is shared (CI runs the whole suite on two cores), so a task of the page's own
-    // frame can run long however little it does, and longer while a worker takes one of the two
-    // cores. So each round makes the same commits twice on this page: once with the map off and
-    // the same references computed by a worker beside it (the control), once with the exact map
-    // on; the map must add no task over 50 ms beyond the longest of its control. Rounds
-    // alternate which runs first, and the map must pass in most of them (a map that blocks the
-    // main thread, as the reference on the page's own thread below does, fails every round).
+    // frame can run long however little it does — a frame waits for SwiftShader, whose threads
+    // wait for the cores — and longer while a worker takes one of the two cores. So each round
+    // makes the same commits twice on this page: once with the map off and the same references
+    // computed by a worker beside it (the control), once with the exact map on. The controls'
+    // long tasks are what the machine does to these commits without the map; a task of the map's
+    // counts against it when it is over 50 ms and longer than every task the controls showed.
+    // Rounds alternate which runs first, and the map must add none in most of them (a map that
+    // blocks the main thread, as the reference on the page's own thread below does, adds two
+    // tasks a round, each as long as a reference: 2-4 times the controls' longest here).
     const ROUNDS = 5;
     const rounds = [];
     for (let r = 0; r < ROUNDS; r++) {
@@ -455,13 +458,14 @@ describe('one state in Chromium', () => {
       };
       const round = {};
       if (r % 2) { round.control = await control(); round.map = await map(); } else { round.map = await map(); round.control = await control(); }
-      round.allowed = Math.max(50, ...round.control);
-      round.added = round.map.filter((d) => d > round.allowed);
       rounds.push(round);
     }
+    const allowed = Math.max(50, ...rounds.flatMap((r) => r.control));
+    for (const r of rounds) r.added = r.map.filter((d) => d > allowed);
     const ms = (list) => (list.length ? list.map((d) => d.toFixed(0)).join(', ') : 'none');
-    for (const [k, r] of rounds.entries()) console.log(`round ${k + 1}: long tasks with the map off and a worker computing ${ms(r.control)} ms, with the exact map ${ms(r.map)} ms; over ${r.allowed.toFixed(0)} ms: ${ms(r.added)}`);
-    expect(rounds.filter((r) => r.added.length === 0).length, 'rounds in which the map added no task over 50 ms beyond its control').toBeGreaterThan(ROUNDS / 2);
+    for (const [k, r] of rounds.entries()) console.log(`round ${k + 1}: long tasks with the map off and a worker computing ${ms(r.control)} ms, with the exact map ${ms(r.map)} ms`);
+    console.log(`the controls' longest task: ${allowed.toFixed(0)} ms; map tasks longer: ${ms(rounds.flatMap((r) => r.added))}`);
+    expect(rounds.filter((r) => r.added.length === 0).length, 'rounds in which the map added no task over 50 ms beyond the controls').toBeGreaterThan(ROUNDS / 2);
 
     // While it is computed the legend says so.
     await commit({ scene: { material: { alpha: 30 } } });
@@ -492,7 +496,7 @@ describe('one state in Chromium', () => {
     console.log(`the same reference on the page's thread: ${onPage.ms.toFixed(0)} ms, a long task of ${onPage.longest.toFixed(0)} ms`);
     expect(onPage.ms).toBeGreaterThan(50);
     expect(onPage.longest).toBeGreaterThan(50);
-    console.log(`a reference on the page's thread would have gone past the allowance of ${rounds.filter((r) => onPage.longest > r.allowed).length} of the ${ROUNDS} rounds`);
+    console.log(`a reference on the page's thread (${onPage.longest.toFixed(0)} ms) is ${(onPage.longest / allowed).toFixed(1)} times the controls' longest task`);
     // What is shown is the answer for the last state: asking again for it gives the same map.
     await commit({ view: { difference: 'off' } });
     await settled();
