@@ -21,9 +21,11 @@ export function createDifference({ onResult, onProgress, onStale }) {
   let waiters = [];
   let error = null;
 
+  let answers = 0;           // how many answers came back, stale ones too
   worker.onmessage = ({ data }) => {
     if (data.job !== job) return; // a stale answer: a newer request is on its way
     if (data.type === 'progress') { onProgress?.({ stage: data.stage, started }); return; }
+    answers++;
     pendingKey = null;
     if (wantedKey !== null) {
       // Stale: the state changed while it was computed. The next frame sends the newest request.
@@ -122,6 +124,7 @@ export function createDifference({ onResult, onProgress, onStale }) {
   return {
     update,
     get heat() { return heat; },
+    get answers() { return answers; },
     get error() { return error; },
     get pending() { return pendingKey !== null || wantedKey !== null; },
     /** Resolves when no map is being computed or waiting to be. */

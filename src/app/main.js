@@ -252,6 +252,8 @@ function start() {
     snapshot: () => picture.snapshot(),
     /** The difference map on screen: { image, max, mean, differing, scale, what }, or null. */
     get heat() { return difference.heat; },
+    /** How many answers the difference worker has sent back so far (stale ones too). */
+    get differenceAnswers() { return difference.answers; },
     get probe() { return probeResult; },
     get lastFrameMs() { return picture.lastFrameMs; },
     /** The probe at a point of the canvas (client coordinates), as a click would show it. */

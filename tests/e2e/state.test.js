@@ -358,23 +358,25 @@ describe('one state in Chromium', () => {
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
     const first = await page.evaluate(() => ({ ...window.glCalls }));
     const t0 = Date.now();
+    const answered = await page.evaluate(() => window.lab.differenceAnswers);
     for (const alpha of [32, 34, 36]) {
       await commit({ scene: { material: { alpha } } });
       await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
     }
-    const during = await page.evaluate(() => ({ ...window.glCalls }));
+    const [during, answeredDuring] = await page.evaluate(() => [{ ...window.glCalls }, window.lab.differenceAnswers]);
     const loopMs = Date.now() - t0;
     await settled();
     const after = await page.evaluate(() => ({ ...window.glCalls }));
     const { referenceMs } = await page.evaluate(() => window.lab.heat);
-    const busy = loopMs < 0.8 * referenceMs; // the three commits came while the first reference was computed
-    console.log(`GL calls: first request ${JSON.stringify(first)}, after three commits in ${loopMs} ms (a reference takes ${referenceMs.toFixed(0)} ms) ${JSON.stringify(during)}, settled ${JSON.stringify(after)}`);
+    const busy = answeredDuring === answered; // no answer came back while the three commits were made
+    console.log(`GL calls: first request ${JSON.stringify(first)}, after three commits in ${loopMs} ms (a reference takes ${referenceMs.toFixed(0)} ms; ${answeredDuring - answered} answers came back meanwhile) ${JSON.stringify(during)}, settled ${JSON.stringify(after)}`);
     expect(first.readbacks).toBe(1); // picture A for the first request
     if (busy) {
       expect(during).toEqual(first); // nothing drawn or read while the worker computes
       expect(after.readbacks).toBe(2); // and the newest state's picture once it is free: not one per commit
     }
-    expect(after.readbacks).toBeLessThan(4);
+    // Whatever the timing: one readback per answer the worker gave back (and the first), never one per commit.
+    expect(after.readbacks).toBeLessThanOrEqual(2 + answeredDuring - answered);
     expect(await page.evaluate(() => window.lab.heat.what)).toBe('|gouraud − exact|');
     await commit({ view: { difference: 'off' } });
     await settled();
