@@ -354,11 +354,11 @@ describe('one state in Chromium', () => {
       gl.readPixels = (x, y, w, h, ...rest) => { if (w * h > 1) window.glCalls.readbacks++; return read(x, y, w, h, ...rest); };
     });
     // The map on, then three changes while its first answer is computed (each a frame).
+    const answered = await page.evaluate(() => window.lab.differenceAnswers);
     await commit({ view: { difference: 'mode vs exact reference' } });
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
     const first = await page.evaluate(() => ({ ...window.glCalls }));
     const t0 = Date.now();
-    const answered = await page.evaluate(() => window.lab.differenceAnswers);
     for (const alpha of [32, 34, 36]) {
       await commit({ scene: { material: { alpha } } });
       await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
@@ -368,15 +368,16 @@ describe('one state in Chromium', () => {
     await settled();
     const after = await page.evaluate(() => ({ ...window.glCalls }));
     const { referenceMs } = await page.evaluate(() => window.lab.heat);
-    const busy = answeredDuring === answered; // no answer came back while the three commits were made
-    console.log(`GL calls: first request ${JSON.stringify(first)}, after three commits in ${loopMs} ms (a reference takes ${referenceMs.toFixed(0)} ms; ${answeredDuring - answered} answers came back meanwhile) ${JSON.stringify(during)}, settled ${JSON.stringify(after)}`);
+    const busy = answeredDuring === answered; // no answer came back from the map on to the last commit
+    console.log(`GL calls: first request ${JSON.stringify(first)}, after three commits in ${loopMs} ms (a reference takes ${referenceMs.toFixed(0)} ms; ${answeredDuring - answered} answers came back from the map on to the last commit) ${JSON.stringify(during)}, settled ${JSON.stringify(after)}`);
     expect(first.readbacks).toBe(1); // picture A for the first request
     if (busy) {
       expect(during).toEqual(first); // nothing drawn or read while the worker computes
       expect(after.readbacks).toBe(2); // and the newest state's picture once it is free: not one per commit
     }
-    // Whatever the timing: one readback per answer the worker gave back (and the first), never one per commit.
-    expect(after.readbacks).toBeLessThanOrEqual(2 + answeredDuring - answered);
+    // Whatever the timing: up to the last commit, one readback for the first request and one per
+    // answer the worker gave back since — never one per commit.
+    expect(during.readbacks).toBeLessThanOrEqual(1 + answeredDuring - answered);
     expect(await page.evaluate(() => window.lab.heat.what)).toBe('|gouraud − exact|');
     await commit({ view: { difference: 'off' } });
     await settled();
