@@ -50,7 +50,7 @@ function lightSlot(F) {
 export function createFrame(F = Float32Array) {
   const slots = Array.from({ length: MAX_LIGHTS }, () => lightSlot(F));
   return {
-    width: 0, height: 0, mode: 'phong', pitfalls: NO_PITFALLS, scene: null,
+    width: 0, height: 0, mode: 'phong', pitfalls: NO_PITFALLS,
     model: new F(16), view: new F(16), modelView: new F(16), projection: new F(16),
     normalMatrix: new F(9),
     frontFace: 'ccw', cull: true,
@@ -118,7 +118,7 @@ function setSource(sources, k, S) {
  */
 export function frameOf(scene, { width, height, mode = scene.shading, pitfalls = scene.pitfalls ?? NO_PITFALLS, generic = false, closed = true } = {}, out = createFrame()) {
   if (!(width > 0 && height > 0)) throw new RangeError(`frameOf: width and height must be positive, got ${width} x ${height}`);
-  out.width = width; out.height = height; out.mode = mode; out.pitfalls = pitfalls; out.scene = scene;
+  out.width = width; out.height = height; out.mode = mode; out.pitfalls = pitfalls;
   out.material = scene.material; out.background = scene.background;
 
   const cam = scene.camera;
