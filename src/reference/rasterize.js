@@ -29,6 +29,161 @@ import { shaderStage, shade } from './shade.js';
 import { precisionStages } from './precision.js';
 import { blankImage, putPixel } from './image.js';
 
+// ---- the hot loops: module functions of plain numbers and typed arrays, so the engine compiles
+// them once for every render (closures made per call were recompiled, and after a collection
+// run unoptimized for a while).
+
+// Whether pixel centre px is inside edge e(px) = r - dy (px - ex) or on it and the edge owns its
+// ties: the edge test of coverRows, the same expression, so every bit is the same.
+function edgeIn(r, dy, ex, own, px) {
+  const e = r - dy * (px - ex);
+  return e > 0 || (e === 0 && own);
+}
+
+// A row's columns that can pass one edge. e is monotone in px in floating point too (every
+// rounding is monotone), so the columns passing an edge are a run: for dy > 0 all columns up
+// to some last one, for dy < 0 all from some first one. Where e crosses 0 is the guess; tests
+// of the columns past it move it on until the next column fails, so no passing column lies
+// beyond the bound however the guess was rounded. Inside the bounds the per-pixel tests stay.
+
+/** For dy > 0: a column c in [lo - 1, hi] such that no column in (c, hi] passes the edge. */
+export function lastIn(r, dy, ex, own, lo, hi) {
+  let g = Math.floor(ex + r / dy - 0.5);
+  if (!(g < hi)) return hi; // NaN too
+  if (g < lo) g = lo - 1; // so the steps are bounded when the guess is -Infinity
+  while (g < hi && edgeIn(r, dy, ex, own, g + 1.5)) g++;
+  return g;
+}
+/** For dy < 0: a column c in [lo, hi + 1] such that no column in [lo, c) passes the edge. */
+export function firstIn(r, dy, ex, own, lo, hi) {
+  let g = Math.ceil(ex + r / dy - 0.5);
+  if (!(g > lo)) return lo;
+  if (g > hi) g = hi + 1;
+  while (g > lo && edgeIn(r, dy, ex, own, g - 0.5)) g--;
+  return g;
+}
+
+// The slots of one raster triangle in the scratch `t` that coverRows reads: its snapped
+// vertices (counter-clockwise) and edge differences, the unsnapped differences for the
+// barycentrics, and window depths.
+const T_EX = 0, T_EY = 3, T_DX = 6, T_DY = 9, T_BX0 = 12, T_BY0 = 13, T_BX1 = 14, T_BY1 = 15,
+  T_UX1 = 16, T_UX2 = 17, T_UY1 = 18, T_UY2 = 19, T_UAREA = 20, T_Z = 21, T_OWN = 24, T_SIZE = 27;
+
+/**
+ * The depth-tested coverage of one raster triangle (t, as above) over rows y0..y1 and columns
+ * x0..x1 of the visibility box (BX0, BY1, BW: box pixel (i, j), j up, is (BY1 - j) BW + i -
+ * BX0): where it wins, depth and winner (= record) are written. Returns whether it won any.
+ */
+function coverRows(t, x0, x1, y0, y1, BX0, BY1, BW, depth, winner, record) {
+  const ex0 = t[T_EX], ex1 = t[T_EX + 1], ex2 = t[T_EX + 2], ey0 = t[T_EY], ey1 = t[T_EY + 1], ey2 = t[T_EY + 2];
+  const dx0 = t[T_DX], dx1 = t[T_DX + 1], dx2 = t[T_DX + 2], dy0 = t[T_DY], dy1 = t[T_DY + 1], dy2 = t[T_DY + 2];
+  const own0 = t[T_OWN] === 1, own1 = t[T_OWN + 1] === 1, own2 = t[T_OWN + 2] === 1;
+  const bx0 = t[T_BX0], by0 = t[T_BY0], bx1 = t[T_BX1], by1 = t[T_BY1];
+  const ux1 = t[T_UX1], ux2 = t[T_UX2], uy1 = t[T_UY1], uy2 = t[T_UY2], uarea = t[T_UAREA];
+  const z0 = t[T_Z], z1 = t[T_Z + 1], z2 = t[T_Z + 2];
+  let used = false;
+  for (let j = y0; j <= y1; j++) {
+    const py = j + 0.5;
+    // Edge k: (ex[k1] - ex[k]) (py - ey[k]) - (ey[k1] - ey[k]) (px - ex[k]), its row part first.
+    const r0 = dx0 * (py - ey0), r1 = dx1 * (py - ey1), r2 = dx2 * (py - ey2);
+    let lo = x0, hi = x1;
+    if (dy0 > 0) hi = lastIn(r0, dy0, ex0, own0, lo, hi); else if (dy0 < 0) lo = firstIn(r0, dy0, ex0, own0, lo, hi); else if (!edgeIn(r0, dy0, ex0, own0, lo + 0.5)) continue;
+    if (dy1 > 0) hi = lastIn(r1, dy1, ex1, own1, lo, hi); else if (dy1 < 0) lo = firstIn(r1, dy1, ex1, own1, lo, hi); else if (!edgeIn(r1, dy1, ex1, own1, lo + 0.5)) continue;
+    if (dy2 > 0) hi = lastIn(r2, dy2, ex2, own2, lo, hi); else if (dy2 < 0) lo = firstIn(r2, dy2, ex2, own2, lo, hi); else if (!edgeIn(r2, dy2, ex2, own2, lo + 0.5)) continue;
+    const c0 = bx0 * (py - uy1), c1 = bx1 * (py - uy2);
+    const row = (BY1 - j) * BW - BX0; // the box's row 0 at its top
+    for (let i = lo; i <= hi; i++) {
+      const px = i + 0.5;
+      const e0 = r0 - dy0 * (px - ex0);
+      if (!(e0 > 0 || (e0 === 0 && own0))) continue;
+      const e1 = r1 - dy1 * (px - ex1);
+      if (!(e1 > 0 || (e1 === 0 && own1))) continue;
+      const e2 = r2 - dy2 * (px - ex2);
+      if (!(e2 > 0 || (e2 === 0 && own2))) continue;
+      // Screen-space barycentrics from the unsnapped vertices: b_k is the weight of vertex k,
+      // the area of the sub-triangle opposite it.
+      const b0 = (c0 - by0 * (px - ux1)) / uarea;
+      const b1 = (c1 - by1 * (px - ux2)) / uarea;
+      const b2 = 1 - b0 - b1;
+      const z = b0 * z0 + b1 * z1 + b2 * z2;
+      const pix = row + i;
+      if (!(z < depth[pix])) continue;
+      depth[pix] = z;
+      winner[pix] = record;
+      used = true;
+    }
+  }
+  return used;
+}
+
+// What the fragment stage needs of a winning raster triangle: TRI numbers per record.
+const TRI = 12;
+
+/**
+ * The perspective-correct weights (l1, l2) of record r (of triData) at pixel (i, j) (j up),
+ * into out: coverRows's expressions, in its order, so they are the weights it depth-tested with.
+ */
+function weightsAt(triData, r, i, j, out) {
+  const o = r * TRI;
+  const px = i + 0.5, py = j + 0.5;
+  const b0 = (triData[o] * (py - triData[o + 6]) - triData[o + 1] * (px - triData[o + 4])) / triData[o + 8];
+  const b1 = (triData[o + 2] * (py - triData[o + 7]) - triData[o + 3] * (px - triData[o + 5])) / triData[o + 8];
+  const b2 = 1 - b0 - b1;
+  const q0 = b0 * triData[o + 9], q1 = b1 * triData[o + 10], q2 = b2 * triData[o + 11];
+  const sum = q0 + q1 + q2;
+  out[0] = q1 / sum; out[1] = q2 / sum;
+  return out;
+}
+
+/**
+ * The fragment stage, once per pixel of the visibility box that a triangle won (q: what
+ * rasterize prepared, the same shape on every call), into image.
+ */
+function shadeBox(q, image) {
+  const { mode, winner, BX0, BY1, BW, BH, W, H, tris, D, S, K, Hv, nSrc, faceColor, Rf, vs, fs, varyings, slots, lw, p, n, c } = q;
+  const triData = q.triData;
+  for (let local = 0, lr = 0; lr < BH; lr++) {
+    for (let lc = 0; lc < BW; lc++, local++) {
+      const r = winner[local];
+      if (r < 0) continue;
+      const pix = (H - 1 - BY1 + lr) * W + BX0 + lc; // in the image
+      const t = r * 4;
+      if (mode === 'flat') {
+        const f = tris[t + 3];
+        c[0] = Rf(faceColor[f * 3]); c[1] = Rf(faceColor[f * 3 + 1]); c[2] = Rf(faceColor[f * 3 + 2]);
+        putPixel(image, pix, c);
+        continue;
+      }
+      weightsAt(triData, r, BX0 + lc, BY1 - lr, lw);
+      const l1 = lw[0], l2 = lw[1], l0 = 1 - l1 - l2;
+      const o0 = tris[t] * S + 4, o1 = tris[t + 1] * S + 4, o2 = tris[t + 2] * S + 4;
+      if (mode === 'gouraud') {
+        c[0] = Rf(l0 * D[o0] + l1 * D[o1] + l2 * D[o2]);
+        c[1] = Rf(l0 * D[o0 + 1] + l1 * D[o1 + 1] + l2 * D[o2 + 1]);
+        c[2] = Rf(l0 * D[o0 + 2] + l1 * D[o1 + 2] + l2 * D[o2 + 2]);
+        // Unclamped corners (CLAMP_VERTEX_COLOR 0): the framebuffer clamps the blend.
+        if (!vs.clamp) clamp01(c, c);
+      } else {
+        for (let j = 0; j < 3; j++) {
+          p[j] = Rf(l0 * D[o0 + j] + l1 * D[o1 + j] + l2 * D[o2 + j]);
+          n[j] = Rf(l0 * D[o0 + 3 + j] + l1 * D[o1 + 3 + j] + l2 * D[o2 + 3 + j]);
+        }
+        // h per light, then v and i per light: read in the order they were stored.
+        for (let e = 0; e < K - 6; e++) {
+          const val = Rf(l0 * D[o0 + 6 + e] + l1 * D[o1 + 6 + e] + l2 * D[o2 + 6 + e]);
+          const j = Math.floor(e / 3), comp = e % 3;
+          if (j < Hv) slots[3 * j + comp] = val;
+          else if (j === Hv) slots[3 * 2 * nSrc + comp] = val;
+          else slots[3 * (nSrc + j - Hv - 1) + comp] = val;
+        }
+        shade(c, fs, p, n, varyings);
+      }
+      putPixel(image, pix, c);
+    }
+  }
+  return image;
+}
+
 // A growable store of clip-space vertices: 4 clip coordinates then K varyings each.
 function vertexStore(count, K) {
   const S = 4 + K;
@@ -207,22 +362,21 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
   const BW = Math.max(0, BX1 - BX0 + 1), BH = Math.max(0, BY1 - BY0 + 1);
   const depth = new Float64Array(BW * BH).fill(1);
   const winner = new Int32Array(BW * BH).fill(-1);
-  // Per raster triangle, what its perspective-correct weights at a pixel come from: the
-  // fragment stage recomputes them for the winning triangle alone (weightsAt), with the very
-  // expressions of the visibility pass, instead of storing two doubles for every pixel.
-  const TRI = 12;
+  // Per raster triangle that won a pixel, what its perspective-correct weights there come
+  // from: the fragment stage recomputes them for the winning triangle alone (weightsAt), with
+  // the very expressions of the visibility pass, instead of storing two doubles for every pixel.
   let triData = new Float64Array(TRI * 1024);
   const rasterTris = []; // [v0, v1, v2, face] per raster triangle
   const snap = Number.isFinite(subpixelBits) ? 2 ** subpixelBits : 0;
   const snapped = (x) => (snap ? Math.round(x * snap) / snap : x);
-  const sx = [0, 0, 0], sy = [0, 0, 0], wx = [0, 0, 0], wy = [0, 0, 0], wz = [0, 0, 0], iw = [0, 0, 0];
+  const wx = [0, 0, 0], wy = [0, 0, 0], wz = [0, 0, 0], iw = [0, 0, 0], sx = [0, 0, 0], sy = [0, 0, 0];
+  const tri = new Float64Array(T_SIZE);
   const frontCCW = frame.frontFace === 'ccw';
 
   function drawTriangle(i0, i1, i2, face) {
     const D = store.data;
-    const idx = [i0, i1, i2];
     for (let k = 0; k < 3; k++) {
-      const o = idx[k] * S;
+      const o = (k === 0 ? i0 : k === 1 ? i1 : i2) * S;
       const w = D[o + 3];
       wx[k] = ((D[o] / w + 1) * W) / 2;
       wy[k] = ((D[o + 1] / w + 1) * H) / 2;
@@ -234,88 +388,40 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
     if (area === 0) return;
     if (frame.cull && (area > 0) !== frontCCW) return; // a back face of a closed mesh
     // Make the triangle counter-clockwise, so one inside test and one tie rule serve both sides.
-    let A = 0, B = 1, C = 2;
-    if (area < 0) { B = 2; C = 1; }
-    const ex = [sx[A], sx[B], sx[C]], ey = [sy[A], sy[B], sy[C]];
-    const ux = [wx[A], wx[B], wx[C]], uy = [wy[A], wy[B], wy[C]];
-    const order = [idx[A], idx[B], idx[C]];
-    const zs = [wz[A], wz[B], wz[C]], ws = [iw[A], iw[B], iw[C]];
+    const B = area < 0 ? 2 : 1, C = area < 0 ? 1 : 2;
+    const ex0 = sx[0], ex1 = sx[B], ex2 = sx[C], ey0 = sy[0], ey1 = sy[B], ey2 = sy[C];
+    const ux0 = wx[0], ux1 = wx[B], ux2 = wx[C], uy0 = wy[0], uy1 = wy[B], uy2 = wy[C];
+    const x0 = Math.max(BX0, Math.floor(Math.min(ex0, ex1, ex2) - 0.5)), x1 = Math.min(BX1, Math.ceil(Math.max(ex0, ex1, ex2) - 0.5));
+    const y0 = Math.max(BY0, Math.floor(Math.min(ey0, ey1, ey2) - 0.5)), y1 = Math.min(BY1, Math.ceil(Math.max(ey0, ey1, ey2) - 0.5));
+    if (x0 > x1 || y0 > y1) return;
     // Edge k runs from vertex k to vertex k + 1; it owns its tie pixels when the triangle lies
     // to its right in x (dy < 0), or above it (dy == 0, dx > 0): left and bottom edges.
-    const owns = [0, 1, 2].map((k) => {
-      const dx = ex[(k + 1) % 3] - ex[k], dy = ey[(k + 1) % 3] - ey[k];
-      return dy < 0 || (dy === 0 && dx > 0);
-    });
-    const uarea = (ux[1] - ux[0]) * (uy[2] - uy[0]) - (uy[1] - uy[0]) * (ux[2] - ux[0]);
-    const x0 = Math.max(BX0, Math.floor(Math.min(...ex) - 0.5)), x1 = Math.min(BX1, Math.ceil(Math.max(...ex) - 0.5));
-    const y0 = Math.max(BY0, Math.floor(Math.min(...ey) - 0.5)), y1 = Math.min(BY1, Math.ceil(Math.max(...ey) - 0.5));
-    if (x0 > x1 || y0 > y1) return;
+    const dx0 = ex1 - ex0, dy0 = ey1 - ey0, dx1 = ex2 - ex1, dy1 = ey2 - ey1, dx2 = ex0 - ex2, dy2 = ey0 - ey2;
+    tri[T_EX] = ex0; tri[T_EX + 1] = ex1; tri[T_EX + 2] = ex2; tri[T_EY] = ey0; tri[T_EY + 1] = ey1; tri[T_EY + 2] = ey2;
+    tri[T_DX] = dx0; tri[T_DX + 1] = dx1; tri[T_DX + 2] = dx2; tri[T_DY] = dy0; tri[T_DY + 1] = dy1; tri[T_DY + 2] = dy2;
+    tri[T_OWN] = dy0 < 0 || (dy0 === 0 && dx0 > 0) ? 1 : 0;
+    tri[T_OWN + 1] = dy1 < 0 || (dy1 === 0 && dx1 > 0) ? 1 : 0;
+    tri[T_OWN + 2] = dy2 < 0 || (dy2 === 0 && dx2 > 0) ? 1 : 0;
+    const uarea = (ux1 - ux0) * (uy2 - uy0) - (uy1 - uy0) * (ux2 - ux0);
+    const bx0 = ux2 - ux1, by0 = uy2 - uy1, bx1 = ux0 - ux2, by1 = uy0 - uy2;
+    tri[T_BX0] = bx0; tri[T_BY0] = by0; tri[T_BX1] = bx1; tri[T_BY1] = by1;
+    tri[T_UX1] = ux1; tri[T_UX2] = ux2; tri[T_UY1] = uy1; tri[T_UY2] = uy2; tri[T_UAREA] = uarea;
+    tri[T_Z] = wz[0]; tri[T_Z + 1] = wz[B]; tri[T_Z + 2] = wz[C];
     const record = rasterTris.length / 4;
-    let used = false;
-    // The loop below is the reference's hot path: the same expressions as written out above
-    // (edge k: (ex[k1] - ex[k]) (py - ey[k]) - (ey[k1] - ey[k]) (px - ex[k])), with the
-    // differences that do not change across pixels computed once, so every bit is the same.
-    const dx0 = ex[1] - ex[0], dy0 = ey[1] - ey[0], dx1 = ex[2] - ex[1], dy1 = ey[2] - ey[1], dx2 = ex[0] - ex[2], dy2 = ey[0] - ey[2];
-    const own0 = owns[0], own1 = owns[1], own2 = owns[2];
-    const ex0 = ex[0], ex1 = ex[1], ex2 = ex[2], ey0 = ey[0], ey1 = ey[1], ey2 = ey[2];
-    const bx0 = ux[2] - ux[1], by0 = uy[2] - uy[1], bx1 = ux[0] - ux[2], by1 = uy[0] - uy[2];
-    const ux1 = ux[1], ux2 = ux[2], uy1 = uy[1], uy2 = uy[2];
-    const z0 = zs[0], z1 = zs[1], z2 = zs[2], w0 = ws[0], w1 = ws[1], w2 = ws[2];
-    for (let j = y0; j <= y1; j++) {
-      const py = j + 0.5;
-      const r0 = dx0 * (py - ey0), r1 = dx1 * (py - ey1), r2 = dx2 * (py - ey2);
-      const c0 = bx0 * (py - uy1), c1 = bx1 * (py - uy2);
-      const row = (BY1 - j) * BW - BX0; // the box's row 0 at its top
-      for (let i = x0; i <= x1; i++) {
-        const px = i + 0.5;
-        const e0 = r0 - dy0 * (px - ex0);
-        if (!(e0 > 0 || (e0 === 0 && own0))) continue;
-        const e1 = r1 - dy1 * (px - ex1);
-        if (!(e1 > 0 || (e1 === 0 && own1))) continue;
-        const e2 = r2 - dy2 * (px - ex2);
-        if (!(e2 > 0 || (e2 === 0 && own2))) continue;
-        // Screen-space barycentrics from the unsnapped vertices: b_k is the weight of vertex k,
-        // the area of the sub-triangle opposite it.
-        const b0 = (c0 - by0 * (px - ux1)) / uarea;
-        const b1 = (c1 - by1 * (px - ux2)) / uarea;
-        const b2 = 1 - b0 - b1;
-        const z = b0 * z0 + b1 * z1 + b2 * z2;
-        const pix = row + i;
-        if (!(z < depth[pix])) continue;
-        depth[pix] = z;
-        winner[pix] = record;
-        used = true;
-      }
-    }
-    if (!used) return;
-    rasterTris.push(order[0], order[1], order[2], face);
+    if (!coverRows(tri, x0, x1, y0, y1, BX0, BY1, BW, depth, winner, record)) return;
+    rasterTris.push(i0, B === 1 ? i1 : i2, B === 1 ? i2 : i1, face);
     if ((record + 1) * TRI > triData.length) { const bigger = new Float64Array(triData.length * 2); bigger.set(triData); triData = bigger; }
     const o = record * TRI;
     triData[o] = bx0; triData[o + 1] = by0; triData[o + 2] = bx1; triData[o + 3] = by1;
     triData[o + 4] = ux1; triData[o + 5] = ux2; triData[o + 6] = uy1; triData[o + 7] = uy2;
-    triData[o + 8] = uarea; triData[o + 9] = w0; triData[o + 10] = w1; triData[o + 11] = w2;
-  }
-
-  // The perspective-correct weights (l1, l2) of raster triangle r at pixel (i, j) (j up), into
-  // lw: drawTriangle's expressions, in its order, so they are the weights it depth-tested with.
-  const lw = [0, 0];
-  function weightsAt(r, i, j) {
-    const o = r * TRI;
-    const px = i + 0.5, py = j + 0.5;
-    const b0 = (triData[o] * (py - triData[o + 6]) - triData[o + 1] * (px - triData[o + 4])) / triData[o + 8];
-    const b1 = (triData[o + 2] * (py - triData[o + 7]) - triData[o + 3] * (px - triData[o + 5])) / triData[o + 8];
-    const b2 = 1 - b0 - b1;
-    const q0 = b0 * triData[o + 9], q1 = b1 * triData[o + 10], q2 = b2 * triData[o + 11];
-    const sum = q0 + q1 + q2;
-    lw[0] = q1 / sum; lw[1] = q2 / sum;
-    return lw;
+    triData[o + 8] = uarea; triData[o + 9] = iw[0]; triData[o + 10] = iw[B]; triData[o + 11] = iw[C];
   }
 
   for (let f = 0; f < F; f++) {
     const i0 = mode === 'flat' ? f * 3 : cells[f * 3], i1 = mode === 'flat' ? f * 3 + 1 : cells[f * 3 + 1], i2 = mode === 'flat' ? f * 3 + 2 : cells[f * 3 + 2];
     const D = store.data;
-    let inside = true;
-    for (const q of [i0, i1, i2]) { const o = q * S; if (!(D[o + 2] >= -D[o + 3] && D[o + 2] <= D[o + 3])) inside = false; }
+    const o0 = i0 * S, o1 = i1 * S, o2 = i2 * S;
+    const inside = D[o0 + 2] >= -D[o0 + 3] && D[o0 + 2] <= D[o0 + 3] && D[o1 + 2] >= -D[o1 + 3] && D[o1 + 2] <= D[o1 + 3] && D[o2 + 2] >= -D[o2 + 3] && D[o2 + 2] <= D[o2 + 3];
     if (inside) { drawTriangle(i0, i1, i2, f); continue; }
     let poly = clipPolygon([i0, i1, i2], store, nearDist);
     if (poly.length >= 3) poly = clipPolygon(poly, store, farDist);
@@ -332,48 +438,9 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
     varyings.view = vec(2 * srcLights.length);
     if (Ld) { varyings.lightDirs = scene.lights.map(() => null); for (let j = 0; j < Ld; j++) varyings.lightDirs[srcLights[j].index] = vec(srcLights.length + j); }
   }
-  const image = blankImage(W, H, scene.background);
   const D = store.data;
-  for (let local = 0, lr = 0; lr < BH; lr++) {
-   for (let lc = 0; lc < BW; lc++, local++) {
-    const r = winner[local];
-    if (r < 0) continue;
-    const pix = (H - 1 - BY1 + lr) * W + BX0 + lc; // in the image
-    const t = r * 4;
-    if (mode === 'flat') {
-      const f = rasterTris[t + 3];
-      c[0] = Rf(faceColor[f * 3]); c[1] = Rf(faceColor[f * 3 + 1]); c[2] = Rf(faceColor[f * 3 + 2]);
-      putPixel(image, pix, c);
-      continue;
-    }
-    weightsAt(r, BX0 + lc, BY1 - lr);
-    const l1 = lw[0], l2 = lw[1], l0 = 1 - l1 - l2;
-    const o0 = rasterTris[t] * S + 4, o1 = rasterTris[t + 1] * S + 4, o2 = rasterTris[t + 2] * S + 4;
-    if (mode === 'gouraud') {
-      c[0] = Rf(l0 * D[o0] + l1 * D[o1] + l2 * D[o2]);
-      c[1] = Rf(l0 * D[o0 + 1] + l1 * D[o1 + 1] + l2 * D[o2 + 1]);
-      c[2] = Rf(l0 * D[o0 + 2] + l1 * D[o1 + 2] + l2 * D[o2 + 2]);
-      // Unclamped corners (CLAMP_VERTEX_COLOR 0): the framebuffer clamps the blend.
-      if (!vs.clamp) clamp01(c, c);
-    } else {
-      for (let j = 0; j < 3; j++) {
-        p[j] = Rf(l0 * D[o0 + j] + l1 * D[o1 + j] + l2 * D[o2 + j]);
-        n[j] = Rf(l0 * D[o0 + 3 + j] + l1 * D[o1 + 3 + j] + l2 * D[o2 + 3 + j]);
-      }
-      // h per light, then v and i per light: read in the order they were stored.
-      const extra = K - 6;
-      for (let e = 0; e < extra; e++) {
-        const val = Rf(l0 * D[o0 + 6 + e] + l1 * D[o1 + 6 + e] + l2 * D[o2 + 6 + e]);
-        const j = Math.floor(e / 3), comp = e % 3;
-        if (j < Hv) slots[3 * j + comp] = val;
-        else if (j === Hv) slots[3 * 2 * srcLights.length + comp] = val;
-        else slots[3 * (srcLights.length + j - Hv - 1) + comp] = val;
-      }
-      shade(c, fs, p, n, varyings);
-    }
-    putPixel(image, pix, c);
-   }
-  }
+  const lw = [0, 0];
+  const image = shadeBox({ mode, winner, BX0, BY1, BW, BH, W, H, tris: rasterTris, triData, D, S, K, Hv, nSrc: srcLights.length, faceColor, Rf, vs, fs, varyings, slots, lw, p, n, c }, blankImage(W, H, scene.background));
   // For a pixel probe: what the fragment stage received at pixel (px, py), row 0 at the top.
   image.fragmentAt = (px, py) => {
     const bx = px - BX0, by = py - (H - 1 - BY1);
@@ -384,7 +451,7 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
     const t = r * 4;
     const face = rasterTris[t + 3];
     if (mode === 'flat') return { face, color: Array.from(faceColor.subarray(face * 3, face * 3 + 3)) };
-    weightsAt(r, px, H - 1 - py);
+    weightsAt(triData, r, px, H - 1 - py, lw);
     const l1 = lw[0], l2 = lw[1], l0 = 1 - l1 - l2;
     const o = [rasterTris[t] * S + 4, rasterTris[t + 1] * S + 4, rasterTris[t + 2] * S + 4];
     const all = Array.from({ length: K }, (_, j) => l0 * D[o[0] + j] + l1 * D[o[1] + j] + l2 * D[o[2] + j]);

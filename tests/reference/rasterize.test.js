@@ -9,8 +9,10 @@ import { cube } from '../../src/mesh/cube.js';
 import { sphere } from '../../src/mesh/sphere.js';
 import { lighting, clamp01 } from '../../src/lighting.js';
 import { rasterize } from '../../src/reference/index.js';
+import { lastIn, firstIn } from '../../src/reference/rasterize.js';
 import { sceneDefines } from '../../src/program-features.js';
 import { pixelRay } from '../helpers/rays.js';
+import { rng } from '../helpers/rng.js';
 
 const M = () => new Float64Array(16);
 
@@ -63,6 +65,46 @@ describe('rasterization rules', () => {
     }
   });
 
+  it('covers exactly the centres inside a triangle, ties by the rule, for 600 random triangles (exact integer arithmetic)', () => {
+    // Vertices on the 1/256 grid of the snapping (half of them on pixel centres, so centres
+    // fall on edges of every slope), some beyond the viewport. Scaled by 512, every vertex and
+    // centre is an integer and the edge functions are exact: the coverage worked out here has
+    // no rounding at all, and the rasterizer's floats are exact for these sizes too, so the two
+    // must agree on every pixel, whatever shortcut the rasterizer takes to find a row's run.
+    const S = 64;
+    const ortho = windowScene(S, S);
+    const rand = rng(31);
+    const coord = (onCentre) => (onCentre ? Math.floor(rand() * 80) - 8 + 0.5 : Math.round((rand() * 80 - 8) * 256) / 256);
+    let covered = 0, ties = 0;
+    const wrong = [];
+    for (let t = 0; t < 600; t++) {
+      const onCentre = t % 2 === 0;
+      const tri = [0, 1, 2].map(() => [coord(onCentre), coord(onCentre)]);
+      const img = rasterize(ortho, meshOf([tri]), { width: S, height: S, mode: 'flat' });
+      let [a, b, c] = tri.map(([x, y]) => [x * 512, y * 512]);
+      const area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+      if (area < 0) [b, c] = [c, b];
+      const edges = [[a, b], [b, c], [c, a]].map(([p, q]) => ({ p, dx: q[0] - p[0], dy: q[1] - p[1] }));
+      for (let j = 0; j < S; j++) {
+        for (let i = 0; i < S; i++) {
+          const X = i * 512 + 256, Y = j * 512 + 256;
+          const inside = area !== 0 && edges.every(({ p, dx, dy }) => {
+            const e = dx * (Y - p[1]) - dy * (X - p[0]);
+            if (e === 0) ties++;
+            // On the edge: the pixel belongs to the triangle when the edge is a left one
+            // (going down) or a bottom one (going right), in y-up window coordinates.
+            return e > 0 || (e === 0 && (dy < 0 || (dy === 0 && dx > 0)));
+          });
+          if (inside) covered++;
+          if (img.coverage[(S - 1 - j) * S + i] !== (inside ? 1 : 0)) wrong.push(`triangle ${t} ${JSON.stringify(tri)}, pixel ${i}, ${j}: ${inside ? 'inside' : 'outside'}`);
+        }
+      }
+    }
+    expect(wrong.slice(0, 5)).toEqual([]);
+    expect(covered).toBeGreaterThan(50000);
+    expect(ties).toBeGreaterThan(1000);
+  });
+
   it('keeps the nearer of two overlapping triangles, whichever is drawn first', () => {
     const near = [[1, 1, 0.5], [7, 1, 0.5], [4, 7, 0.5]], far = [[1, 7, -0.5], [4, 1, -0.5], [7, 7, -0.5]]; // both counter-clockwise: normal +z
     const mesh = (a, b) => ({ positions: new Float32Array([...a.flat(), ...b.flat()]), cells: new Uint32Array([0, 1, 2, 3, 4, 5]) });
@@ -76,6 +118,61 @@ describe('rasterization rules', () => {
     expect(a.color[((H - 1 - 4) * W + 4) * 3]).toBe(1);
     const farAlone = rasterize(lit, mesh(far, far), { width: W, height: H, mode: 'phong' });
     expect(farAlone.color[((H - 1 - 4) * W + 4) * 3]).toBeCloseTo(1 / 1.44, 12);
+  });
+});
+
+describe("a row's run of columns for one edge (lastIn, firstIn)", () => {
+  // The edge test as the rasterizer states it: e = r - dy (px - ex) at the centre px = i + 0.5,
+  // inside when e > 0, and on the edge when the edge owns its ties.
+  const passes = (r, dy, ex, own, i) => { const e = r - dy * (i + 0.5 - ex); return e > 0 || (e === 0 && own); };
+  // Edges whose zero crossing lies among the columns, at magnitudes where ex + r / dy rounds
+  // (vertices up to 2^52 pixels away, as a clipped triangle's may be): the crossing guessed
+  // from the division can be a column off, and only the tests past it find the true end.
+  const rand = rng(5);
+  const edges = Array.from({ length: 4000 }, (_, k) => {
+    const ex = (rand() < 0.5 ? -1 : 1) * 2 ** (10 + rand() * 42) + Math.floor(rand() * 8) / 8;
+    const dy = (k % 2 ? -1 : 1) * 2 ** (-8 + rand() * 20);
+    const cross = Math.floor(rand() * 64) + Math.floor(rand() * 4) / 4; // where e is 0, roughly
+    return { ex, dy, r: dy * (cross - ex), own: rand() < 0.5 };
+  });
+  const lo = 0, hi = 63;
+
+  it('no column beyond the bound passes, and the bound is the true end (dy > 0: the last column; dy < 0: the first)', () => {
+    let guessWrong = 0;
+    for (const { ex, dy, r, own } of edges) {
+      const pass = Array.from({ length: hi + 1 }, (_, i) => passes(r, dy, ex, own, i));
+      if (dy > 0) {
+        const last = pass.lastIndexOf(true); // -1: none passes
+        const c = lastIn(r, dy, ex, own, lo, hi);
+        expect(pass.slice(c + 1).includes(true), `edge ${JSON.stringify({ ex, dy, r, own })}`).toBe(false);
+        expect(c).toBeLessThanOrEqual(hi);
+        expect(c - Math.max(last, lo - 1)).toBeLessThanOrEqual(1);
+        const guess = Math.floor(ex + r / dy - 0.5);
+        if (guess >= lo && guess < hi && pass[guess + 1]) guessWrong++;
+      } else {
+        const first = pass.indexOf(true); // -1: none passes
+        const c = firstIn(r, dy, ex, own, lo, hi);
+        expect(pass.slice(0, c).includes(true), `edge ${JSON.stringify({ ex, dy, r, own })}`).toBe(false);
+        expect((first < 0 ? hi + 1 : first) - c).toBeLessThanOrEqual(1);
+        expect(c).toBeGreaterThanOrEqual(lo);
+        expect(c).toBeLessThanOrEqual(hi + 1);
+        const guess = Math.ceil(ex + r / dy - 0.5);
+        if (guess > lo && guess <= hi && pass[guess - 1]) guessWrong++;
+      }
+    }
+    // The rounding really does mislead the guess here (else the test would prove nothing).
+    expect(guessWrong).toBeGreaterThan(20);
+  });
+
+  it('ends when the guess is infinite or NaN, with a bound still true', () => {
+    for (const [r, dy] of [[-1e308, 1e-300], [1e308, 1e-300], [NaN, 1], [Infinity, 1], [-Infinity, 1]]) {
+      const c = lastIn(r, dy, 0, false, lo, hi);
+      const pass = Array.from({ length: hi + 1 }, (_, i) => passes(r, dy, 0, false, i));
+      expect(pass.slice(c + 1).includes(true)).toBe(false);
+      const d = firstIn(r, -dy, 0, true, lo, hi);
+      const passNeg = Array.from({ length: hi + 1 }, (_, i) => passes(r, -dy, 0, true, i));
+      expect(passNeg.slice(0, d).includes(true)).toBe(false);
+    }
   });
 });
 
