@@ -136,6 +136,7 @@ function sumLights(out, lights, m, p, n, v, varyings, ar) {
   let r0 = 0, r1 = 0, r2 = 0;
   const halfways = varyings ? varyings.halfways : null;
   const lightDirs = varyings ? varyings.lightDirs : null;
+  const blinn = m.specular === 'blinn-phong';
   for (let k = 0; k < lights.length; k++) {
     const L = lights[k];
     if (L.type === 'ambient') {
@@ -143,8 +144,11 @@ function sumLights(out, lights, m, p, n, v, varyings, ar) {
       continue;
     }
     const { i, f } = incidence(L, p, ar, n, S_INC, lightDirs ? lightDirs[k] : null);
-    if (halfways) normalize(S_H, halfways[k], ar);
-    else halfway(S_H, i, v, ar);
+    // h only where Blinn-Phong reads it (the shader compiler drops HALFWAY's normalize too).
+    if (blinn) {
+      if (halfways) normalize(S_H, halfways[k], ar);
+      else halfway(S_H, i, v, ar);
+    }
     const Ia = L.type === 'directional' ? ZERO3 : S_IA;
     if (L.type !== 'directional') { S_IA[0] = R(f * L.Ia[0]); S_IA[1] = R(f * L.Ia[1]); S_IA[2] = R(f * L.Ia[2]); }
     S_ID[0] = R(f * L.Id[0]); S_ID[1] = R(f * L.Id[1]); S_ID[2] = R(f * L.Id[2]);
