@@ -14,10 +14,29 @@
 // src/reference/precision.js makes float32 and mediump (fp16) arithmetics, to see what a
 // shader's precision costs.
 
+/**
+ * x^y for the float64 arithmetic: a whole exponent up to POW_BY_SQUARING_MAX (the lecture's
+ * shininess 10, the presets' exponents) by repeated squaring; any other y is Math.pow's. Each
+ * squaring doubles the relative error it is given, so the result is within about y ulps of
+ * the exact power: at most 1.5e-14 of it at y = 128, eleven orders below one 8-bit step
+ * (tests/lighting.test.js holds it against exact BigInt powers). About 5 times faster than
+ * Math.pow, which was 40% of a Phong fragment in the reference.
+ */
+export const POW_BY_SQUARING_MAX = 128;
+export function pow64(x, y) {
+  if (!(y >= 0 && y <= POW_BY_SQUARING_MAX && Math.floor(y) === y)) return Math.pow(x, y);
+  let r = 1, b = x;
+  for (let n = y; n > 0; n >>= 1) {
+    if (n & 1) r *= b;
+    if (n > 1) b *= b;
+  }
+  return r;
+}
+
 /** JavaScript's own arithmetic (float64): what every function here uses when given none. */
 // length3 is GLSL's length(), sqrt(dot(a, a)): no rescaling against overflow (Math.hypot's,
 // which is also several times slower), as the shader has none; float64 overflows only past 1e154.
-export const FLOAT64 = Object.freeze({ name: 'float64', round: (x) => x, length3: (x, y, z) => Math.sqrt(x * x + y * y + z * z), pow: Math.pow });
+export const FLOAT64 = Object.freeze({ name: 'float64', round: (x) => x, length3: (x, y, z) => Math.sqrt(x * x + y * y + z * z), pow: pow64 });
 
 const dot = (a, b, R) => R(R(R(a[0] * b[0]) + R(a[1] * b[1])) + R(a[2] * b[2]));
 

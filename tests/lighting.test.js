@@ -1,6 +1,8 @@
 // The JS twin of the GLSL equation against values worked out by hand from the lecture.
 import { describe, it, expect } from 'vitest';
 import { attenuation, halfway, phongReflection, pointLightReflection, lighting, incidence } from '../src/index.js';
+import { FLOAT64, POW_BY_SQUARING_MAX } from '../src/lighting.js';
+import { rng } from './helpers/rng.js';
 
 const m = { ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10, specular: 'phong' };
 const NO_H = [0, 0, 1]; // h is read by Blinn-Phong only
@@ -157,5 +159,52 @@ describe('the guards the shaders have too', () => {
     const out = lighting([], [L], m, [0, 0, 0], [0, 0, 1], [0, 0, 1]);
     expect(out.every(Number.isFinite)).toBe(true);
     expect(out[0]).toBe(0.5 * 1e4); // i = n: cos theta = 1, times the cap
+  });
+});
+
+describe('pow of the float64 arithmetic (FLOAT64.pow)', () => {
+  // A double as an exact rational: x = m 2^e with m a BigInt.
+  const exact = (x) => {
+    const v = new DataView(new ArrayBuffer(8));
+    v.setFloat64(0, x);
+    const hi = v.getUint32(0), lo = v.getUint32(4);
+    const expBits = (hi >>> 20) & 0x7ff;
+    const mant = (BigInt(hi & 0xfffff) << 32n) | BigInt(lo);
+    return expBits === 0 ? { m: mant, e: -1074 } : { m: mant | (1n << 52n), e: expBits - 1075 };
+  };
+  // |a - b| / b in units of 2^-53 (b > 0), a and b exact rationals.
+  const ulps = (a, b) => {
+    const e = Math.min(a.e, b.e);
+    const A = a.m << BigInt(a.e - e), B = b.m << BigInt(b.e - e);
+    const d = A > B ? A - B : B - A;
+    return Number((d << 80n) / B) / 2 ** 80 / 2 ** -53;
+  };
+  const rand = rng(11);
+  const xs = Array.from({ length: 400 }, (_, k) => (k < 200 ? rand() : 0.9 + 0.1 * rand())); // cos phi, and near 1 where shine is bright
+
+  it('a whole exponent up to POW_BY_SQUARING_MAX: within y ulps of the exact power', () => {
+    let worst = 0;
+    for (const y of [1, 2, 3, 5, 10, 17, 32, 64, 100, 127, 128]) {
+      for (const x of xs) {
+        const got = FLOAT64.pow(x, y);
+        const { m, e } = exact(x);
+        const want = { m: m ** BigInt(y), e: e * y };
+        if (Math.pow(x, y) < 2 ** -1022) {
+          // Below the normal doubles the error is absolute: nothing a colour could show.
+          expect(got, `${x}^${y}`).toBeLessThan(2 ** -1021);
+          continue;
+        }
+        const err = ulps(exact(got), want);
+        worst = Math.max(worst, err / y);
+        expect(err, `${x}^${y}`).toBeLessThanOrEqual(y);
+      }
+    }
+    expect(worst).toBeGreaterThan(0); // it rounds: the check can tell
+  });
+
+  it('is Math.pow for every other exponent, and for the special values', () => {
+    for (const [x, y] of [[0.7, 10.5], [0.7, -2], [0.7, 129], [0.5, 1e9], [0.3, 0.25]]) expect(FLOAT64.pow(x, y)).toBe(Math.pow(x, y));
+    for (const [x, y] of [[0, 0], [NaN, 0], [0, 10], [1, 128], [-2, 3], [Infinity, 2], [2, 128]]) expect(FLOAT64.pow(x, y)).toBe(Math.pow(x, y));
+    expect(POW_BY_SQUARING_MAX).toBe(128);
   });
 });

@@ -3,7 +3,8 @@
 // of every operation, so "float32" means what a shader computing in highp float32 gets at best
 // (every step correctly rounded to 24 significant bits).
 //
-//   float64  JavaScript's own numbers: the exact image, to within 1e-16.
+//   float64  JavaScript's own numbers: the exact image, to within 1e-15 (lighting.js's FLOAT64:
+//            whole powers by repeated squaring, within about y ulps of x^y).
 //   float32  Math.fround after each step: highp in GLSL ES 1.00 (and every desktop GPU).
 //   mediump  The least GLSL ES 1.00 promises for mediump (section 4.5.2): a relative precision
 //            of 2^-10 (10 stored mantissa bits, 11 significant, like IEEE half) and magnitudes
