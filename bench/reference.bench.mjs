@@ -1,4 +1,4 @@
-// npm run bench -- reference [--before=REF] [--runs=N] [--quick]
+// npm run bench -- reference [--before=REF] [--runs=N] [--quick] [--no-browser]
 // The JS reference (src/reference/reference.js referenceImage, mode 'exact') of the default
 // scene (the lecture's teapot) at 1280x800: a given commit ("before", default beacd73, the last
 // commit before the frame work) against the working tree ("after"), side by side in one run.
@@ -15,6 +15,10 @@
 // passes a new scene after every change; the mesh is the same object throughout, as in the app
 // (loadMesh, then withNormals: the CPU mesh the app keeps). Loading and preparing the mesh is not
 // timed.
+//
+// Then the same two versions in Chromium (what the app's worker runs), unless --no-browser: a
+// Vite server per tree, a page each in one browser, renders alternating as above, no forced
+// collection (a page cannot force one).
 //
 // The same file is the child: `reference.bench.mjs --worker=TREE` (started by the parent).
 import { fork, spawnSync } from 'node:child_process';
@@ -135,6 +139,56 @@ export function agreement(a, b) {
   return { sameSize: true, pixels: n, maxAbsDeltaBytes: maxByte, pixelsDiffering, maxAbsDeltaColor: maxColor, coverageDiffering };
 }
 
+// The two trees' references in Chromium: a page per tree, each importing its own src/ from its
+// own Vite server; renders alternate as in Node. Returns the times per version.
+async function inChromium(trees, runs) {
+  const { createServer } = await import('vite');
+  const { launchBrowser } = await import('../tests/helpers/browser.js');
+  const servers = [];
+  const { browser, close } = await launchBrowser();
+  try {
+    const pages = {};
+    for (const [name, root] of Object.entries(trees)) {
+      const server = await createServer({ root, configFile: path.join(root, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1', hmr: false } });
+      await server.listen();
+      servers.push(server);
+      const page = await browser.newPage();
+      await page.goto(`${server.resolvedUrls.local[0]}index.html`, { waitUntil: 'load' });
+      // A string, so the page's own module loader does the imports.
+      await page.evaluate(`(async () => {
+        const { referenceImage } = await import('/src/reference/reference.js');
+        const { defaultScene } = await import('/src/scene.js');
+        const { loadMesh } = await import('/src/mesh/load.js');
+        const { withNormals } = await import('/src/mesh/prepare.js');
+        const first = defaultScene();
+        const mesh = withNormals(await loadMesh(first.mesh), first.normals);
+        window.benchRender = () => {
+          const t0 = performance.now();
+          const image = referenceImage(defaultScene(), mesh, { width: ${WIDTH}, height: ${HEIGHT}, mode: 'exact' });
+          const ms = performance.now() - t0;
+          let covered = 0;
+          for (let k = 0; k < image.coverage.length; k++) covered += image.coverage[k];
+          return { ms, covered };
+        };
+      })()`);
+      pages[name] = page;
+    }
+    const times = { before: [], after: [] }, covered = {};
+    for (const name of ['before', 'after']) await pages[name].evaluate(() => window.benchRender()); // warm-up
+    for (let k = 0; k < runs; k++) {
+      for (const name of k % 2 ? ['after', 'before'] : ['before', 'after']) {
+        const r = await pages[name].evaluate(() => window.benchRender());
+        times[name].push(r.ms);
+        covered[name] = r.covered;
+      }
+    }
+    return { times, covered, version: await browser.version() };
+  } finally {
+    await close();
+    for (const s of servers) await s.close();
+  }
+}
+
 async function main() {
   const { ROOT, writeResult, table } = await import('./lib.mjs');
   const beforeRef = option('before', DEFAULT_BEFORE);
@@ -208,11 +262,27 @@ async function main() {
         `${agree.coverageDiffering === null ? '' : `, coverage differs at ${agree.coverageDiffering} pixels`}\n`
       : `pixel agreement: the images differ in size (${images.before.width}x${images.before.height} against ${images.after.width}x${images.after.height})\n`);
     process.stdout.write(`load average (1, 5, 15 min): ${loadBefore.map((x) => x.toFixed(2)).join(', ')} at the start, ${load.map((x) => x.toFixed(2)).join(', ')} at the end (${cpus().length} cores)\n`);
+    let chromium = null;
+    if (!process.argv.includes('--no-browser')) {
+      process.stdout.write('\nthe same in Chromium (a page per version, no forced collection):\n');
+      const c = await inChromium({ before: tree, after: ROOT }, runs);
+      const cm = { before: median(c.times.before), after: median(c.times.after) };
+      const crow = ['before', 'after'].map((n) => ({
+        version: n === 'before' ? `before (${beforeSha.slice(0, 7)})` : 'after (working tree)',
+        'median ms': cm[n].toFixed(0),
+        'min ms': Math.min(...c.times[n]).toFixed(0),
+        'max ms': Math.max(...c.times[n]).toFixed(0),
+        'covered pixels': String(c.covered[n]),
+      }));
+      process.stdout.write(`${c.version}, medians of ${runs} alternating renders each:\n${table(crow, Object.keys(crow[0]))}\n`);
+      process.stdout.write(`speed-up in Chromium (before / after): ${(cm.before / cm.after).toFixed(2)}x of the medians, ${(Math.min(...c.times.before) / Math.min(...c.times.after)).toFixed(2)}x of the minima\n`);
+      chromium = { browser: c.version, timesMs: c.times, medianMs: cm, speedup: cm.before / cm.after, covered: c.covered };
+    }
     const file = writeResult('reference', {
       scene: 'defaultScene() (teapot)', width: WIDTH, height: HEIGHT, mode: 'exact', method, triangles: info.after.triangles,
       before: { ref: beforeRef, sha: beforeSha, subject: beforeSubject },
       after: { head, uncommittedChanges: dirty },
-      runs, warmupMs: warm, timesMs: times, medianMs: med, speedup, speedupOfMinima, agreement: agree,
+      runs, warmupMs: warm, timesMs: times, medianMs: med, speedup, speedupOfMinima, agreement: agree, chromium,
       loadavg: { start: loadBefore, end: load }, cores: cpus().length, cpu: cpus()[0]?.model,
     });
     process.stdout.write(`results: ${path.relative(ROOT, file)}\n`);
