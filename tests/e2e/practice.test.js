@@ -185,11 +185,6 @@ describe('Practice page', () => {
     await page.keyboard.press('Backspace');
     await nextVerdict(n);
     expect((await summary()).reason).toBe('pass');
-    await page.evaluate(() => {
-      window.gaps = [];
-      let last = performance.now();
-      window.gapTimer = setInterval(() => { const now = performance.now(); window.gaps.push(now - last); last = now; }, 16);
-    });
     n = await verdicts();
     await select('return Ra + Rd;\n#endif');
     await page.keyboard.press('ArrowLeft');
@@ -197,6 +192,15 @@ describe('Practice page', () => {
     const loopText = await editorText();
     // Let the debounce send it: the worker is drawing it now.
     await page.waitForFunction(() => window.practice.busy, { timeout: 5000, polling: 5 });
+    // From now on the loop runs: the page's timers must keep firing. (Not measured while the
+    // test types: 70 keys sent back to back through the DevTools protocol left one 707 ms gap
+    // between the timer's ticks with no long task at all, the key events running ahead of the
+    // timer; that says nothing of the loop, and failed on a slow machine before the loop began.)
+    await page.evaluate(() => {
+      window.gaps = [];
+      let last = performance.now();
+      window.gapTimer = setInterval(() => { const now = performance.now(); window.gaps.push(now - last); last = now; }, 16);
+    });
     await page.click('#exercise-nav a[data-id="specular"]');
     const pick = await page.evaluate(() => window.practice.lastPick);
     console.log(`click on another exercise while the loop ran: waited ${pick.waitedMs.toFixed(1)} ms, took ${pick.tookMs.toFixed(1)} ms`);
