@@ -76,7 +76,15 @@ async function act(id, type) {
     const next = await select.evaluate((s) => s.options[(s.selectedIndex + 1) % s.options.length].value);
     await select.select(next);
   } else if (type === 'lil-boolean') {
-    await (await el.$('input')).click();
+    const input = await el.$('input');
+    const was = await input.evaluate((i) => i.checked);
+    await input.click();
+    // A box that did not turn was missed by the click, which is the test's failure, not the
+    // control's: click once more, and say so if it still does not turn. (Once, in a full run on
+    // a loaded machine, a pitfall's box left the page unchanged, and nothing told a missed click
+    // from a silent control.)
+    if (await input.evaluate((i, w) => i.checked === w, was)) await input.click();
+    expect(await input.evaluate((i) => i.checked), `${id}: the box did not turn`).toBe(!was);
   } else if (type === 'lil-function') {
     await (await el.$('button')).click();
   } else if (type === 'lil-number') {
