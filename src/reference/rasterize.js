@@ -29,9 +29,9 @@ import { shaderStage, shade } from './shade.js';
 import { precisionStages } from './precision.js';
 import { blankImage, putPixel } from './image.js';
 
-// ---- the hot loops: module functions of plain numbers and typed arrays, so the engine compiles
-// them once for every render (closures made per call were recompiled, and after a collection
-// run unoptimized for a while).
+// ---- the hot loops: module functions of plain numbers and typed arrays. (The pixel loop used
+// to sit in a closure made per render, which the engine optimized afresh in every render: 18
+// times in 9 renders, against twice for coverRows.)
 
 // Whether pixel centre px is inside edge e(px) = r - dy (px - ex) or on it and the edge owns its
 // ties: the edge test of coverRows, the same expression, so every bit is the same.
