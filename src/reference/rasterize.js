@@ -140,8 +140,7 @@ function weightsAt(triData, r, i, j, out) {
  * rasterize prepared, the same shape on every call), into image.
  */
 function shadeBox(q, image) {
-  const { mode, winner, BX0, BY1, BW, BH, W, H, tris, D, S, K, Hv, nSrc, faceColor, Rf, vs, fs, varyings, slots, lw, p, n, c } = q;
-  const triData = q.triData;
+  const { mode, winner, BX0, BY1, BW, BH, W, H, tris, triData, D, S, K, Hv, nSrc, faceColor, Rf, vs, fs, varyings, slots, lw, p, n, c } = q;
   for (let local = 0, lr = 0; lr < BH; lr++) {
     for (let lc = 0; lc < BW; lc++, local++) {
       const r = winner[local];
