@@ -184,7 +184,7 @@ describe('pow of the float64 arithmetic (FLOAT64.pow)', () => {
 
   it('a whole exponent up to POW_BY_SQUARING_MAX: within y ulps of the exact power', () => {
     let worst = 0;
-    for (const y of [1, 2, 3, 5, 10, 17, 32, 64, 100, 127, 128]) {
+    for (const y of [1, 2, 3, 5, 10, 17, 32, 64, 100, POW_BY_SQUARING_MAX - 1, POW_BY_SQUARING_MAX]) {
       for (const x of xs) {
         const got = FLOAT64.pow(x, y);
         const { m, e } = exact(x);
@@ -203,8 +203,9 @@ describe('pow of the float64 arithmetic (FLOAT64.pow)', () => {
   });
 
   it('is Math.pow for every other exponent, and for the special values', () => {
-    for (const [x, y] of [[0.7, 10.5], [0.7, -2], [0.7, 129], [0.5, 1e9], [0.3, 0.25]]) expect(FLOAT64.pow(x, y)).toBe(Math.pow(x, y));
+    for (const [x, y] of [[0.7, 10.5], [0.7, -2], [0.7, POW_BY_SQUARING_MAX + 1], [0.5, 1e9], [0.3, 0.25]]) expect(FLOAT64.pow(x, y)).toBe(Math.pow(x, y));
     for (const [x, y] of [[0, 0], [NaN, 0], [0, 10], [1, 128], [-2, 3], [Infinity, 2], [2, 128]]) expect(FLOAT64.pow(x, y)).toBe(Math.pow(x, y));
-    expect(POW_BY_SQUARING_MAX).toBe(128);
+    // Up to the limit it really squares: somewhere its last bits are not Math.pow's.
+    expect(xs.some((x) => FLOAT64.pow(x, POW_BY_SQUARING_MAX) !== Math.pow(x, POW_BY_SQUARING_MAX))).toBe(true);
   });
 });

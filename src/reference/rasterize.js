@@ -31,7 +31,8 @@ import { blankImage, putPixel } from './image.js';
 
 // ---- the hot loops: module functions of plain numbers and typed arrays. (The pixel loop used
 // to sit in a closure made per render, which the engine optimized afresh in every render: 18
-// times in 9 renders, against twice for coverRows.)
+// times in 9 renders, against twice for coverRows. shadeBox, called once a render, is still
+// optimized mid-loop in each; one call per row did not measurably help, so it stays one call.)
 
 // Whether pixel centre px is inside edge e(px) = r - dy (px - ex) or on it and the edge owns its
 // ties: the edge test of coverRows, the same expression, so every bit is the same.
