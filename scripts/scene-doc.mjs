@@ -17,6 +17,8 @@ export const READER_ONLY = [
   ['camera.projection.right, top, far', 'must be greater than left, bottom, near'],
   ['camera.eye', 'must differ from camera.at (by more than 1e-9 of their size): otherwise there is no view direction'],
   ['camera.up', 'must not be parallel to eye - at: otherwise the camera\'s roll is undefined'],
+  ['lights[i].aim', 'is for a spot in world space only, and must not be the light\'s own position (it would leave no axis)'],
+  ['view.lightsOff', 'names lights the scene has (indices below the number of lights)'],
 ];
 
 const resolve = (schema, node) => {
@@ -39,13 +41,15 @@ function range(n) {
 function kind(schema, node) {
   const n = resolve(schema, node);
   if (n.const !== undefined) return code(json(n.const));
+  if (n.oneOf) return n.oneOf.map((x) => kind(schema, x)).join(' or ');
   if (n.enum) return n.enum.map((v) => code(json(v))).join(', ');
   const type = Array.isArray(n.type) ? n.type.join(' or ') : n.type;
   if (type === 'array') {
     const item = resolve(schema, n.items);
     const r = range(item);
     const not0 = item.not?.const === 0 ? ', none 0' : '';
-    const size = n.minItems === n.maxItems ? `${n.minItems} numbers` : 'numbers';
+    const numbers = item.type === 'integer' ? 'integers' : 'numbers';
+    const size = n.minItems !== undefined && n.minItems === n.maxItems ? `${n.minItems} ${numbers}` : numbers;
     return `${size}${r ? ` ${r}` : ''}${not0}${n.not?.const ? `, not ${json(n.not.const)}` : ''}`;
   }
   if (type === 'string' && n.pattern) return 'a non-empty string';

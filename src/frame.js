@@ -69,8 +69,10 @@ export function createFrame(F = Float32Array) {
 }
 
 // Light L into eye-space slot S: a world-space light by the view matrix V; a light fixed to
-// the camera (space "eye", the textbook's demos, a miner's lamp) is in eye space already.
-function toEye(S, L, V) {
+// the camera (space "eye", the textbook's demos, a miner's lamp) is in eye space already. An
+// aimed spot's axis is its aim point (the mesh's centre: the model's translation) minus its
+// position, however it moved (src/scene.js aimAxis).
+function toEye(S, L, V, transform) {
   S.type = L.type;
   if (L.space === 'eye') V = IDENTITY;
   if (L.position) {
@@ -82,7 +84,13 @@ function toEye(S, L, V) {
     S.position.fill(0);
   }
   if (L.direction) {
-    const D = L.direction, x = D[0], y = D[1], z = D[2];
+    const D = L.direction;
+    let x = D[0], y = D[1], z = D[2];
+    if (L.aim !== undefined) {
+      const A = L.aim === 'center' ? transform.translate : L.aim, P = L.position;
+      const ax = A[0] - P[0], ay = A[1] - P[1], az = A[2] - P[2];
+      if (ax !== 0 || ay !== 0 || az !== 0) { x = ax; y = ay; z = az; }
+    }
     // A direction takes the view's rotation only (w = 0), then unit length, as the shaders expect.
     const dx = V[0] * x + V[4] * y + V[8] * z, dy = V[1] * x + V[5] * y + V[9] * z, dz = V[2] * x + V[6] * y + V[10] * z;
     const l = Math.hypot(dx, dy, dz);
@@ -145,7 +153,7 @@ export function frameOf(scene, { width, height, mode = scene.shading, pitfalls =
   for (let k = 0; k < n; k++) {
     const L = scene.lights[k];
     const S = Ls.slots[k];
-    toEye(S, L, out.view);
+    toEye(S, L, out.view, scene.transform);
     S.index = k;
     Ls.list.push(S);
     if (L.type === 'ambient') {

@@ -14,6 +14,7 @@ import { TETRASPHERE_MAX_SUBDIVISIONS } from './mesh/tetrasphere.js';
 import { analyticNormal } from './mesh/analytic.js';
 import { WINDINGS } from './mesh/winding.js';
 import { NORMAL_SOURCES } from './mesh/prepare.js';
+import { OBJ_SIZE_LIMIT } from './mesh/obj.js';
 
 export { SHADING_MODES, WEIGHTINGS };
 
@@ -140,14 +141,23 @@ function readMesh(c, mesh) {
   if (m === undefined) m = DEFAULT_MESH;
   c.object(m, 'mesh');
   if ('obj' in m) {
-    c.keys(m, 'mesh', ['obj', 'fit', 'winding']);
+    c.keys(m, 'mesh', ['obj', 'text', 'fit', 'winding']);
     if (typeof m.obj !== 'string' || m.obj.trim() === '') c.fail('mesh.obj', `expected a path to an OBJ file, got ${describe(m.obj)}`);
-    return {
+    const out = {
       obj: m.obj,
       fit: readFit(c, m.fit, true),
       // "auto": a closed mesh wound clockwise (negative signed volume) is flipped, with a warning.
       winding: m.winding === undefined ? 'auto' : c.oneOf(m.winding, 'mesh.winding', WINDINGS),
     };
+    // The file's text, carried in the scene (a mesh the user opened travels with the scene
+    // saved from it); `obj` is then its name only. The OBJ reader checks what it says.
+    if (m.text !== undefined) {
+      if (typeof m.text !== 'string') c.fail('mesh.text', `expected the OBJ file's text (a string), got ${describe(m.text)}`);
+      if (m.text.length > OBJ_SIZE_LIMIT) c.fail('mesh.text', `at most ${OBJ_SIZE_LIMIT / 1048576} MB of OBJ text (the largest OBJ file the lab reads), got ${(m.text.length / 1048576).toFixed(1)} MB`);
+      if (!/\S/.test(m.text)) c.fail('mesh.text', 'expected the OBJ file\'s text (v and f lines), got an empty string');
+      out.text = m.text;
+    }
+    return out;
   }
   if (!('shape' in m)) c.fail('mesh', `expected "shape" (one of ${SHAPES.join(', ')}) or "obj" (a path)`);
   const shape = c.oneOf(m.shape, 'mesh.shape', SHAPES);
@@ -310,7 +320,7 @@ export const LIGHT_SPACES = Object.freeze(['world', 'eye']);
 const LIGHT_KEYS = {
   ambient: ['type', 'Ia'],
   point: ['type', 'space', 'position', 'Ia', 'Id', 'Is', 'attenuation'],
-  spot: ['type', 'space', 'position', 'direction', 'exponent', 'cutoff', 'Ia', 'Id', 'Is', 'attenuation'],
+  spot: ['type', 'space', 'position', 'direction', 'aim', 'exponent', 'cutoff', 'Ia', 'Id', 'Is', 'attenuation'],
   directional: ['type', 'space', 'direction', 'Id', 'Is'],
 };
 const LIGHT_DEFAULTS = { Ia: [0, 0, 0], Id: [1, 1, 1], Is: [1, 1, 1], attenuation: [1, 0, 0] };
@@ -331,10 +341,13 @@ function readLight(c, l, k) {
     if (l.position === undefined) c.fail(`${f}.position`, `a ${type} light needs a position (${space} space)`);
     out.position = c.vec3(l.position, `${f}.position`);
   }
+  if (type === 'spot' && l.aim !== undefined) out.aim = readAim(c, l.aim, f, space);
   if (type === 'spot' || type === 'directional') {
-    if (l.direction === undefined) c.fail(`${f}.direction`, `a ${type} light needs a direction (${space} space${type === 'directional' ? ', the way the light travels' : ', the spot\'s axis'})`);
-    out.direction = c.vec3(l.direction, `${f}.direction`);
-    if (Math.hypot(...out.direction) === 0) c.fail(`${f}.direction`, 'the zero vector has no direction');
+    if (l.direction === undefined && out.aim === undefined) c.fail(`${f}.direction`, `a ${type} light needs a direction (${space} space${type === 'directional' ? ', the way the light travels' : ', the spot\'s axis; or an aim'})`);
+    if (l.direction !== undefined) {
+      out.direction = c.vec3(l.direction, `${f}.direction`);
+      if (Math.hypot(...out.direction) === 0) c.fail(`${f}.direction`, 'the zero vector has no direction');
+    }
   }
   if (type === 'spot') {
     out.exponent = l.exponent === undefined ? 1 : c.number(l.exponent, `${f}.exponent`, { min: 0 });
@@ -348,6 +361,42 @@ function readLight(c, l, k) {
     if (out.attenuation.every((x) => x === 0)) c.fail(`${f}.attenuation`, '[0, 0, 0] divides by zero: 1 / (a + b d + c d^2) needs one of a, b, c > 0 ([1, 0, 0] is no falloff)');
   }
   return out;
+}
+
+// A spot's aim: the point its axis passes through, kept as the light moves. "center": the
+// mesh's centre (where the model transform puts the mesh's origin: the middle of a fitted mesh
+// or of a built-in shape); [x, y, z]: a point in world space.
+function readAim(c, a, f, space) {
+  if (space !== 'world') c.fail(`${f}.aim`, 'only a world-space spot can be aimed: an eye-space one moves with the camera (give its direction)');
+  if (a === 'center') return a;
+  if (!Array.isArray(a)) c.fail(`${f}.aim`, `expected "center" (the mesh's centre) or a point [x, y, z], got ${describe(a)}`);
+  return c.vec3(a, `${f}.aim`);
+}
+
+// The spots' axes where they are aimed: direction = aim point - position, and none aimed at its
+// own position (it would have no axis).
+function aimLights(c, lights, transform) {
+  lights.forEach((L, k) => {
+    if (L.aim === undefined) return;
+    const axis = aimAxis(L, transform);
+    if (!axis) c.fail(`lights[${k}].aim`, `the aim point ${JSON.stringify(aimPoint(L, transform))} is the light's own position: the spot has no axis`);
+    L.direction = axis;
+  });
+  return lights;
+}
+
+/** The world point a spot `L` is aimed at under the model `transform`, or null when it is not aimed. */
+export function aimPoint(L, transform) {
+  if (L.aim === undefined) return null;
+  return L.aim === 'center' ? [...transform.translate] : [...L.aim];
+}
+
+/** A spot's axis from its aim (aim point - position), or null: not aimed, or aimed at its own position. */
+export function aimAxis(L, transform) {
+  const p = aimPoint(L, transform);
+  if (!p) return null;
+  const d = p.map((x, i) => x - L.position[i]);
+  return Math.hypot(...d) > 0 ? d : null;
 }
 
 function readLights(c, lights) {
@@ -380,23 +429,71 @@ export function readScene(input, { source = null } = {}) {
   // `$schema` tells an editor where docs/scene.schema.json is; the scene does not use it.
   if (raw.$schema !== undefined && typeof raw.$schema !== 'string') c.fail('$schema', `expected the address of the scene schema (a string), got ${describe(raw.$schema)}`);
   const mesh = readMesh(c, raw.mesh);
-  return {
+  const transform = readTransform(c, raw.transform);
+  const lights = aimLights(c, readLights(c, raw.lights), transform);
+  const scene = {
     ...readDescription(c, raw.description),
     mesh,
     normals: readNormals(c, raw.normals, mesh),
-    transform: readTransform(c, raw.transform),
+    transform,
     camera: readCamera(c, raw.camera),
     material: readMaterial(c, raw.material),
-    lights: readLights(c, raw.lights),
+    lights,
     shading: raw.shading === undefined ? 'phong' : c.oneOf(raw.shading, 'shading', SHADING_MODES),
     background: raw.background === undefined ? [0, 0, 0] : c.vec3(raw.background, 'background', { min: 0, max: 1 }),
     pitfalls: readPitfalls(c, raw.pitfalls),
     gouraud: readGouraud(c, raw.gouraud),
   };
+  if (raw.view !== undefined) scene.view = readSceneView(raw.view, { source, lights: lights.length });
+  return scene;
 }
 
 /** The keys a scene file may have at its top level. */
-export const SCENE_KEYS = Object.freeze(['$schema', 'description', 'mesh', 'normals', 'transform', 'camera', 'material', 'lights', 'shading', 'background', 'pitfalls', 'gouraud']);
+export const SCENE_KEYS = Object.freeze(['$schema', 'description', 'mesh', 'normals', 'transform', 'camera', 'material', 'lights', 'shading', 'background', 'pitfalls', 'gouraud', 'view']);
+
+// How the app shows the scene, where that changes the picture: the views side by side, the
+// difference map, the lights switched off, the markers, the wireframe, the normals drawn. The
+// app's link holds the same (with the pitfalls); the CLI draws without the switched-off lights.
+export const LAYOUTS = Object.freeze(['single', 'flat | Gouraud', 'Gouraud | Phong', 'flat | Gouraud | Phong', 'Phong | Blinn-Phong (4α)', 'correct | with pitfalls']);
+export const DIFFERENCES = Object.freeze(['off', 'mode vs exact reference', 'Gouraud vs Phong', 'flat vs Phong', 'flat vs Gouraud', 'with pitfalls vs without']);
+export const WIREFRAMES = Object.freeze(['off', 'edges', 'edges + vertices']);
+export const NORMAL_LINES = Object.freeze(['none', 'face', 'vertex', 'both']);
+export const SCENE_VIEW_DEFAULTS = Object.freeze({ layout: 'single', difference: 'off', lightsOff: Object.freeze([]), markers: true, wireframe: 'off', normalLines: 'none' });
+
+/**
+ * Check a scene's `view` (the scene file's, or a link's less its pitfalls): every key of
+ * SCENE_VIEW_DEFAULTS, defaults filled in. `lights`: how many lights the scene has.
+ */
+export function readSceneView(input, { source = null, lights = MAX_LIGHTS, allowed = Object.keys(SCENE_VIEW_DEFAULTS) } = {}) {
+  const fail = (field, message) => { throw new SceneError(message, { field: `view.${field}`, source }); };
+  if (input === null || typeof input !== 'object' || Array.isArray(input)) fail('', `expected an object, got ${describe(input)}`);
+  for (const key of Object.keys(input)) if (!allowed.includes(key)) fail(key, `unknown key; allowed: ${allowed.join(', ')}`);
+  const oneOf = (key, names) => {
+    if (input[key] === undefined) return SCENE_VIEW_DEFAULTS[key];
+    if (!names.includes(input[key])) fail(key, `expected one of ${names.map((a) => `"${a}"`).join(', ')}, got ${JSON.stringify(input[key])}`);
+    return input[key];
+  };
+  const out = {
+    layout: oneOf('layout', LAYOUTS),
+    difference: oneOf('difference', DIFFERENCES),
+    lightsOff: [],
+    markers: input.markers === undefined ? SCENE_VIEW_DEFAULTS.markers : input.markers,
+    wireframe: oneOf('wireframe', WIREFRAMES),
+    normalLines: oneOf('normalLines', NORMAL_LINES),
+  };
+  if (typeof out.markers !== 'boolean') fail('markers', 'expected true or false');
+  const off = input.lightsOff ?? [];
+  if (!Array.isArray(off) || off.some((k) => !Number.isInteger(k) || k < 0 || k >= lights)) fail('lightsOff', lights ? `expected a list of light indices from 0 to ${lights - 1}` : 'the scene has no lights to switch off');
+  out.lightsOff = [...new Set(off)].sort((a, b) => a - b);
+  return out;
+}
+
+/** The scene as drawn headless: without the lights its `view` switches off, and without the view. */
+export function litScene(scene) {
+  if (!scene.view) return scene;
+  const { view, ...rest } = scene;
+  return { ...rest, lights: scene.lights.filter((_, k) => !view.lightsOff.includes(k)) };
+}
 
 /** The longest `description` accepted: one line for a menu or a caption, not a document. */
 export const MAX_DESCRIPTION_LENGTH = 300;

@@ -30,6 +30,8 @@ const BRANCHES = [
   { camera: { projection: { type: 'orthographic' } } },
   { lights: [{ type: 'ambient' }, { type: 'point', position: [0, 0, 1] }, { type: 'spot', space: 'eye', position: [0, 0, 0], direction: [0, 0, -1] }, { type: 'directional', direction: [0, -1, 0] }] },
   { pitfalls: { noMax: true }, gouraud: { clampVertexColor: false }, material: { twoSided: true } },
+  // What a scene saved by the app carries (issue 18): an embedded OBJ, aimed spots, its view.
+  { mesh: { obj: 'mymesh.obj', text: 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' }, lights: [{ type: 'spot', position: [0, 2, 0], aim: 'center' }, { type: 'spot', position: [0, 2, 1], aim: [0, 0, 0] }], view: { wireframe: 'edges', lightsOff: [1] } },
 ];
 
 // Every key path in a value: mesh.segments, lights[2].space, camera.projection.fovy, ...
@@ -152,7 +154,7 @@ describe('docs/scene-format.md', () => {
     expect(missing).toEqual([]);
     expect(doc).toContain('`$schema`');
     // The keys that the old page left out (it said "point lights only").
-    for (const k of ['normals.source', 'normals.creaseAngle', 'material.specular', 'lights[i].type: "spot"', 'lights[i].type: "directional"', 'lights[i].type: "ambient"', 'mesh.winding', 'lights[i].space', 'pitfalls.noMax', 'gouraud.clampVertexColor', 'material.twoSided', 'mesh.shape: "tetrasphere"']) {
+    for (const k of ['mesh.text', 'lights[i].aim', 'view.lightsOff', 'view.wireframe', 'normals.source', 'normals.creaseAngle', 'material.specular', 'lights[i].type: "spot"', 'lights[i].type: "directional"', 'lights[i].type: "ambient"', 'mesh.winding', 'lights[i].space', 'pitfalls.noMax', 'gouraud.clampVertexColor', 'material.twoSided', 'mesh.shape: "tetrasphere"']) {
       expect(doc).toContain(`\`${k}\``);
     }
     expect(doc).not.toMatch(/point lights? only|"point" only/i);

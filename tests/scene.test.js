@@ -1,5 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { readScene, SceneError, DEFAULT_SCENE, defaultScene } from '../src/index.js';
+import { litScene } from '../src/scene.js';
 
 const errorOf = (input, opts) => {
   try { readScene(input, opts); } catch (e) { return e; }
@@ -176,5 +177,53 @@ describe('readScene', () => {
 
   it('rejects a scene that is not an object', () => {
     expect(errorOf('[1, 2]').reason).toMatch(/expected an object/);
+  });
+});
+
+describe('readScene: what a saved scene carries (issue 18)', () => {
+  it('carries an OBJ file\'s text in mesh.text, checked and size-limited', () => {
+    const s = readScene({ mesh: { obj: 'mymesh.obj', text: 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' } });
+    expect(s.mesh).toEqual({ obj: 'mymesh.obj', fit: true, winding: 'auto', text: 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' });
+    expect(readScene(s)).toEqual(s);
+    expect(errorOf({ mesh: { obj: 'a.obj', text: 3 } }).field).toBe('mesh.text');
+    expect(errorOf({ mesh: { obj: 'a.obj', text: ' \n' } }).message).toMatch(/mesh\.text: .*empty/);
+    const big = errorOf({ mesh: { obj: 'a.obj', text: 'v 0 0 0\n'.repeat(8 * 1024 * 1024 + 1) } });
+    expect(big.field).toBe('mesh.text');
+    expect(big.reason).toMatch(/at most 64 MB/);
+    expect(errorOf({ mesh: { shape: 'cube', text: 'v 0 0 0' } }).field).toBe('mesh.text');
+  });
+
+  it('aims a spot at the mesh\'s centre or a point: the axis is aim - position', () => {
+    const s = readScene({ transform: { translate: [0, 0, -1] }, lights: [
+      { type: 'spot', position: [2, 0, -1], aim: 'center' },
+      { type: 'spot', position: [0, 3, 0], direction: [1, 0, 0], aim: [0, 1, 0] },
+    ] });
+    expect(s.lights[0]).toMatchObject({ aim: 'center', direction: [-2, 0, 0] });
+    expect(s.lights[1]).toMatchObject({ aim: [0, 1, 0], direction: [0, -2, 0] }); // the aim wins over a stale direction
+    expect(readScene(s)).toEqual(s);
+    expect(errorOf({ lights: [{ type: 'spot', position: [0, 0, 0], aim: 'centre' }] }).message).toMatch(/lights\[0\]\.aim: expected "center" .* or a point/);
+    expect(errorOf({ lights: [{ type: 'spot', position: [0, 0, 0], aim: 'center' }] }).message).toMatch(/lights\[0\]\.aim: .*own position/);
+    expect(errorOf({ lights: [{ type: 'spot', space: 'eye', position: [0, 0, 0], aim: [0, 0, -1] }] }).field).toBe('lights[0].aim');
+    expect(errorOf({ lights: [{ type: 'point', position: [0, 0, 1], aim: 'center' }] }).field).toBe('lights[0].aim');
+    expect(errorOf({ lights: [{ type: 'spot', position: [0, 0, 1] }] }).message).toMatch(/lights\[0\]\.direction: .*or an aim/);
+  });
+
+  it('reads the view a scene is shown in: lights switched off, wireframe, markers, layout', () => {
+    const s = readScene({ lights: [{ type: 'point', position: [0, 0, 1] }, { type: 'ambient' }], view: { lightsOff: [1, 1], wireframe: 'edges', markers: false, layout: 'Gouraud | Phong' } });
+    expect(s.view).toEqual({ layout: 'Gouraud | Phong', difference: 'off', lightsOff: [1], markers: false, wireframe: 'edges', normalLines: 'none' });
+    expect(readScene(s)).toEqual(s);
+    expect('view' in readScene({})).toBe(false);
+    expect(errorOf({ view: { lightsOff: [1] } }).message).toMatch(/view\.lightsOff: expected a list of light indices from 0 to 0/);
+    expect(errorOf({ view: { wireframe: true } }).field).toBe('view.wireframe');
+    expect(errorOf({ view: { probe: 1 } }).message).toMatch(/view\.probe: unknown key/);
+    expect(errorOf({ view: { pitfalls: ['noMax'] } }).field).toBe('view.pitfalls'); // the file's pitfalls are its own key
+  });
+
+  it('draws headless without the lights its view switches off', () => {
+    const s = readScene({ lights: [{ type: 'point', position: [0, 0, 1] }, { type: 'ambient' }], view: { lightsOff: [0] } });
+    expect(litScene(s).lights).toEqual([{ type: 'ambient', Ia: [0.1, 0.1, 0.1] }]);
+    expect('view' in litScene(s)).toBe(false);
+    const plain = readScene({});
+    expect(litScene(plain)).toBe(plain);
   });
 });

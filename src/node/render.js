@@ -2,7 +2,7 @@
 // are relative to the scene file), draw it with the shared renderer into headless-gl.
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
-import { readScene } from '../scene.js';
+import { readScene, litScene } from '../scene.js';
 import { loadMesh } from '../mesh/load.js';
 import { withNormals } from '../mesh/prepare.js';
 import { createRenderer } from '../renderer.js';
@@ -18,9 +18,10 @@ export async function readSceneFile(file) {
   return readScene(text, { source: file });
 }
 
-/** Load a scene's mesh from disk; `baseDir` is where relative OBJ paths start. */
+/** Load a scene's mesh: its embedded OBJ text, else from disk; `baseDir` is where relative OBJ paths start. */
 export function loadSceneMesh(scene, baseDir = process.cwd()) {
   const readText = async (p) => {
+    if (scene.mesh.text !== undefined) return scene.mesh.text;
     const file = path.resolve(baseDir, p);
     try {
       return await readFile(file, 'utf8');
@@ -40,7 +41,7 @@ export async function renderScene(scene, { width = 512, height = 512, mode = sce
   try {
     const renderer = createRenderer(gl);
     const gpu = renderer.upload(mesh ?? (await loadSceneMesh(scene, baseDir)));
-    renderer.draw(gpu, scene, { width, height, mode, pitfalls });
+    renderer.draw(gpu, litScene(scene), { width, height, mode, pitfalls });
     const image = readImage(gl, width, height);
     renderer.release(gpu);
     renderer.dispose();
