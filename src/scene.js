@@ -347,6 +347,8 @@ function readLight(c, l, k) {
     if (l.direction !== undefined) {
       out.direction = c.vec3(l.direction, `${f}.direction`);
       if (Math.hypot(...out.direction) === 0) c.fail(`${f}.direction`, 'the zero vector has no direction');
+    } else {
+      out.direction = null; // an aimed spot's, filled in by aimLights (here, so the keys keep one order)
     }
   }
   if (type === 'spot') {

@@ -5,13 +5,23 @@
 import { readScene } from '../scene.js';
 import { OBJ_SIZE_LIMIT } from '../mesh/obj.js';
 import { MAX_LIGHTS } from '../program-features.js';
-import { VIEW_DEFAULTS, LINK_VIEW_KEYS, NO_PITFALL_SET, drawnScene, withScenePitfalls, modeChange } from './state.js';
+import { lookAtInverse } from '../camera.js';
+import { VIEW_DEFAULTS, LINK_VIEW_KEYS, NO_PITFALL_SET, drawnScene, withScenePitfalls, modeChange, sceneView, isPresetScene, aimChange } from './state.js';
 import { stateFromHash } from './url-state.js';
 import { presetById } from './presets.js';
 import { frameCamera, worldBounds } from './navigate.js';
 import { chooseCheapest } from './auto.js';
+import { probeOf } from './views.js';
 
-export const SCENE_FILE_LIMIT = 1048576; // bytes: a scene file is a few hundred
+// Bytes: a scene file is a few hundred, or, carrying an OBJ (mesh.text, at most OBJ_SIZE_LIMIT),
+// about as large as the OBJ; JSON's escapes (\n for each line) add less than the OBJ's size again.
+export const SCENE_FILE_LIMIT = 2 * OBJ_SIZE_LIMIT + 1048576;
+
+/** The world point of an eye-space point `p` seen by `camera`. */
+export function eyeToWorld(camera, p) {
+  const M = lookAtInverse(camera.eye, camera.at, camera.up, new Float64Array(16));
+  return [0, 1, 2].map((i) => M[i] * p[0] + M[4 + i] * p[1] + M[8 + i] * p[2] + M[12 + i]);
+}
 
 // Lights added from the panel: saturated hues that tell their highlights and markers apart,
 // placed around the view direction.
@@ -72,6 +82,9 @@ export function newLight(type, scene, wb) {
 
 export function createActions({ store, meshes, glc, picture, showMessage, hideMessage, getPanel, userFiles, files }) {
   let home = structuredClone(store.state.scene.camera);
+  // The scene last opened as a whole (a preset, a file, a link), as read: while the state's scene
+  // is still that scene (isPresetScene), its preset's note and its description hold.
+  let origin = { scene: store.state.scene, preset: null };
   let busy = Promise.resolve();
   const track = (p) => { busy = busy.then(() => p, () => p); return p; };
 
@@ -99,16 +112,28 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
     })());
   }
 
-  /** Replace the scene (checked already) and the link's part of the view; the mesh is loaded first. */
-  function applyScene(scene, view = {}, meta = {}) {
+  /**
+   * Replace the scene (checked already) and the link's part of the view; the mesh is loaded first.
+   * A scene file's own `view` replaces the view's (its pitfalls are the scene's own); its OBJ text
+   * (mesh.text) is kept with the files the user opened, under its name, and the scene names it.
+   */
+  function applyScene(read, view = {}, meta = {}, preset = null) {
+    const { view: own, ...scene } = read;
+    if (own) view = { ...own, pitfalls: NO_PITFALL_SET };
+    const { text, ...mesh } = scene.mesh;
+    scene.mesh = mesh;
     return track((async () => {
+      const had = userFiles.get(mesh.obj);
+      if (text !== undefined) userFiles.set(mesh.obj, text);
       try {
         await meshes.load(scene.mesh);
       } catch (err) {
+        if (text !== undefined) { if (had === undefined) userFiles.delete(mesh.obj); else userFiles.set(mesh.obj, had); }
         showMessage(`Cannot load ${scene.mesh.obj ?? scene.mesh.shape}`, err, 'mesh');
         return false;
       }
       home = structuredClone(scene.camera);
+      origin = { scene, preset };
       store.commit((d) => {
         d.scene = structuredClone(scene);
         for (const key of LINK_VIEW_KEYS) d.view[key] = structuredClone(view[key] ?? VIEW_DEFAULTS[key]);
@@ -123,7 +148,7 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
   async function loadPreset(id, { pitfalls = {} } = {}) {
     const p = presetById(id);
     const scene = readScene(p.scene, { source: p.name });
-    const ok = await applyScene(scene, { ...p.view, pitfalls: { ...NO_PITFALL_SET, ...p.view.pitfalls, ...pitfalls } }, { source: `preset:${id}` });
+    const ok = await applyScene(scene, { ...p.view, pitfalls: { ...NO_PITFALL_SET, ...p.view.pitfalls, ...pitfalls } }, { source: `preset:${id}` }, p);
     if (ok) { getPanel()?.setPresetNote(p); hideMessage(); }
   }
 
@@ -158,7 +183,7 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
   async function openFile(file) {
     if (!file) return;
     if (/\.json$/i.test(file.name)) {
-      if (file.size > SCENE_FILE_LIMIT) { showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; a scene file is a few hundred bytes of JSON (the lab reads up to 1 MB).`)); return; }
+      if (file.size > SCENE_FILE_LIMIT) { showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; a scene file is a few hundred bytes of JSON, or as large as the OBJ file it carries (the lab reads up to ${SCENE_FILE_LIMIT / 1048576} MB).`)); return; }
       await openSceneText(await file.text(), file.name);
       return;
     }
@@ -185,8 +210,29 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   }
 
-  /** The scene file of the current scene (every light, switched off or not, and the pitfalls drawn): the CLI's format. */
-  const sceneFileText = () => `${JSON.stringify({ ...store.state.scene, pitfalls: { ...store.state.view.pitfalls } }, null, 2)}\n`;
+  /**
+   * The scene file of the current scene, the CLI's format: every light, switched off or not, the
+   * pitfalls drawn, the view it is shown in, the OBJ the user opened (its text: the file needs
+   * no other), and the description only while the scene is still the one it describes.
+   */
+  function sceneFileText() {
+    const { scene, view } = store.state;
+    const { description, ...rest } = scene;
+    const out = { ...(description !== undefined && isPresetScene(origin.scene, scene) ? { description } : {}), ...rest };
+    const text = scene.mesh.obj !== undefined ? userFiles.get(scene.mesh.obj) : undefined;
+    if (text !== undefined) out.mesh = { ...scene.mesh, text };
+    out.pitfalls = { ...view.pitfalls };
+    out.view = sceneView(view);
+    return `${JSON.stringify(out, null, 2)}\n`;
+  }
+
+  /** The world point under the probe, or null: no probe, or no surface under it. */
+  function probedPoint() {
+    if (!store.state.view.probe) return null;
+    const p = probeOf(store.state, meshes.current, picture.size);
+    const point = p?.result?.point;
+    return point ? eyeToWorld(store.state.scene.camera, point).map((x) => Number(x.toFixed(4))) : null;
+  }
 
   async function runAuto() {
     const box = document.getElementById('auto-result');
@@ -240,6 +286,16 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
         d.view.lightsOff = [...off].sort((a, b) => a - b);
       }, { source: `switch-light${k}` });
     },
+    /** Aim spot `k` at "center", at the probed point ("probe"), or nowhere (null: its axis stays). */
+    aimLight(k, aim) {
+      const at = aim === 'probe' ? probedPoint() : aim;
+      if (aim === 'probe' && !at) return false;
+      store.commit(aimChange(k, at), { source: `panel:light${k}.aim` });
+      return true;
+    },
+    probedPoint,
+    /** Whether the scene on screen is still the preset `p` opened (its note holds). */
+    isPreset: (p) => origin.preset === p && isPresetScene(origin.scene, store.state.scene),
     resetCamera() { store.commit({ scene: { camera: structuredClone(home) } }, { source: 'reset-camera' }); },
     runAuto,
     screenshot() {

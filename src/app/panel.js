@@ -6,7 +6,7 @@ import GUI from 'lil-gui';
 import { SHADING_MODES, LIGHT_TYPES, SPECULAR_MODELS, WEIGHTINGS } from '../scene.js';
 import { MAX_LIGHTS, PITFALL_NAMES } from '../program-features.js';
 import { ELLIPSOID_RADII } from '../mesh/ellipsoid.js';
-import { VIEW_LAYOUTS, DIFFERENCES, DIFFERENCE_PAIRS, WIREFRAMES, NORMAL_LINES, modeChange, specularChange, layoutFixesMode, layoutFixesSpecular } from './state.js';
+import { VIEW_LAYOUTS, DIFFERENCES, DIFFERENCE_PAIRS, WIREFRAMES, NORMAL_LINES, modeChange, specularChange, layoutFixesMode, layoutFixesSpecular, moveLight } from './state.js';
 import { PRESETS, PITFALL_EXPLANATIONS, PITFALL_LABELS, PITFALL_PRESETS, presetById } from './presets.js';
 
 const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
@@ -34,9 +34,15 @@ function assignArray(t, s) {
 const meshName = (spec) => (spec.obj ?? (spec.shape === 'teapot' && spec.tessellation ? 'teapot (Bézier patches)' : spec.shape));
 const NO_PRESET = '(choose a scene)';
 
+// Where a spot points: along its own axis, or at a target it keeps as it moves (scene.js aim).
+const AIMS = Object.freeze({ none: 'its own axis (u)', center: 'the mesh\'s centre', point: 'the probed point' });
+const aimName = (L) => (L.aim === undefined ? AIMS.none : L.aim === 'center' ? AIMS.center : AIMS.point);
+const fmt = (v) => v.map((x) => Number(x.toFixed(3))).join(', ');
+
 export function createPanel({ store, host, actions, meshChoices }) {
   const model = { scene: structuredClone(store.state.scene), view: structuredClone(store.state.view) };
-  const ui = { preset: NO_PRESET, mesh: '', segments: 32, rings: 16, tessellation: 8, hardEdges: false, creaseAngle: 30, newLightType: 'point', lightsOn: [] };
+  const ui = { preset: NO_PRESET, mesh: '', segments: 32, rings: 16, tessellation: 8, hardEdges: false, creaseAngle: 30, newLightType: 'point', lightsOn: [], aims: [] };
+  let shownPreset = null; // the preset whose note is shown, while the scene is still it
   const choices = [...meshChoices];
   const gui = new GUI({ container: host, title: 'Shading lab' });
   const commitScene = (patch, source) => store.commit({ scene: patch }, { source: `panel:${source}` });
@@ -129,17 +135,47 @@ export function createPanel({ store, host, actions, meshChoices }) {
   lightsFolder.add(ui, 'newLightType', LIGHT_TYPES).name('new light type');
   addCtl = lightsFolder.add({ add: () => actions.addLight(ui.newLightType) }, 'add').name('add light');
 
+  // An aimed spot moved from here turns to keep its aim (state.js moveLight); its axis set by
+  // hand is its own again (the aim goes).
   function vectorControls(folder, k, field, label, min, max) {
     const vec = model.scene.lights[k][field];
     ['x', 'y', 'z'].forEach((axis, i) => folder.add(vec, String(i), min, max, 0.01).name(`${label}.${axis}`).onChange(() => {
-      store.commit((d) => { d.scene.lights[k][field] = [...vec]; d.view.selectedLight = k; }, { source: `panel:light${k}.${field}` });
+      const source = { source: `panel:light${k}.${field}` };
+      if (field === 'position') store.commit(moveLight(k, vec), source);
+      else store.commit((d) => { d.scene.lights[k][field] = [...vec]; delete d.scene.lights[k].aim; d.view.selectedLight = k; }, source);
     }));
+  }
+  // A spot's aim: a menu, and under it what it is aimed at and a button that aims it at the
+  // point the probe reads (a click or tap on the surface), shown while the probe is open.
+  const aimNotes = [];
+  function aimControls(f, k) {
+    ui.aims[k] = aimName(model.scene.lights[k]);
+    const aimNote = document.createElement('div');
+    aimNote.className = 'lil-note aim-note';
+    const text = document.createElement('p');
+    const toProbe = document.createElement('button');
+    toProbe.type = 'button';
+    toProbe.className = 'offer';
+    toProbe.textContent = 'Aim at the point the probe reads';
+    aimNote.append(text, toProbe);
+    const aim = (to) => {
+      if (actions.aimLight(k, to)) return;
+      aimNote.hidden = false;
+      note(text, 'No surface under the probe: click or tap the surface first, then aim.');
+      ui.aims[k] = aimName(store.state.scene.lights[k]);
+      refreshDisplays();
+    };
+    toProbe.addEventListener('click', () => aim('probe'));
+    const c = f.add(ui.aims, String(k), Object.values(AIMS)).name('aim at').onChange((v) => aim(v === AIMS.center ? 'center' : v === AIMS.point ? 'probe' : null));
+    c.domElement.after(aimNote);
+    aimNotes[k] = { note: aimNote, text, toProbe };
   }
   function lightControls(k) {
     const L = model.scene.lights[k];
     const f = lightsFolder.addFolder(`${k + 1}: ${L.type}`);
     const edit = (field) => (v) => store.commit((d) => { d.scene.lights[k][field] = Array.isArray(v) ? [...v] : v; d.view.selectedLight = k; }, { source: `panel:light${k}.${field}` });
     if (L.position) vectorControls(f, k, 'position', 'p0 (world)', -5, 5);
+    if (L.type === 'spot') aimControls(f, k);
     if (L.direction) vectorControls(f, k, 'direction', L.type === 'spot' ? 'u, axis' : 'direction of travel', -1, 1);
     if (L.type === 'spot') {
       f.add(L, 'exponent', 0, 200, 0.5).name('e (cos^e)').onChange(edit('exponent'));
@@ -154,6 +190,7 @@ export function createPanel({ store, host, actions, meshChoices }) {
   }
   function rebuildLights() {
     lightFolders.forEach((f) => f.destroy());
+    aimNotes.length = 0;
     lightFolders = model.scene.lights.map((_, k) => lightControls(k));
     addCtl.enable(model.scene.lights.length < MAX_LIGHTS);
   }
@@ -175,6 +212,13 @@ export function createPanel({ store, host, actions, meshChoices }) {
   viewFolder.add(V, 'markers').name('light markers').onChange((v) => commitView({ markers: v }, 'markers'));
   viewFolder.add(V, 'glsl').name('show generated GLSL').onChange((v) => commitView({ glsl: v }, 'glsl'));
   viewFolder.add(V, 'plots').name('falloff plots').onChange((v) => commitView({ plots: v }, 'plots'));
+  // The plots fold away from where they are (on a phone they took 152 px of the 407 px sheet).
+  const plotsToggle = document.createElement('button');
+  plotsToggle.type = 'button';
+  plotsToggle.id = 'plots-toggle';
+  plotsToggle.setAttribute('aria-controls', 'plots');
+  plotsToggle.addEventListener('click', () => commitView({ plots: !store.state.view.plots }, 'plots'));
+  document.getElementById('plots')?.before(plotsToggle);
   viewFolder.addColor(model.scene, 'background').name('background').onChange(() => commitScene({ background: [...model.scene.background] }, 'background'));
   viewFolder.add({ save: () => actions.screenshot() }, 'save').name('save PNG (s)');
   viewFolder.add({ help: () => commitView({ help: !store.state.view.help }, 'help') }, 'help').name('keyboard shortcuts (?)');
@@ -230,6 +274,9 @@ export function createPanel({ store, host, actions, meshChoices }) {
     if (ui.hardEdges) ui.creaseAngle = state.scene.normals.creaseAngle;
     ui.lightsOn.length = 0;
     state.scene.lights.forEach((_, k) => { ui.lightsOn[k] = !state.view.lightsOff.includes(k); });
+    plotsToggle.textContent = state.view.plots ? '▾ Falloff plots (hide)' : '▸ Falloff plots (show)';
+    plotsToggle.setAttribute('aria-expanded', String(state.view.plots));
+    if (shownPreset && !actions.isPreset(shownPreset)) showPreset(null);
     creaseCtl.enable(ui.hardEdges);
     fovCtl.show(state.scene.camera.projection.type === 'perspective');
     const { layout, difference } = state.view;
@@ -240,7 +287,21 @@ export function createPanel({ store, host, actions, meshChoices }) {
     showShapeControls();
     const s = structureOf(state);
     if (s !== structure) { structure = s; rebuildLights(); }
+    showAims(state);
     refreshDisplays();
+  }
+
+  // Each spot's aim: the menu, and its target under it.
+  function showAims(state) {
+    state.scene.lights.forEach((L, k) => {
+      const n = aimNotes[k];
+      if (L.type !== 'spot' || !n) return;
+      ui.aims[k] = aimName(L);
+      const target = L.aim === 'center' ? `the mesh's centre (${fmt(state.scene.transform.translate)})` : L.aim ? `(${fmt(L.aim)})` : null;
+      note(n.text, target ? `Aimed at ${target}: its axis u follows as it moves.` : '');
+      n.toProbe.hidden = !state.view.probe;
+      n.note.hidden = n.text.hidden && n.toProbe.hidden;
+    });
   }
 
   // A note's text, written only when it changes (an empty one is hidden).
@@ -270,17 +331,20 @@ export function createPanel({ store, host, actions, meshChoices }) {
     scheduled = true;
     requestAnimationFrame(() => { scheduled = false; sync(store.state); });
   });
+  function showPreset(preset) {
+    shownPreset = preset;
+    ui.preset = preset ? preset.name : NO_PRESET;
+    teaches.textContent = preset ? preset.teaches : '';
+    teaches.hidden = !preset;
+    gui.controllersRecursive().forEach((c) => c.updateDisplay());
+  }
+
   sync(store.state);
 
   return {
     gui,
-    /** Show the preset's one-line lesson (or nothing). */
-    setPresetNote(preset) {
-      ui.preset = preset ? preset.name : NO_PRESET;
-      teaches.textContent = preset ? preset.teaches : '';
-      teaches.hidden = !preset;
-      gui.controllersRecursive().forEach((c) => c.updateDisplay());
-    },
+    /** Show the preset's one-line lesson (or nothing); it goes when the scene stops being the preset. */
+    setPresetNote: (preset) => showPreset(preset),
     /** effects: { pitfall: true (changes pixels) | false (changes none) | undefined (unknown, or off) }. */
     setPitfallEffects(effects, size = null) {
       for (const name of PITFALL_NAMES) {

@@ -2,38 +2,40 @@
 // the scene that is drawn (the scene without its switched-off lights) and the panes of the
 // canvas, each with its scene, mode, pitfalls and caption. Pure: no DOM, no `gl`.
 import { NO_PITFALLS, PITFALL_NAMES } from '../program-features.js';
+import { LAYOUTS, DIFFERENCES, WIREFRAMES, NORMAL_LINES, SCENE_VIEW_DEFAULTS, aimAxis } from '../scene.js';
 import { paneCaption, MODE_CAPTIONS } from './captions.js';
 
+// The view's menus are the scene file's `view` (src/scene.js): a saved scene opens in them.
+export { DIFFERENCES, WIREFRAMES, NORMAL_LINES };
+
 // What the canvas shows: one view, or several side by side with one shared camera.
-export const VIEW_LAYOUTS = Object.freeze({
+const PANE_KINDS = {
   single: ['scene'],
   'flat | Gouraud': ['flat', 'gouraud'],
   'Gouraud | Phong': ['gouraud', 'phong'],
   'flat | Gouraud | Phong': ['flat', 'gouraud', 'phong'],
   'Phong | Blinn-Phong (4α)': ['phong-specular', 'blinn-specular'],
   'correct | with pitfalls': ['correct', 'scene'],
-});
+};
+export const VIEW_LAYOUTS = Object.freeze(Object.fromEntries(LAYOUTS.map((name) => [name, PANE_KINDS[name]])));
 
 // The difference map: off, or |A - B| between two pictures (the pitfalls apply to A).
-export const DIFFERENCES = Object.freeze(['off', 'mode vs exact reference', 'Gouraud vs Phong', 'flat vs Phong', 'flat vs Gouraud', 'with pitfalls vs without']);
 export const DIFFERENCE_PAIRS = Object.freeze({
   'Gouraud vs Phong': ['gouraud', 'phong'], 'flat vs Phong': ['flat', 'phong'], 'flat vs Gouraud': ['flat', 'gouraud'],
 });
 
-export const WIREFRAMES = Object.freeze(['off', 'edges', 'edges + vertices']);
-export const NORMAL_LINES = Object.freeze(['none', 'face', 'vertex', 'both']);
-
 export const NO_PITFALL_SET = Object.freeze(Object.fromEntries(PITFALL_NAMES.map((p) => [p, false])));
 
-// The view state. Everything above the line changes the picture and goes into the link.
+// The view state. Everything above the line changes the picture and goes into the link (and,
+// but for the pitfalls, which are the scene's own there, into a saved scene's `view`).
 export const VIEW_DEFAULTS = Object.freeze({
-  layout: 'single',
-  difference: 'off',
+  layout: SCENE_VIEW_DEFAULTS.layout,
+  difference: SCENE_VIEW_DEFAULTS.difference,
   pitfalls: NO_PITFALL_SET,
-  lightsOff: Object.freeze([]),
-  markers: true,
-  wireframe: 'off',
-  normalLines: 'none',
+  lightsOff: SCENE_VIEW_DEFAULTS.lightsOff,
+  markers: SCENE_VIEW_DEFAULTS.markers,
+  wireframe: SCENE_VIEW_DEFAULTS.wireframe,
+  normalLines: SCENE_VIEW_DEFAULTS.normalLines,
   // ---- not in the link: they show more about the picture, not a different one
   glsl: false,
   plots: true,
@@ -46,6 +48,51 @@ export const VIEW_DEFAULTS = Object.freeze({
   budget: 2,
 });
 export const LINK_VIEW_KEYS = Object.freeze(['layout', 'difference', 'pitfalls', 'lightsOff', 'markers', 'wireframe', 'normalLines']);
+/** The view keys a scene file's `view` holds: the link's, less the pitfalls. */
+export const SCENE_VIEW_KEYS = Object.freeze(LINK_VIEW_KEYS.filter((k) => k !== 'pitfalls'));
+
+/** A scene file's `view` of the state's view: every key, so the file opens in this view whatever is on screen. */
+export function sceneView(view) {
+  return Object.fromEntries(SCENE_VIEW_KEYS.map((k) => [k, structuredClone(view[k])]));
+}
+
+// What a preset is, for its note: the scene but for the camera (orbiting keeps the lesson) and
+// the shading mode (comparing the modes is the lesson), its one-line description and its
+// pitfalls (switched in the view, withScenePitfalls).
+const lesson = (scene) => JSON.stringify({ ...scene, camera: null, shading: null, description: null, view: null, pitfalls: null });
+
+/** Is `scene` still the scene `preset` (both read): the same but for the camera and the shading mode? */
+export function isPresetScene(preset, scene) {
+  return lesson(preset) === lesson(scene);
+}
+
+/**
+ * The commit that aims spot `k` at `aim` ("center", a world point [x, y, z], or null: no aim, the
+ * axis stays where it points now), with its axis written into its direction.
+ */
+export function aimChange(k, aim) {
+  return (d) => {
+    const L = d.scene.lights[k];
+    if (!L || L.type !== 'spot') return;
+    if (aim === null) { delete L.aim; return; }
+    const axis = aimAxis({ ...L, aim }, d.scene.transform);
+    if (!axis) return; // aimed at its own position: no axis, nothing changes
+    L.aim = Array.isArray(aim) ? [...aim] : aim;
+    L.direction = axis.map((x) => Number(x.toFixed(6)));
+    d.view.selectedLight = k;
+  };
+}
+
+/** The commit that moves light `k` to `position`; an aimed spot turns to keep its aim. */
+export function moveLight(k, position) {
+  return (d) => {
+    const L = d.scene.lights[k];
+    L.position = [...position];
+    const axis = L.aim !== undefined ? aimAxis(L, d.scene.transform) : null;
+    if (axis) L.direction = axis.map((x) => Number(x.toFixed(6)));
+    d.view.selectedLight = k;
+  };
+}
 
 const MODE_KINDS = new Set(['flat', 'gouraud', 'phong']);
 const SPECULAR_KINDS = new Set(['phong-specular', 'blinn-specular']);

@@ -3,8 +3,8 @@
 // (layout, difference map, pitfalls, switched-off lights, markers, wireframe, normals), each as
 // base64url JSON: `#scene=...&view=...`. Reading goes through readScene and readView: a bad or
 // tampered link gives an error that names the field, never a half-applied state.
-import { readScene, SceneError } from '../scene.js';
-import { VIEW_DEFAULTS, VIEW_LAYOUTS, DIFFERENCES, WIREFRAMES, NORMAL_LINES, LINK_VIEW_KEYS } from './state.js';
+import { readScene, readSceneView, SceneError } from '../scene.js';
+import { VIEW_DEFAULTS, LINK_VIEW_KEYS } from './state.js';
 import { PITFALL_NAMES, MAX_LIGHTS } from '../program-features.js';
 
 const KEY = 'scene=';
@@ -77,31 +77,17 @@ export function stateToHash(scene, view) {
 /** Check a link's view part: { layout, difference, pitfalls, lightsOff, ... } with defaults filled in. */
 export function readView(input, { source = 'link', lights = MAX_LIGHTS } = {}) {
   const fail = (field, message) => { throw new SceneError(message, { field: `view.${field}`, source }); };
-  if (input === null || typeof input !== 'object' || Array.isArray(input)) fail('', 'expected an object');
-  const out = {};
-  for (const key of Object.keys(input)) if (!LINK_VIEW_KEYS.includes(key)) fail(key, `unknown key; allowed: ${LINK_VIEW_KEYS.join(', ')}`);
-  const oneOf = (key, allowed) => {
-    if (input[key] === undefined) return VIEW_DEFAULTS[key];
-    if (!allowed.includes(input[key])) fail(key, `expected one of ${allowed.map((a) => `"${a}"`).join(', ')}, got ${JSON.stringify(input[key])}`);
-    return input[key];
-  };
-  out.layout = oneOf('layout', Object.keys(VIEW_LAYOUTS));
-  out.difference = oneOf('difference', DIFFERENCES);
-  out.wireframe = oneOf('wireframe', WIREFRAMES);
-  out.normalLines = oneOf('normalLines', NORMAL_LINES);
-  out.markers = input.markers === undefined ? VIEW_DEFAULTS.markers : input.markers;
-  if (typeof out.markers !== 'boolean') fail('markers', 'expected true or false');
-  const pit = input.pitfalls ?? [];
+  // The keys a saved scene's `view` has too are read as the scene reader reads them there.
+  const isObject = input !== null && typeof input === 'object' && !Array.isArray(input);
+  const { pitfalls: pit = [], ...rest } = isObject ? input : {};
+  const out = readSceneView(isObject ? rest : input, { source, lights, allowed: LINK_VIEW_KEYS });
   if (!Array.isArray(pit)) fail('pitfalls', `expected a list of pitfall names (${PITFALL_NAMES.join(', ')})`);
   out.pitfalls = Object.fromEntries(PITFALL_NAMES.map((p) => [p, false]));
   for (const p of pit) {
     if (!PITFALL_NAMES.includes(p)) fail('pitfalls', `unknown pitfall ${JSON.stringify(p)}; one of ${PITFALL_NAMES.join(', ')}`);
     out.pitfalls[p] = true;
   }
-  const off = input.lightsOff ?? [];
-  if (!Array.isArray(off) || off.some((k) => !Number.isInteger(k) || k < 0 || k >= lights)) fail('lightsOff', `expected a list of light indices from 0 to ${lights - 1}`);
-  out.lightsOff = [...new Set(off)].sort((a, b) => a - b);
-  return out;
+  return Object.fromEntries(LINK_VIEW_KEYS.map((k) => [k, out[k]]));
 }
 
 /** { scene, view } of a hash (view: the link's part only), null when it holds no scene. Throws SceneError. */

@@ -8,7 +8,7 @@ import { mat4, vec4 } from 'gl-matrix';
 import { newLight, createActions, SCENE_FILE_LIMIT } from '../../src/app/actions.js';
 import { createStore } from '../../src/app/store.js';
 import { createMeshes } from '../../src/app/meshes.js';
-import { VIEW_DEFAULTS, NO_PITFALL_SET, drawnScene, panes } from '../../src/app/state.js';
+import { VIEW_DEFAULTS, NO_PITFALL_SET, LINK_VIEW_KEYS, drawnScene, panes } from '../../src/app/state.js';
 import { stateToHash, sceneToHash } from '../../src/app/url-state.js';
 import { presetById } from '../../src/app/presets.js';
 import { worldBounds } from '../../src/app/navigate.js';
@@ -242,7 +242,69 @@ describe('presets, links and scene files', () => {
 
   it('writes the scene file the reader reads back, switched-off lights included', async () => {
     const { store, actions } = await setup(readScene({ lights: [{ type: 'point', position: [1, 1, 1] }, { type: 'ambient' }] }), { lightsOff: [0] });
-    expect(readScene(actions.sceneFileText())).toEqual(store.state.scene);
+    const { view, ...scene } = readScene(actions.sceneFileText());
+    expect(scene).toEqual(store.state.scene);
+    expect(view.lightsOff).toEqual([0]);
+  });
+
+  it('reopens its scene file, in a fresh page, as it was: lights off, wireframe, markers, normals, layout', async () => {
+    const lights = [{ type: 'point', position: [1, 1, 1] }, { type: 'spot', position: [0, 2, 1], aim: 'center', cutoff: 30 }, { type: 'ambient' }];
+    const view = { lightsOff: [0, 2], wireframe: 'edges + vertices', markers: false, normalLines: 'vertex', layout: 'Gouraud | Phong', pitfalls: { ...NO_PITFALL_SET, noMax: true } };
+    const { store, actions } = await setup(readScene({ mesh: { shape: 'cube' }, lights }), view);
+    const text = actions.sceneFileText();
+    // A fresh page on another scene and view: the file brings back the one it was saved from.
+    const fresh = await setup(defaultScene(), { layout: 'flat | Gouraud', wireframe: 'edges', lightsOff: [0] });
+    expect(await fresh.actions.openSceneText(text, 'saved.json')).toBe(true);
+    expect(fresh.store.state.scene).toEqual(store.state.scene);
+    for (const key of LINK_VIEW_KEYS) expect(fresh.store.state.view[key], key).toEqual(store.state.view[key]);
+    // The link of the reopened scene is the link of the scene saved.
+    expect(stateToHash(fresh.store.state.scene, fresh.store.state.view)).toBe(stateToHash(store.state.scene, store.state.view));
+  });
+
+  it('carries the OBJ the user opened, so the scene reopens where that file was never opened', async () => {
+    const { store, actions, messages } = await setup();
+    const tetra = 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n';
+    await actions.openFile(new File([tetra], 'tetra.obj'));
+    expect(messages).toEqual([]);
+    const text = actions.sceneFileText();
+    expect(JSON.parse(text).mesh).toEqual({ obj: 'tetra.obj', fit: true, text: tetra });
+    const fresh = await setup();
+    expect(await fresh.actions.openSceneText(text, 'tetra-scene.json')).toBe(true);
+    expect(fresh.messages).toEqual([]);
+    expect(fresh.store.state.scene).toEqual({ ...store.state.scene, mesh: { obj: 'tetra.obj', fit: true, winding: 'auto' } });
+    expect(fresh.meshes.current.triangleCount).toBe(4);
+    // Saved again from there, it still carries the file.
+    expect(JSON.parse(fresh.actions.sceneFileText()).mesh.text).toBe(tetra);
+    // Without the text, the fresh page cannot find the file (the link names it only).
+    const other = await setup();
+    expect(await other.actions.openSceneText(JSON.stringify({ mesh: { obj: 'tetra.obj' } }), 'named.json')).toBe(false);
+    expect(other.messages[0].message).toMatch(/tetra\.obj: no such model/);
+    // A bad embedded OBJ says where, and leaves the scene and the files as they were.
+    const before = other.store.state;
+    expect(await other.actions.openSceneText(JSON.stringify({ mesh: { obj: 'bad.obj', text: 'v 0 0 0\nf 1 2 3\n' } }), 'bad.json')).toBe(false);
+    expect(other.store.state).toBe(before);
+    expect(other.messages.at(-1).title).toBe('Cannot load bad.obj');
+    expect(other.userFiles.has('bad.obj')).toBe(false);
+  });
+
+  it('keeps a preset\'s note and description only while the scene is that preset', async () => {
+    const { store, actions } = await setup();
+    const p = presetById('textbook-shadedSphere1');
+    await actions.loadPreset(p.id);
+    expect(actions.isPreset(p)).toBe(true);
+    expect(JSON.parse(actions.sceneFileText()).description).toBe(p.teaches);
+    // Orbiting and comparing the modes keep the lesson.
+    store.commit({ scene: { camera: { eye: [1, 2, 3] }, shading: 'gouraud' } });
+    expect(actions.isPreset(p)).toBe(true);
+    await actions.changeMesh({ shape: 'tetrasphere', subdivisions: 2, fit: false }, { frame: true });
+    expect(store.state.scene.mesh.shape).toBe('tetrasphere');
+    expect(actions.isPreset(p)).toBe(false);
+    expect('description' in JSON.parse(actions.sceneFileText())).toBe(false);
+    await actions.loadPreset('lost-highlight');
+    expect(actions.isPreset(p)).toBe(false);
+    expect(actions.isPreset(presetById('lost-highlight'))).toBe(true);
+    store.commit({ scene: { material: { alpha: 4 } } });
+    expect(actions.isPreset(presetById('lost-highlight'))).toBe(false);
   });
 });
 
@@ -258,7 +320,7 @@ describe('files and meshes', () => {
     expect(store.state).toBe(before);
     expect(messages.map((m) => m.title)).toEqual(['Cannot open notes.txt', 'Cannot open huge.json']);
     expect(messages[0].message).toMatch(/neither an \.obj file/);
-    expect(messages[1].message).toMatch(/1\.0 MB; a scene file is a few hundred bytes/);
+    expect(messages[1].message).toMatch(/129\.0 MB; a scene file is a few hundred bytes of JSON, or as large as the OBJ file it carries \(the lab reads up to 129 MB\)/);
   });
 
   it('opens an OBJ file as the mesh, the camera framed to it; a bad one leaves the mesh and forgets the file', async () => {

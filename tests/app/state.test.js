@@ -4,9 +4,10 @@ import { describe, it, expect } from 'vitest';
 import {
   VIEW_DEFAULTS, VIEW_LAYOUTS, LINK_VIEW_KEYS, NO_PITFALL_SET, DIFFERENCES, DIFFERENCE_PAIRS,
   drawPitfalls, anyPitfall, drawnScene, darkness, fitView, panes, paneRect, glare, withScenePitfalls,
-  modeChange, specularChange, markerLights,
+  modeChange, specularChange, markerLights, aimChange, moveLight, sceneView, isPresetScene,
 } from '../../src/app/state.js';
-import { readScene } from '../../src/scene.js';
+import { readScene, LAYOUTS } from '../../src/scene.js';
+import { presetById } from '../../src/app/presets.js';
 import { PITFALL_NAMES, SHADING_MODES } from '../../src/program-features.js';
 
 const deg = (r) => (r * 180) / Math.PI;
@@ -302,5 +303,46 @@ describe('glare', () => {
     // A spot light falls off too.
     const spot = glare(withLights([{ type: 'spot', position: [0, 1.1, 0], direction: [0, -1, 0], attenuation: [0, 0, 1] }]), { lightsOff: [] }, P);
     expect(spot.factor).toBeCloseTo(100, 3);
+  });
+});
+
+describe('aiming a spot (issue 18)', () => {
+  const scene = () => readScene({ transform: { translate: [0, 0, -1] }, lights: [{ type: 'spot', position: [0, 2, -1], direction: [0, 0, -1], cutoff: 20 }, { type: 'point', position: [0, 0, 1] }] });
+  const commitTo = (s, fn) => { const d = structuredClone(s); fn(d); return d; };
+
+  it('aims it at the mesh\'s centre and keeps it there as it moves; a point light has no aim', () => {
+    const st = { scene: scene(), view: { ...VIEW_DEFAULTS } };
+    const aimed = commitTo(st, aimChange(0, 'center'));
+    expect(aimed.scene.lights[0]).toMatchObject({ aim: 'center', direction: [0, -2, 0] });
+    const moved = commitTo(aimed, moveLight(0, [3, 0, -1]));
+    expect(moved.scene.lights[0]).toMatchObject({ position: [3, 0, -1], direction: [-3, 0, 0] });
+    // Unaimed, moving keeps the axis (the cone leaves the mesh, as before).
+    const free = commitTo(commitTo(moved, aimChange(0, null)), moveLight(0, [0, 5, 5]));
+    expect(free.scene.lights[0].aim).toBeUndefined();
+    expect(free.scene.lights[0].direction).toEqual([-3, 0, 0]);
+    expect(commitTo(st, aimChange(1, 'center')).scene.lights[1]).toEqual(st.scene.lights[1]);
+    expect(readScene(moved.scene)).toEqual(moved.scene);
+  });
+
+  it('aims it at a point, and never at its own position', () => {
+    const st = { scene: scene(), view: { ...VIEW_DEFAULTS } };
+    expect(commitTo(st, aimChange(0, [1, 2, 3])).scene.lights[0]).toMatchObject({ aim: [1, 2, 3], direction: [1, 0, 4] });
+    expect(commitTo(st, aimChange(0, [0, 2, -1])).scene.lights[0]).toEqual(st.scene.lights[0]);
+  });
+});
+
+describe('a scene file\'s view and a preset\'s scene (issue 18)', () => {
+  it('has the scene file\'s menus, in the link\'s keys less the pitfalls', () => {
+    expect(Object.keys(VIEW_LAYOUTS)).toEqual([...LAYOUTS]);
+    expect(Object.values(VIEW_LAYOUTS).every((kinds) => kinds.length > 0)).toBe(true);
+    expect(sceneView({ ...VIEW_DEFAULTS, wireframe: 'edges', lightsOff: [2] })).toEqual({ layout: 'single', difference: 'off', lightsOff: [2], markers: true, wireframe: 'edges', normalLines: 'none' });
+  });
+
+  it('is still a preset after orbiting or another mode, not after another mesh, light or material', () => {
+    const p = readScene(presetById('lost-highlight').scene);
+    expect(isPresetScene(p, { ...p, camera: { ...p.camera, eye: [1, 2, 3] }, shading: 'phong' })).toBe(true);
+    expect(isPresetScene(p, { ...p, mesh: { shape: 'sphere', segments: 12, rings: 6, radius: 1, fit: false } })).toBe(false);
+    expect(isPresetScene(p, { ...p, lights: [] })).toBe(false);
+    expect(isPresetScene(p, { ...p, material: { ...p.material, alpha: 4 } })).toBe(false);
   });
 });

@@ -159,7 +159,9 @@ describe('scenes and lights', () => {
       [...document.querySelectorAll('.lil-controller button')].find((b) => b.textContent === 'save scene file').click();
     }));
     expect(saved.type).toBe('application/json');
-    expect(readScene(saved.text, { source: 'saved' })).toEqual(sceneBefore);
+    const { view, ...savedScene } = readScene(saved.text, { source: 'saved' }); // and the view it is shown in (tests/e2e/scene-files.test.js)
+    expect(savedScene).toEqual(sceneBefore);
+    expect(view.layout).toBe(await page.evaluate(() => window.lab.view.layout));
   });
 
   it('places new lights where they show and apart, switches each off, and says why the picture is black', async () => {
