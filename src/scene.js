@@ -375,7 +375,7 @@ function readAim(c, a, f, space) {
   return c.vec3(a, `${f}.aim`);
 }
 
-// The spots' axes where they are aimed: direction = aim point - position, and none aimed at its
+// The spots' axes where they are aimed: direction = the unit vector towards the aim point, and none aimed at its
 // own position (it would have no axis).
 function aimLights(c, lights, transform) {
   lights.forEach((L, k) => {
@@ -393,12 +393,13 @@ export function aimPoint(L, transform) {
   return L.aim === 'center' ? [...transform.translate] : [...L.aim];
 }
 
-/** A spot's axis from its aim (aim point - position), or null: not aimed, or aimed at its own position. */
+/** A spot's unit axis from its aim (towards the aim point), or null: not aimed, or aimed at its own position. */
 export function aimAxis(L, transform) {
   const p = aimPoint(L, transform);
   if (!p) return null;
   const d = p.map((x, i) => x - L.position[i]);
-  return Math.hypot(...d) > 0 ? d : null;
+  const l = Math.hypot(...d);
+  return l > 0 ? d.map((x) => x / l) : null;
 }
 
 function readLights(c, lights) {

@@ -193,13 +193,13 @@ describe('readScene: what a saved scene carries (issue 18)', () => {
     expect(errorOf({ mesh: { shape: 'cube', text: 'v 0 0 0' } }).field).toBe('mesh.text');
   });
 
-  it('aims a spot at the mesh\'s centre or a point: the axis is aim - position', () => {
+  it('aims a spot at the mesh\'s centre or a point: the axis is the unit vector towards it', () => {
     const s = readScene({ transform: { translate: [0, 0, -1] }, lights: [
       { type: 'spot', position: [2, 0, -1], aim: 'center' },
       { type: 'spot', position: [0, 3, 0], direction: [1, 0, 0], aim: [0, 1, 0] },
     ] });
-    expect(s.lights[0]).toMatchObject({ aim: 'center', direction: [-2, 0, 0] });
-    expect(s.lights[1]).toMatchObject({ aim: [0, 1, 0], direction: [0, -2, 0] }); // the aim wins over a stale direction
+    expect(s.lights[0]).toMatchObject({ aim: 'center', direction: [-1, 0, 0] });
+    expect(s.lights[1]).toMatchObject({ aim: [0, 1, 0], direction: [0, -1, 0] }); // the aim wins over a stale direction
     expect(readScene(s)).toEqual(s);
     expect(errorOf({ lights: [{ type: 'spot', position: [0, 0, 0], aim: 'centre' }] }).message).toMatch(/lights\[0\]\.aim: expected "center" .* or a point/);
     expect(errorOf({ lights: [{ type: 'spot', position: [0, 0, 0], aim: 'center' }] }).message).toMatch(/lights\[0\]\.aim: .*own position/);

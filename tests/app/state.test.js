@@ -313,20 +313,20 @@ describe('aiming a spot (issue 18)', () => {
   it('aims it at the mesh\'s centre and keeps it there as it moves; a point light has no aim', () => {
     const st = { scene: scene(), view: { ...VIEW_DEFAULTS } };
     const aimed = commitTo(st, aimChange(0, 'center'));
-    expect(aimed.scene.lights[0]).toMatchObject({ aim: 'center', direction: [0, -2, 0] });
+    expect(aimed.scene.lights[0]).toMatchObject({ aim: 'center', direction: [0, -1, 0] });
     const moved = commitTo(aimed, moveLight(0, [3, 0, -1]));
-    expect(moved.scene.lights[0]).toMatchObject({ position: [3, 0, -1], direction: [-3, 0, 0] });
+    expect(moved.scene.lights[0]).toMatchObject({ position: [3, 0, -1], direction: [-1, 0, 0] });
     // Unaimed, moving keeps the axis (the cone leaves the mesh, as before).
     const free = commitTo(commitTo(moved, aimChange(0, null)), moveLight(0, [0, 5, 5]));
     expect(free.scene.lights[0].aim).toBeUndefined();
-    expect(free.scene.lights[0].direction).toEqual([-3, 0, 0]);
+    expect(free.scene.lights[0].direction).toEqual([-1, 0, 0]);
     expect(commitTo(st, aimChange(1, 'center')).scene.lights[1]).toEqual(st.scene.lights[1]);
     expect(readScene(moved.scene)).toEqual(moved.scene);
   });
 
   it('aims it at a point, and never at its own position', () => {
     const st = { scene: scene(), view: { ...VIEW_DEFAULTS } };
-    expect(commitTo(st, aimChange(0, [1, 2, 3])).scene.lights[0]).toMatchObject({ aim: [1, 2, 3], direction: [1, 0, 4] });
+    expect(commitTo(st, aimChange(0, [1, 2, 3])).scene.lights[0]).toMatchObject({ aim: [1, 2, 3], direction: [0.242536, 0, 0.970143] }); // (1, 0, 4) / sqrt(17)
     expect(commitTo(st, aimChange(0, [0, 2, -1])).scene.lights[0]).toEqual(st.scene.lights[0]);
   });
 });
