@@ -2,7 +2,9 @@
 // camera, material, lights, transform, background) and the view's part that changes the picture
 // (layout, difference map, pitfalls, switched-off lights, markers, wireframe, normals), each as
 // base64url JSON: `#scene=...&view=...`. Reading goes through readScene and readView: a bad or
-// tampered link gives an error that names the field, never a half-applied state.
+// tampered link gives an error that names the field, never a half-applied state. A saved scene
+// file holds the same view (less the pitfalls, which are its own `pitfalls`), read by the same
+// reader (scene.js readSceneView); a user's OBJ travels only in the file (mesh.text).
 import { readScene, readSceneView, SceneError } from '../scene.js';
 import { VIEW_DEFAULTS, LINK_VIEW_KEYS } from './state.js';
 import { PITFALL_NAMES, MAX_LIGHTS } from '../program-features.js';
