@@ -14,6 +14,7 @@ varying float v_bad;  // 1 where this vertex computed a NaN or an overflow
 
 void main() {
   vec4 p = u_modelView * vec4(a_position, 1.0);
+  // ---- YOUR CODE (gouraud): light this vertex in eye space; v_color is interpolated ----
   vec3 v = normalize(-p.xyz);
   // Renormalize: M^-T of a scaled modelview does not keep unit length.
   vec3 n = FACE_VIEWER(normalize(u_normalMatrix * a_normal), v);
@@ -26,6 +27,7 @@ void main() {
   // neighbours); the framebuffer clamps each pixel at the end.
   v_color = R;
 #endif
+  // ---- END OF YOUR CODE (gouraud) ----
 #if DEBUG_NAN
   v_bad = isBad(R) || isBad(n) || isBad(p.xyz) ? 1.0 : 0.0;
 #endif

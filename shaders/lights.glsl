@@ -100,7 +100,9 @@ uniform DirectionalLight u_directionalLights[NUM_DIRECTIONAL_LIGHTS];
 vec3 lighting(vec3 p, vec3 n, vec3 v) {
   vec3 R = vec3(0.0);
 #if HAS_AMBIENT_LIGHT
+  // ---- YOUR CODE (attenuation): the ambient light ----
   R += u_material.ka * u_ambient;
+  // ---- END OF YOUR CODE (attenuation) ----
 #endif
 #if NUM_POINT_LIGHTS > 0
   // @unroll
@@ -109,6 +111,7 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
     float lu;
     float d = lightDistance(u_pointLights[k].position - p, u, lu);
     vec3 i = TO_LIGHT(k, u, lu);
+    // ---- YOUR CODE (attenuation): point light k, attenuated by 1 / (a + b d + c d^2) ----
 #if ATTENUATION
     // Everything the light carries (Ia too, as in the lecture) falls off with distance.
     float f = attenuation(u_pointLights[k].attenuation, d);
@@ -116,6 +119,7 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
     float f = 1.0;
 #endif
     R += phongReflection(n, i, v, HALFWAY(k, i, v), f * u_pointLights[k].Ia, f * u_pointLights[k].Id, f * u_pointLights[k].Is, u_material);
+    // ---- END OF YOUR CODE (attenuation) ----
   }
 #endif
 #if NUM_SPOT_LIGHTS > 0
@@ -125,10 +129,12 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
     float lu;
     float d = lightDistance(u_spotLights[k].position - p, u, lu);
     vec3 i = TO_LIGHT(NUM_POINT_LIGHTS + k, u, lu);
+    // ---- YOUR CODE (spot): f, the spotlight's factor cos^e(theta_s), 0 outside the cutoff ----
     // The lecture's spotlight: cos theta_s = u . (p - p0) / |p - p0| = u . (-i), raised to e,
     // and nothing outside the cutoff cone.
     float cosS = dot(u_spotLights[k].direction, -i);
     float f = cosS >= u_spotLights[k].cosCutoff && cosS > 0.0 ? pow(cosS, u_spotLights[k].exponent) : 0.0;
+    // ---- END OF YOUR CODE (spot) ----
 #if ATTENUATION
     f *= attenuation(u_spotLights[k].attenuation, d);
 #endif
@@ -138,6 +144,7 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
 #if NUM_DIRECTIONAL_LIGHTS > 0
   // @unroll
   for (int k = 0; k < NUM_DIRECTIONAL_LIGHTS; k++) {
+    // ---- YOUR CODE (directional): directional light k ----
     // A light at infinity: the same i everywhere, and no distance to attenuate by.
 #if LIGHT_DIR_VARYINGS
     vec3 i = v_lightDir[NUM_POINT_LIGHTS + NUM_SPOT_LIGHTS + k];
@@ -145,6 +152,7 @@ vec3 lighting(vec3 p, vec3 n, vec3 v) {
     vec3 i = -u_directionalLights[k].direction;
 #endif
     R += phongReflection(n, i, v, HALFWAY(NUM_POINT_LIGHTS + NUM_SPOT_LIGHTS + k, i, v), vec3(0.0), u_directionalLights[k].Id, u_directionalLights[k].Is, u_material);
+    // ---- END OF YOUR CODE (directional) ----
   }
 #endif
   return R;

@@ -47,25 +47,34 @@ float attenuation(vec3 abc, float d) {
 vec3 phongReflection(vec3 n, vec3 i, vec3 v, vec3 h, vec3 Ia, vec3 Id, vec3 Is, Material m) {
   float costheta = dot(i, n);
   vec3 Ra = m.ka * Ia;
+  // ---- YOUR CODE (diffuse): Rd, the diffuse term ----
 #if PITFALL_NO_MAX
   vec3 Rd = m.kd * Id * costheta;  // PITFALL: no max(cos theta, 0): the far side subtracts light
 #else
   // max(cos theta, 0): a light behind the surface (cos theta < 0) would otherwise subtract light.
   vec3 Rd = m.kd * Id * max(costheta, 0.0);
 #endif
+  // ---- END OF YOUR CODE (diffuse) ----
 #if SPECULAR
 #if GENERIC_LIGHTS
+  // ---- YOUR CODE (specular): cos phi in the generic program (the lab's benchmark, never graded) ----
   // The generic program decides at run time, on a uniform.
   float cosphi = u_blinnPhong ? dot(n, h) : dot(2.0 * costheta * n - i, v);
+  // ---- END OF YOUR CODE (specular) ----
 #elif BLINN_PHONG
+  // ---- YOUR CODE (blinn-phong): cos phi = n . h ----
   // n . h is r . v's cheaper cousin: no reflection vector. The angle between n and h is about
   // half the angle between r and v, so alpha' near 4 alpha gives a similar highlight.
   float cosphi = dot(n, h);
+  // ---- END OF YOUR CODE (blinn-phong) ----
 #else
+  // ---- YOUR CODE (specular): cos phi = r . v, r the reflection of i ----
   // r is i mirrored about n. It is a unit vector when n and i are: |r|^2 = 4c^2 - 4c^2 + 1.
   vec3 r = 2.0 * costheta * n - i;
   float cosphi = dot(r, v);
+  // ---- END OF YOUR CODE (specular) ----
 #endif
+  // ---- YOUR CODE (specular): Rs, the specular term, with the cos theta > 0 guard ----
   // No highlight from a light behind the surface, even where r . v > 0 there. The lecture's
   // costhetag0 = floor(0.5 * (sign(costheta) + 1.0)) is 1 where cos theta > 0 and 0 where
   // cos theta <= 0; its caption says the opposite. The comparison says it directly.
@@ -77,6 +86,7 @@ vec3 phongReflection(vec3 n, vec3 i, vec3 v, vec3 h, vec3 Ia, vec3 Id, vec3 Is, 
   // pow(0, 0) is undefined in GLSL ES (shininess 0 at a grazing angle): no pow where r.v <= 0.
   float shine = cosphi > 0.0 ? pow(cosphi, m.alpha) : 0.0;
   vec3 Rs = m.ks * Is * shine * costhetag0;
+  // ---- END OF YOUR CODE (specular) ----
   return Ra + Rd + Rs;
 #else
   return Ra + Rd;

@@ -16,6 +16,7 @@ varying vec3 v_lightDir[LIGHT_DIR_VARYINGS];
 #include "debug.glsl"
 
 void main() {
+  // ---- YOUR CODE (phong): the equation at this fragment, in eye space ----
   // Renormalize n: the interpolation of unit vectors is shorter than unit between vertices
   // (the chord of the arc), and the equation assumes |n| = 1.
 #if PITFALL_NO_RENORMALIZE
@@ -31,6 +32,7 @@ void main() {
   n = FACE_VIEWER(n, v);
   vec3 R = lighting(v_position, n, v);
   gl_FragColor = vec4(clamp(R, 0.0, 1.0), 1.0);
+  // ---- END OF YOUR CODE (phong) ----
 #if DEBUG_NAN
   if (isBad(R) || isBad(n) || isBad(v) || isBad(v_position)) gl_FragColor = DEBUG_COLOR;
 #endif

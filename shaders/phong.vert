@@ -26,8 +26,10 @@ varying vec3 v_lightDir[LIGHT_DIR_VARYINGS];
 
 void main() {
   vec4 p = u_modelView * vec4(a_position, 1.0);
+  // ---- YOUR CODE (normal-matrix): the eye-space position and normal, for the fragments ----
   v_position = p.xyz;
   v_normal = u_normalMatrix * a_normal;
+  // ---- END OF YOUR CODE (normal-matrix) ----
 #if HALFWAY_VARYINGS
   vec3 v = normalize(-p.xyz);
   // @unroll

@@ -19,6 +19,7 @@
 // column c) is at index c * 4 + r. Each function takes an optional `out` as its last argument
 // and returns it, so per-frame code allocates nothing.
 
+// ---- YOUR CODE (look-at-inverse): lookAtInverse(eye, at, up), and any helpers it needs ----
 const EPS = 1e-12;
 
 // Writes the rotation R (rows u, v, n) into the upper 3x3 of `out` and returns `out`.
@@ -73,6 +74,7 @@ export function lookAtInverseTranspose(eye, at, up, out = new Float32Array(16)) 
   out[3] = eye[0]; out[7] = eye[1]; out[11] = eye[2]; out[15] = 1;
   return out;
 }
+// ---- END OF YOUR CODE (look-at-inverse) ----
 
 /**
  * The normal matrix: (A^-1)^T for A the upper-left 3x3 of `modelview`, as a column-major

@@ -34,6 +34,7 @@ export const WEIGHTINGS = Object.freeze(['unweighted', 'area', 'angle', 'max']);
 
 /** Unit face normals, 3 floats per triangle. `out` may be passed to avoid allocating. */
 export function faceNormals(positions, cells, out = new Float32Array(cells.length)) {
+  // ---- YOUR CODE (face-normals): out[3f], out[3f + 1], out[3f + 2] for each triangle f ----
   const P = positions;
   for (let f = 0, c = 0; c < cells.length; f += 3, c += 3) {
     const a = cells[c] * 3, b = cells[c + 1] * 3, d = cells[c + 2] * 3;
@@ -47,9 +48,11 @@ export function faceNormals(positions, cells, out = new Float32Array(cells.lengt
     const s = len > 0 ? 1 / len : 0;
     out[f] = nx * s; out[f + 1] = ny * s; out[f + 2] = nz * s;
   }
+  // ---- END OF YOUR CODE (face-normals) ----
   return out;
 }
 
+// ---- YOUR CODE (vertex-normals): vertexNormals(positions, cells), and any helpers it needs ----
 /**
  * Vertex normals, 3 floats per vertex: the normalized weighted sum of the normals of the faces
  * around each vertex.
@@ -294,6 +297,7 @@ function fallBack(P, cells, fn, marks, out) {
     }
   }
 }
+// ---- END OF YOUR CODE (vertex-normals) ----
 
 /**
  * Flat shading's mesh: every triangle gets its own three vertices (nothing shared), each
