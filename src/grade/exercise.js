@@ -7,7 +7,8 @@
 //   "order": 1,                             lecture order (--list sorts by it)
 //   "lecture": "Phong Reflection Model: Diffuse Reflection",   the section it practises
 //   "kind": "glsl" | "js",
-//   "files": ["phong-reflection.glsl"],     what the student writes (names as under shaders/, or the JS module)
+//   "files": ["phong-reflection.glsl"],     what the student writes: the lab's shaders/<file> or src/<file>
+//   "region": "diffuse",                    the region of those files the student writes (default: the id)
 //   "task": "...",                          what to write, in a few sentences
 //   "hints": ["..."],
 //   "points": 10,                           split evenly over the scenes (or cases)
@@ -19,10 +20,12 @@
 //   "mistakes": [{ "id", "name", "slide", "explain", and "pitfall": "noMax" (a pitfall program of the
 //                  renderer) and/or "variant": { "file": "mistakes/x.glsl" } (that region's body) }]
 // }
+// Beside it, stub/<file> holds the starter's body of the region (exerciseTexts below).
 import { readScene } from '../scene.js';
 import { PITFALL_NAMES } from '../program-features.js';
+import { findRegions, replaceRegion, withLabRegions } from './regions.js';
 
-const KEYS = ['title', 'order', 'lecture', 'kind', 'files', 'task', 'hints', 'points', 'partialCredit', 'tolerance', 'scenes', 'function', 'cases', 'mistakes'];
+const KEYS = ['title', 'order', 'lecture', 'kind', 'files', 'region', 'task', 'hints', 'points', 'partialCredit', 'tolerance', 'scenes', 'function', 'cases', 'mistakes'];
 const ID = /^[a-z0-9][a-z0-9-]*$/;
 
 export class ExerciseError extends Error {
@@ -72,6 +75,8 @@ export function readExercise(raw, { id, source = `exercises/${id}/exercise.json`
     if (k === 'match') continue;
     if (typeof v !== 'number' || !(v >= 0)) fail(`tolerance.${k}`, `expected a number >= 0, got ${JSON.stringify(v)}`);
   }
+  const region = raw.region === undefined ? id : raw.region;
+  if (typeof region !== 'string' || !ID.test(region)) fail('region', `expected the id of a region of the lab's files (lower-case letters, digits and -), got ${JSON.stringify(raw.region)}`);
   const hints = raw.hints ?? [];
   if (!Array.isArray(hints) || hints.some((h) => typeof h !== 'string')) fail('hints', 'expected a list of strings');
 
@@ -82,6 +87,7 @@ export function readExercise(raw, { id, source = `exercises/${id}/exercise.json`
     lecture: text(raw.lecture, 'lecture'),
     kind,
     files: [...raw.files],
+    region,
     task: text(raw.task, 'task'),
     hints: [...hints],
     points,
@@ -164,4 +170,89 @@ export function readExercise(raw, { id, source = `exercises/${id}/exercise.json`
 export function pointsEach(exercise) {
   const n = exercise.kind === 'glsl' ? exercise.scenes.length : exercise.cases.length;
   return Math.round((exercise.points / n) * 100) / 100;
+}
+
+/** Where the lab keeps a file an exercise grades: its shaders, or its JS modules. */
+export function labPath(kind, file) {
+  return kind === 'glsl' ? `shaders/${file}` : `src/${file}`;
+}
+
+/**
+ * The texts of exercises, made from the lab's own files by their regions (src/grade/regions.js):
+ *   solution: { file: text }  the lab's file (a full-score submission)
+ *   starter:  { file: text }  the lab's file with EVERY region stubbed: this exercise's with its
+ *                             stub, the others with theirs, so that no starter shows another
+ *                             exercise's answer (the grader puts the lab's back: gradedFiles)
+ *   mistakes[k].files         the lab's file with this exercise's region replaced by the variant
+ * `parts`: [{ exercise (readExercise's), source, stubs: { file: body }, variants: { mistakeId:
+ * { file: body } } }]; `lab`: { "shaders/x" | "src/x": text }; `stubs`: { region: { file: body } }
+ * for regions no exercise in `parts` writes (a course's folder beside the lab's exercises).
+ * Returns the exercises, completed, in lecture order. Throws an ExerciseError naming the file.
+ */
+export function exerciseTexts(parts, lab, { stubs: extra = {} } = {}) {
+  const stubOf = new Map();
+  const give = (region, file, body) => { if (!stubOf.has(`${region}|${file}`)) stubOf.set(`${region}|${file}`, body); };
+  for (const { exercise: ex, source, stubs } of parts) {
+    for (const f of Object.keys(stubs)) if (!ex.files.includes(f)) throw new ExerciseError(source, `stub/${f}`, `"${f}" is not one of the exercise's files (${ex.files.join(', ')}): a stub is the starter's body of the region in one of them`);
+    ex.files.forEach((f, k) => { if (typeof stubs[f] !== 'string') throw new ExerciseError(source, `files[${k}]`, `no stub/${f}: the starter's body of the region "${ex.region}" in ${f} (a TODO that compiles is enough)`); });
+  }
+  for (const { exercise: ex, stubs } of parts) for (const f of ex.files) give(ex.region, f, stubs[f]);
+  for (const [region, files] of Object.entries(extra)) for (const [f, body] of Object.entries(files)) give(region, f, body);
+
+  const out = parts.map(({ exercise: ex, source, stubs, variants }) => {
+    ex.starter = {};
+    ex.solution = {};
+    ex.files.forEach((f, k) => {
+      const where = labPath(ex.kind, f);
+      const text = lab[where];
+      if (typeof text !== 'string') throw new ExerciseError(source, `files[${k}]`, `the lab has no ${where} to make the exercise's ${f} from`);
+      const regions = findRegions(text, where);
+      if (!regions.some((r) => r.id === ex.region)) throw new ExerciseError(source, ex.region === ex.id ? `files[${k}]` : 'region', `the lab's ${where} has no region "${ex.region}" (a "// ---- YOUR CODE (${ex.region})" line and its "// ---- END OF YOUR CODE (${ex.region}) ----")`);
+      let starter = text;
+      for (const id of [...new Set(regions.map((r) => r.id))]) {
+        const body = id === ex.region ? stubs[f] : stubOf.get(`${id}|${f}`);
+        if (body === undefined) throw new ExerciseError(source, `files[${k}]`, `the lab's ${where} has a region "${id}" that no exercise gives a stub for (exercises/${id}/stub/${f}), so the starter would show its answer`);
+        try {
+          starter = replaceRegion(starter, id, body, where);
+        } catch (err) {
+          throw new ExerciseError(source, id === ex.region ? `stub/${f}` : `files[${k}]`, `${id === ex.region ? '' : `the stub of region "${id}": `}${err.message}`);
+        }
+      }
+      ex.solution[f] = text;
+      ex.starter[f] = starter;
+    });
+    for (const [k, m] of ex.mistakes.entries()) {
+      m.files = {};
+      for (const [f, body] of Object.entries(variants[m.id] ?? {})) {
+        try {
+          m.files[f] = replaceRegion(ex.solution[f], ex.region, body, labPath(ex.kind, f));
+        } catch (err) {
+          throw new ExerciseError(source, `mistakes[${k}].variant.${f}`, `${m.variant[f]}: ${err.message}`);
+        }
+      }
+    }
+    return ex;
+  });
+  return out.sort((a, b) => a.order - b.order || (a.id < b.id ? -1 : 1));
+}
+
+/**
+ * What the grader draws or runs for exercise `ex` from a student's `files` ({ name: text }):
+ * each of the exercise's files with every OTHER exercise's region put back as the lab has it
+ * (regions.js withLabRegions), so that the student is graded on this exercise's region alone
+ * and a starter's stubs of the other regions cost nothing. Apply it to every file drawn as the
+ * student's, the starter's too; the solution and the mistakes' files come out unchanged.
+ * Returns { files, lines }: lines[name][k] is the student's line (1-based) of line k + 1 of
+ * files[name], 0 on a line put back from the lab; a compiler's line goes through it.
+ */
+export function gradedFiles(ex, files) {
+  const out = { ...files };
+  const lines = {};
+  for (const f of ex.files) {
+    if (typeof files[f] !== 'string' || typeof ex.solution?.[f] !== 'string') continue;
+    const r = withLabRegions(files[f], ex.solution[f], ex.region);
+    out[f] = r.text;
+    lines[f] = r.lines;
+  }
+  return { files: out, lines };
 }

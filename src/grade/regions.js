@@ -1,14 +1,15 @@
-// The region of a starter file that the student writes, marked by two comment lines:
+// The regions of the lab's files that exercises ask students to write, marked by two comment lines:
 //
 //   // ---- YOUR CODE (diffuse): the diffuse term Rd ----
-//   ...what the student writes...
+//   ...the lab's own code, which the student writes...
 //   // ---- END OF YOUR CODE (diffuse) ----
 //
-// The id in brackets is the exercise's. A file may hold several regions (lights.glsl has one per
-// light type, each its own exercise), and one exercise's region may come in several blocks of a
-// file (the ambient light and the point light's loop are apart in lights.glsl); a starter has its
-// own exercise's blocks stubbed and the others written out, so every starter compiles and draws.
-// A body for several blocks (a mistake variant's file) separates them with a line
+// The id in brackets is the exercise's (its "region"). A file may hold several regions (lights.glsl
+// has one per light type, each its own exercise), and one exercise's region may come in several
+// blocks of a file (the ambient light and the point light's loop are apart in lights.glsl). A
+// starter has every region of the file stubbed, its own and the others (no starter shows another
+// exercise's answer); the grader puts the lab's code back in the others (withLabRegions). A body
+// for several blocks (a stub, a mistake variant) separates them with a line
 // `// ---- NEXT BLOCK ----`. `//` comments mean the same in GLSL and JavaScript, so one marker
 // serves both.
 
@@ -75,10 +76,36 @@ export function replaceRegion(text, id, body, source) {
 }
 
 /**
- * Whether two versions of a file differ only inside region `id` (the starter against the
- * solution: a starter must not change what the student is not asked to write).
+ * `text` (a student's file) with the body of every region of `lab` other than `keep` replaced by
+ * the lab's, where `text` has that region in as many blocks: the student is graded on region
+ * `keep` alone, the rest of the file as they wrote it (helpers, their own lines around it).
+ * A region the student's file lacks, or split differently, stays as the student wrote it; so does
+ * the whole file when its markers do not read (an unclosed region). Returns { text, lines }:
+ * lines[k] is the student's line (1-based) of line k + 1 of the result, 0 on a line of the lab's.
  */
-export function sameOutsideRegion(a, b, id, source) {
-  const strip = (t) => replaceRegion(t, id, '', source);
-  return strip(a) === strip(b);
+export function withLabRegions(text, lab, keep) {
+  let mine;
+  try { mine = findRegions(text); } catch { mine = null; }
+  const src = text.split('\n');
+  const identity = () => ({ text, lines: src.map((_, k) => k + 1) });
+  if (!mine) return identity();
+  const theirs = findRegions(lab, 'the lab\'s file');
+  const labLines = lab.split('\n');
+  const put = new Map(); // begin line of a student's block -> the lab's block
+  for (const id of new Set(theirs.map((r) => r.id))) {
+    if (id === keep) continue;
+    const a = mine.filter((r) => r.id === id), b = theirs.filter((r) => r.id === id);
+    if (a.length === b.length) a.forEach((r, k) => put.set(r.begin, { end: r.end, from: b[k] }));
+  }
+  if (!put.size) return identity();
+  const out = [], lines = [];
+  for (let k = 0; k < src.length; k++) {
+    out.push(src[k]);
+    lines.push(k + 1);
+    const p = put.get(k);
+    if (!p) continue;
+    for (let j = p.from.begin + 1; j < p.from.end; j++) { out.push(labLines[j]); lines.push(0); }
+    k = p.end - 1; // the student's body is dropped; their END line comes next
+  }
+  return { text: out.join('\n'), lines };
 }

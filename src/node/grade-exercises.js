@@ -1,16 +1,18 @@
-// Exercises from disk: exercises/<id>/exercise.json with its starter files, solution/ and
-// mistakes/ (or any folder of the same form: --exercises DIR). Returns the pure core's exercise
-// objects (src/grade/exercise.js) with the texts attached:
-//   starter:  { file: text }   what the student starts from (the region to write stubbed)
-//   solution: { file: text }   a full-score submission
-//   mistakes[k].files: { file: text }   the solution with the mistake's region body spliced in
+// Exercises from disk: exercises/<id>/ holds exercise.json, stub/<file> (the starter's body of
+// the exercise's region in <file>) and mistakes/ (or any folder of the same form: --exercises
+// DIR). The starter and the solution are made from the lab's own files, shaders/ and src/, by
+// their regions (src/grade/exercise.js exerciseTexts): nothing of the lab is copied here.
+// Returns the pure core's exercise objects with the texts attached:
+//   starter:  { file: text }   what the student starts from (every region of the file stubbed)
+//   solution: { file: text }   the lab's file: a full-score submission
+//   mistakes[k].files: { file: text }   the lab's file with the mistake's region body spliced in
 import { readFile, readdir, stat } from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { readExercise, ExerciseError } from '../grade/exercise.js';
-import { findRegions, replaceRegion, sameOutsideRegion } from '../grade/regions.js';
+import { readExercise, exerciseTexts, labPath, ExerciseError } from '../grade/exercise.js';
 
-export const EXERCISES_DIR = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..', 'exercises');
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+export const EXERCISES_DIR = path.join(ROOT, 'exercises');
 
 async function text(file, source, what) {
   try {
@@ -20,8 +22,8 @@ async function text(file, source, what) {
   }
 }
 
-/** One exercise from its folder. */
-export async function loadExercise(folder) {
+// One folder's exercise.json, stubs and mistake variants, not yet made into texts.
+async function readParts(folder) {
   const id = path.basename(folder);
   const source = path.join(folder, 'exercise.json');
   let raw;
@@ -31,30 +33,21 @@ export async function loadExercise(folder) {
     if (err instanceof ExerciseError) throw err;
     throw new ExerciseError(source, null, `not valid JSON: ${err.message}`);
   }
-  const ex = readExercise(raw, { id, source });
-  ex.dir = folder;
-  ex.starter = {};
-  ex.solution = {};
-  for (const f of ex.files) {
-    ex.starter[f] = await text(path.join(folder, f), source, 'the starter file');
-    ex.solution[f] = await text(path.join(folder, 'solution', f), source, 'the solution file');
-    for (const [what, t] of [['starter', ex.starter[f]], ['solution', ex.solution[f]]]) {
-      if (!findRegions(t, `${id}/${what}/${f}`).some((r) => r.id === id)) throw new ExerciseError(source, 'files', `the ${what} ${f} has no region "${id}" (a "// ---- YOUR CODE (${id})" line and its "// ---- END OF YOUR CODE (${id})")`);
-    }
-    if (!sameOutsideRegion(ex.starter[f], ex.solution[f], id, f)) throw new ExerciseError(source, 'files', `the starter and the solution of ${f} differ outside the region "${id}": a starter may only stub what the student writes`);
-  }
-  for (const m of ex.mistakes) {
-    m.files = {};
+  const exercise = readExercise(raw, { id, source });
+  exercise.dir = folder;
+  const stubs = {};
+  const names = await readdir(path.join(folder, 'stub')).catch(() => []);
+  for (const f of names.sort()) stubs[f] = await text(path.join(folder, 'stub', f), source, 'the stub');
+  const variants = {};
+  for (const m of exercise.mistakes) {
     if (!m.variant) continue;
-    for (const [f, body] of Object.entries(m.variant)) {
-      m.files[f] = replaceRegion(ex.solution[f], id, await text(path.join(folder, body), source, `the mistake ${m.id}`), f);
-    }
+    variants[m.id] = {};
+    for (const [f, body] of Object.entries(m.variant)) variants[m.id][f] = await text(path.join(folder, body), source, `the mistake ${m.id}`);
   }
-  return ex;
+  return { exercise, source, stubs, variants };
 }
 
-/** Every exercise under `dir` (folders holding an exercise.json), in lecture order. */
-export async function loadExercises(dir = EXERCISES_DIR) {
+async function folders(dir) {
   let names;
   try {
     names = await readdir(dir);
@@ -65,8 +58,33 @@ export async function loadExercises(dir = EXERCISES_DIR) {
   for (const name of names.sort()) {
     const folder = path.join(dir, name);
     const s = await stat(path.join(folder, 'exercise.json')).catch(() => null);
-    if (s?.isFile()) out.push(await loadExercise(folder));
+    if (s?.isFile()) out.push(folder);
   }
-  if (!out.length) throw new Error(`no exercises in ${dir} (each is a folder with an exercise.json)`);
-  return out.sort((a, b) => a.order - b.order || (a.id < b.id ? -1 : 1));
+  return out;
+}
+
+/**
+ * Every exercise under `dir` (folders holding an exercise.json), in lecture order. A course's
+ * folder may leave out the lab's exercises: the stubs of the regions it does not write come from
+ * the lab's own (exercises/), so its starters show no answer either.
+ */
+export async function loadExercises(dir = EXERCISES_DIR) {
+  const parts = [];
+  for (const folder of await folders(dir)) parts.push(await readParts(folder));
+  if (!parts.length) throw new Error(`no exercises in ${dir} (each is a folder with an exercise.json)`);
+  const stubs = {};
+  if (path.resolve(dir) !== EXERCISES_DIR) {
+    for (const folder of await folders(EXERCISES_DIR)) {
+      const { exercise: ex, stubs: s } = await readParts(folder);
+      stubs[ex.region] = { ...s, ...stubs[ex.region] };
+    }
+  }
+  const lab = {};
+  for (const { exercise: ex } of parts) {
+    for (const f of ex.files) {
+      const where = labPath(ex.kind, f);
+      if (!(where in lab)) lab[where] = await readFile(path.join(ROOT, where), 'utf8').then((t) => t.replace(/\r\n/g, '\n'), () => undefined);
+    }
+  }
+  return exerciseTexts(parts, lab, { stubs });
 }

@@ -143,15 +143,13 @@ describe('npm run grade', () => {
 
   it('--exercises DIR grades a course\'s own folder of exercises, and names a broken exercise.json\'s field', () => {
     const dir = path.join(tmp, 'course');
-    mkdirSync(path.join(dir, 'my-diffuse', 'solution'), { recursive: true });
-    for (const f of ['exercise.json', 'phong-reflection.glsl', 'solution/phong-reflection.glsl']) copyFileSync(path.join(root, 'exercises', 'diffuse', f), path.join(dir, 'my-diffuse', f));
-    mkdirSync(path.join(dir, 'my-diffuse', 'mistakes'));
-    for (const f of readdirSync(path.join(root, 'exercises', 'diffuse', 'mistakes'))) copyFileSync(path.join(root, 'exercises', 'diffuse', 'mistakes', f), path.join(dir, 'my-diffuse', 'mistakes', f));
-    // The starter's region carries the exercise's id: rename it with the folder.
-    for (const f of ['phong-reflection.glsl', 'solution/phong-reflection.glsl']) {
-      const p = path.join(dir, 'my-diffuse', f);
-      writeFileSync(p, readFileSync(p, 'utf8').replaceAll('(diffuse)', '(my-diffuse)'));
+    for (const sub of ['stub', 'mistakes']) {
+      mkdirSync(path.join(dir, 'my-diffuse', sub), { recursive: true });
+      for (const f of readdirSync(path.join(root, 'exercises', 'diffuse', sub))) copyFileSync(path.join(root, 'exercises', 'diffuse', sub, f), path.join(dir, 'my-diffuse', sub, f));
     }
+    // The lab's region is named after the lab's exercise: a course's exercise names the one it grades.
+    const own = JSON.parse(readFileSync(path.join(root, 'exercises', 'diffuse', 'exercise.json'), 'utf8'));
+    writeFileSync(path.join(dir, 'my-diffuse', 'exercise.json'), JSON.stringify({ ...own, region: 'diffuse' }));
     const r = grade('--exercises', dir, '--exercise', 'my-diffuse', lab, '--out', path.join(tmp, 'out3'));
     expect(r.status, r.stderr).toBe(0);
     expect(r.stdout).toMatch(/^lab: 10\/10$/m);

@@ -4,7 +4,7 @@ import { describe, it, expect } from 'vitest';
 import { gradeImages, depthInside, differenceImage, invisibleMistakes } from '../../src/grade/images.js';
 import { nameMistakes } from '../../src/grade/diagnosis.js';
 import { gradeValues } from '../../src/grade/values.js';
-import { findRegions, regionBody, replaceRegion, sameOutsideRegion } from '../../src/grade/regions.js';
+import { findRegions, regionBody, replaceRegion } from '../../src/grade/regions.js';
 import { tagFiles, untag, explainLog, checkShaderFile } from '../../src/grade/glsl.js';
 import { readExercise } from '../../src/grade/exercise.js';
 import { caseCalls, seeded } from '../../src/grade/cases.js';
@@ -142,8 +142,6 @@ describe('regions', () => {
     const t = replaceRegion(text, 'x', '  new\n  lines');
     expect(regionBody(t, 'x')).toBe('  new\n  lines');
     expect(regionBody(t, 'y')).toBe('keep');
-    expect(sameOutsideRegion(text, t, 'x')).toBe(true);
-    expect(sameOutsideRegion(text, t.replace('b', 'c'), 'x')).toBe(false);
   });
   it('names a broken marker', () => {
     expect(() => findRegions('// ---- YOUR CODE (x) ----\n', 'f.glsl')).toThrow(/f\.glsl:1: region "x" has no "END OF YOUR CODE \(x\)" line/);

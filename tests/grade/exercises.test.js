@@ -9,6 +9,8 @@ import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { loadExercises } from '../../src/node/grade-exercises.js';
+import { gradedFiles } from '../../src/grade/exercise.js';
+import { regionBody, replaceRegion } from '../../src/grade/regions.js';
 import { createGrader } from '../../src/node/grade.js';
 import { gradeImages } from '../../src/grade/images.js';
 import { referenceImage } from '../../src/reference/index.js';
@@ -47,7 +49,7 @@ const PITFALL_FILES = [
 // (code the lab's switches leave out, such as the specular term of a scene without one, is
 // never compiled, so an error there cannot be seen).
 const diffuseSolution = byId.get('diffuse').solution['phong-reflection.glsl'];
-const SYNTAX_LINE = diffuseSolution.split('\n').findIndex((l) => l.includes('vec3 Rd = m.kd')) + 1;
+const SYNTAX_LINE = diffuseSolution.split('\n').findIndex((l) => l.includes('vec3 Rd = m.kd * Id * max(')) + 1;
 function withSyntaxError(text) {
   const lines = text.split('\n');
   lines.splice(SYNTAX_LINE - 1, 0, 'float broken = ;');
@@ -58,6 +60,11 @@ const subs = [];
 for (const ex of exercises) {
   subs.push({ ...folder(`${ex.id}--solution`, ex.solution), ex: ex.id, kind: 'solution' });
   subs.push({ ...folder(`${ex.id}--starter`, ex.starter), ex: ex.id, kind: 'starter' });
+  // What the grader draws for a student: the other exercises' regions put back as the lab has them.
+  subs.push({ ...folder(`${ex.id}--starter-graded`, gradedFiles(ex, ex.starter).files), ex: ex.id, kind: 'starter-graded' });
+  // A student who writes the lab's answer into their starter, every other region left stubbed.
+  const answered = Object.fromEntries(ex.files.map((f) => [f, replaceRegion(ex.starter[f], ex.region, regionBody(ex.solution[f], ex.region))]));
+  subs.push({ ...folder(`${ex.id}--answered`, gradedFiles(ex, answered).files), ex: ex.id, kind: 'answered' });
   for (const m of ex.mistakes) if (m.variant) subs.push({ ...folder(`${ex.id}--${m.id}`, m.files), ex: ex.id, kind: 'mistake', mistake: m });
 }
 for (const p of PITFALL_FILES) {
@@ -94,6 +101,17 @@ describe('every exercise', () => {
       expect(sol.score, sol.tests.map((t) => t.verdict.message).join('\n')).toBe(sol.max);
       const start = exerciseOf(subs.find((s) => s.ex === ex.id && s.kind === 'starter'));
       expect(start.score).toBeLessThan(start.max);
+    });
+
+    it(`${ex.id}: the starter as the grader draws it compiles, draws (or runs) and scores below full; the answer written into it scores full`, () => {
+      const start = exerciseOf(subs.find((s) => s.ex === ex.id && s.kind === 'starter-graded'));
+      for (const t of start.tests) {
+        if (ex.kind === 'glsl') expect(t.image, t.verdict.message).toBeTruthy();
+        else expect([null, 'differs'], t.verdict.message).toContain(t.verdict.reason);
+      }
+      expect(start.score).toBeLessThan(start.max);
+      const answered = exerciseOf(subs.find((s) => s.ex === ex.id && s.kind === 'answered'));
+      expect(answered.score, answered.tests.map((t) => t.verdict.message).join('\n')).toBe(answered.max);
     });
   }
 });

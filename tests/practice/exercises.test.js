@@ -18,8 +18,14 @@ describe('the bundled exercises', () => {
   });
 
   it('name the missing file of a broken bundle', () => {
-    const raw = { title: 'T', lecture: 'L', kind: 'js', files: ['normals.js'], task: 'x', function: { name: 'faceNormals', args: 'mesh', item: 3 }, cases: [{ name: 'c', mesh: { shape: 'cube' } }] };
-    expect(() => assembleExercises({ '/exercises/broken/exercise.json': raw }, { '/exercises/broken/normals.js': '// ---- YOUR CODE (broken)\n// ---- END OF YOUR CODE (broken)\n' }))
-      .toThrow(/exercises\/broken\/exercise.json: cannot read the solution file exercises\/broken\/solution\/normals.js: no such file/);
+    const raw = { title: 'T', lecture: 'L', kind: 'js', files: ['normals.js'], region: 'face-normals', task: 'x', function: { name: 'faceNormals', args: 'mesh', item: 3 }, cases: [{ name: 'c', mesh: { shape: 'cube' } }], mistakes: [{ id: 'm', name: 'n', variant: { 'normals.js': 'mistakes/m.js' } }] };
+    const lab = { '/src/normals.js': '// ---- YOUR CODE (face-normals)\nx\n// ---- END OF YOUR CODE (face-normals)\n' };
+    expect(() => assembleExercises({ '/exercises/broken/exercise.json': raw }, {}, lab))
+      .toThrow(/exercises\/broken\/exercise.json: cannot read the mistake m exercises\/broken\/mistakes\/m.js: no such file/);
+    const noMistakes = { ...raw, mistakes: [] };
+    expect(() => assembleExercises({ '/exercises/broken/exercise.json': noMistakes }, {}, lab))
+      .toThrow(/exercises\/broken\/exercise.json: files\[0\]: no stub\/normals.js/);
+    expect(() => assembleExercises({ '/exercises/broken/exercise.json': noMistakes }, { '/exercises/broken/stub/normals.js': 'y\n' }, {}))
+      .toThrow(/exercises\/broken\/exercise.json: files\[0\]: the lab has no src\/normals.js/);
   });
 });

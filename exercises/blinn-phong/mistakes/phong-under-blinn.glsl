@@ -1,1 +1,1 @@
-  return dot(2.0 * dot(i, n) * n - i, v);
+  float cosphi = dot(2.0 * costheta * n - i, v);

@@ -1,4 +1,2 @@
-  vec4 p = u_modelView * vec4(a_position, 1.0);
   vec3 n = normalize(u_normalMatrix * a_normal);
   v_color = clamp(lighting(a_position, n, normalize(-a_position)), 0.0, 1.0);
-  gl_Position = u_projection * p;

@@ -1,3 +1,4 @@
+export function lookAtInverse(eye, at, up, out = new Float32Array(16)) {
   let nx = eye[0] - at[0], ny = eye[1] - at[1], nz = eye[2] - at[2];
   const nl = Math.hypot(nx, ny, nz);
   if (!(nl > 1e-12)) throw new RangeError('eye = at');
@@ -8,3 +9,5 @@
   ux /= ul; uy /= ul; uz /= ul;
   const vx = ny * uz - nz * uy, vy = nz * ux - nx * uz, vz = nx * uy - ny * ux;
   out.set([ux, vx, nx, 0, uy, vy, ny, 0, uz, vz, nz, 0, -(eye[0] * ux + eye[1] * uy + eye[2] * uz), -(eye[0] * vx + eye[1] * vy + eye[2] * vz), -(eye[0] * nx + eye[1] * ny + eye[2] * nz), 1]);
+  return out;
+}

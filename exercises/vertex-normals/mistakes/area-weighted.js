@@ -1,3 +1,5 @@
+export function vertexNormals(positions, cells) {
+  const out = new Float32Array(positions.length);
   const P = positions;
   const sum = new Float64Array(positions.length);
   for (let c = 0; c < cells.length; c += 3) {
@@ -12,3 +14,5 @@
     const s = len > 1e-12 ? 1 / len : 0;
     out[o] = sum[o] * s; out[o + 1] = sum[o + 1] * s; out[o + 2] = sum[o + 2] * s;
   }
+  return out;
+}

@@ -1,3 +1,5 @@
+export function vertexNormals(positions, cells) {
+  const out = new Float32Array(positions.length);
   const fn = faceNormals(positions, cells);
   const sum = new Float64Array(positions.length);
   const count = new Float64Array(positions.length / 3);
@@ -12,3 +14,5 @@
     const s = count[o / 3] > 0 ? 1 / count[o / 3] : 0;
     out[o] = sum[o] * s; out[o + 1] = sum[o + 1] * s; out[o + 2] = sum[o + 2] * s;
   }
+  return out;
+}

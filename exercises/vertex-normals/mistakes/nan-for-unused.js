@@ -1,3 +1,5 @@
+export function vertexNormals(positions, cells) {
+  const out = new Float32Array(positions.length);
   const fn = faceNormals(positions, cells);
   const sum = new Float64Array(positions.length);
   for (let c = 0; c < cells.length; c += 3) {
@@ -10,3 +12,5 @@
     const len = Math.hypot(sum[o], sum[o + 1], sum[o + 2]);
     out[o] = sum[o] / len; out[o + 1] = sum[o + 1] / len; out[o + 2] = sum[o + 2] / len;
   }
+  return out;
+}

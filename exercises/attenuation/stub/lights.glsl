@@ -1,0 +1,4 @@
+  // TODO: the ambient light, ka Ia (Ia: u_ambient)
+// ---- NEXT BLOCK ----
+    // TODO: f = 1 / (a + b d + c d^2) for (a, b, c) = u_pointLights[k].attenuation, and Ia, Id, Is times f
+    R += phongReflection(n, i, v, HALFWAY(k, i, v), u_pointLights[k].Ia, u_pointLights[k].Id, u_pointLights[k].Is, u_material);

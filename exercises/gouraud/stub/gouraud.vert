@@ -1,0 +1,2 @@
+  // TODO: n and v in eye space, v_color = the clamped lighting(p.xyz, n, v)
+  v_color = vec3(0.0);

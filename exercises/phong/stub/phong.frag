@@ -1,0 +1,2 @@
+  // TODO: n, v, the lighting, and gl_FragColor
+  gl_FragColor = vec4(0.0, 0.0, 0.0, 1.0);
