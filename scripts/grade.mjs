@@ -1,5 +1,6 @@
 #!/usr/bin/env node
 // npm run grade -- --list
+// npm run grade -- --write-starters DIR [--exercise <id>|all]   what each student receives: DIR/<id>/<file>
 // npm run grade -- --exercise <id>|all SUBMISSION... [--out DIR] [--exercises DIR] [--timeout S] [--workers N]
 // Grades each submission (a folder holding the exercise's files, or a .json { "files": {...} })
 // and writes results.json (Gradescope's format), grades.csv and report.html into --out
@@ -11,6 +12,7 @@ import path from 'node:path';
 import { parseArgs } from 'node:util';
 
 const USAGE = `usage: npm run grade -- --list [--exercises DIR]
+       npm run grade -- --write-starters DIR [--exercise <id>|all] [--exercises DIR]
        npm run grade -- --exercise <id>|all SUBMISSION... [--out DIR] [--exercises DIR] [--timeout SECONDS] [--workers N] [--no-report] [--no-cache]
   SUBMISSION: a folder with the files the exercise names (e.g. phong-reflection.glsl, normals.js),
               or a .json file { "files": { "<name>": "<text>" } }`;
@@ -25,7 +27,7 @@ try {
   args = parseArgs({
     allowPositionals: true,
     options: {
-      list: { type: 'boolean' }, exercise: { type: 'string' }, exercises: { type: 'string' },
+      list: { type: 'boolean' }, 'write-starters': { type: 'string' }, exercise: { type: 'string' }, exercises: { type: 'string' },
       out: { type: 'string', default: 'grades' }, timeout: { type: 'string', default: '10' },
       workers: { type: 'string' }, driver: { type: 'string', default: 'softpipe' },
       'no-report': { type: 'boolean' }, 'no-cache': { type: 'boolean' }, quiet: { type: 'boolean' }, help: { type: 'boolean', short: 'h' },
@@ -36,8 +38,8 @@ try {
 }
 const o = args.values;
 if (o.help) { process.stdout.write(`${USAGE}\n`); process.exit(0); }
-if (!o.list && !o.exercise) fail(`--list or --exercise is required\n${USAGE}`);
-if (o.exercise && !args.positionals.length) fail(`--exercise needs at least one SUBMISSION folder\n${USAGE}`);
+if (!o.list && !o.exercise && !o['write-starters']) fail(`--list, --write-starters or --exercise is required\n${USAGE}`);
+if (o.exercise && !o['write-starters'] && !args.positionals.length) fail(`--exercise needs at least one SUBMISSION folder\n${USAGE}`);
 const timeout = Number(o.timeout);
 if (!(timeout > 0 && timeout <= 600)) fail(`--timeout must be a number of seconds from 0 to 600, got "${o.timeout}"`);
 const workers = o.workers === undefined ? undefined : Number(o.workers);
@@ -60,8 +62,16 @@ if (o.list) {
   process.exit(0);
 }
 
-const chosen = o.exercise === 'all' ? exercises : exercises.filter((e) => e.id === o.exercise);
+const chosen = o.exercise === 'all' || (o['write-starters'] && !o.exercise) ? exercises : exercises.filter((e) => e.id === o.exercise);
 if (!chosen.length) fail(`no exercise "${o.exercise}"; there are: ${exercises.map((e) => e.id).join(', ')} (or all)`);
+
+if (o['write-starters']) {
+  const { writeStarters } = await import('../src/node/grade-exercises.js');
+  const dir = path.resolve(o['write-starters']);
+  const written = await writeStarters(dir, chosen).catch((err) => fail(`cannot write the starters: ${err.message}`, 1));
+  process.stdout.write(`grade: wrote ${written.length} starter file${written.length === 1 ? '' : 's'} of ${chosen.length} exercise${chosen.length === 1 ? '' : 's'} into ${path.relative(process.cwd(), dir).startsWith('..') ? dir : path.relative(process.cwd(), dir) || '.'}/<id>/\n`);
+  process.exit(0);
+}
 
 // headless-gl needs a display: without one, run again under xvfb-run -a (GLSL exercises only).
 if (chosen.some((e) => e.kind === 'glsl') && !process.env.DISPLAY && !process.env.SHADING_LAB_UNDER_XVFB) {

@@ -6,7 +6,7 @@
 //   starter:  { file: text }   what the student starts from (every region of the file stubbed)
 //   solution: { file: text }   the lab's file: a full-score submission
 //   mistakes[k].files: { file: text }   the lab's file with the mistake's region body spliced in
-import { readFile, readdir, stat } from 'node:fs/promises';
+import { mkdir, readFile, readdir, stat, writeFile } from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { readExercise, exerciseTexts, labPath, ExerciseError } from '../grade/exercise.js';
@@ -87,4 +87,21 @@ export async function loadExercises(dir = EXERCISES_DIR) {
     }
   }
   return exerciseTexts(parts, lab, { stubs });
+}
+
+/**
+ * What each student receives, as `dir`/<id>/<file>: every exercise's starter files (the
+ * assignment's template to hand out or upload to Gradescope). Returns the paths written.
+ */
+export async function writeStarters(dir, exercises) {
+  const written = [];
+  for (const ex of exercises) {
+    await mkdir(path.join(dir, ex.id), { recursive: true });
+    for (const f of ex.files) {
+      const file = path.join(dir, ex.id, f);
+      await writeFile(file, ex.starter[f]);
+      written.push(file);
+    }
+  }
+  return written;
 }

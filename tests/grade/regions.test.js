@@ -5,6 +5,7 @@ import { describe, it, expect } from 'vitest';
 import { mkdtempSync, mkdirSync, writeFileSync, readFileSync, cpSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
+import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { loadExercises } from '../../src/node/grade-exercises.js';
 import { exerciseTexts, gradedFiles, readExercise, labPath } from '../../src/grade/exercise.js';
@@ -149,5 +150,31 @@ describe('a broken exercise is named by its file and field', () => {
     writeFileSync(path.join(dir, 'my-spot', 'stub', 'lights.glsl'), 'f;\n');
     writeFileSync(path.join(dir, 'my-spot', 'exercise.json'), JSON.stringify({ ...json }));
     await expect(loadExercises(dir)).rejects.toThrow(/my-spot\/exercise.json: files\[0\]: the lab's shaders\/lights.glsl has no region "my-spot"/);
+  });
+});
+
+describe('npm run grade -- --write-starters DIR', () => {
+  const grade = (...args) => spawnSync(process.execPath, [path.join(root, 'scripts', 'grade.mjs'), ...args], { encoding: 'utf8', cwd: root });
+
+  it('writes what each student receives, as DIR/<id>/<file>', () => {
+    const out = path.join(mkdtempSync(path.join(tmpdir(), 'shading-lab-starters-')), 'handout');
+    const r = grade('--write-starters', out);
+    expect(r.status, r.stderr).toBe(0);
+    expect(r.stdout).toMatch(/wrote 12 starter files of 12 exercises/);
+    expect(readdirSync(out).sort()).toEqual(exercises.map((e) => e.id).sort());
+    for (const ex of exercises) {
+      expect(readdirSync(path.join(out, ex.id))).toEqual(ex.files);
+      for (const f of ex.files) expect(readFileSync(path.join(out, ex.id, f), 'utf8')).toBe(ex.starter[f]);
+    }
+  });
+
+  it('--exercise picks one; an unknown one is a usage error', () => {
+    const out = mkdtempSync(path.join(tmpdir(), 'shading-lab-starters-'));
+    const r = grade('--write-starters', out, '--exercise', 'spot');
+    expect(r.status, r.stderr).toBe(0);
+    expect(readdirSync(out)).toEqual(['spot']);
+    const bad = grade('--write-starters', out, '--exercise', 'nope');
+    expect(bad.status).toBe(2);
+    expect(bad.stderr).toMatch(/no exercise "nope"/);
   });
 });
