@@ -13,6 +13,7 @@ function regionLine(text, id, random) {
   const lines = text.split('\n');
   const candidates = [];
   for (const r of findRegions(text).filter((x) => x.id === id)) {
+    if (/^\s*#\s*if\s+GENERIC_LIGHTS\b/.test(lines[r.begin - 1] ?? '')) continue; // the lab's benchmark program: never graded
     let depth = 0;
     for (let k = r.begin + 1; k <= r.end; k++) {
       if (/^\s*#\s*if/.test(lines[k])) depth++;
@@ -95,7 +96,7 @@ export function writeHostile(dir, exercises, { seed = 12, scale = 1 } = {}) {
   }
   for (let k = 0; k < n(20); k++) {
     const ex = pick(frag);
-    add('no-fragcolor', ex, { [file(ex)]: solution(ex).replace(/gl_FragColor = [^;]*;/, 'vec4 unused = vec4(1.0);') }, { reason: /^rejected$/, message: /never writes gl_FragColor/ });
+    add('no-fragcolor', ex, { [file(ex)]: solution(ex).replace(/gl_FragColor = [^;]*;/g, 'vec4 unused = vec4(1.0);') }, { reason: /^rejected$/, message: /never writes gl_FragColor/ });
   }
   for (let k = 0; k < n(20); k++) {
     const ex = pick(vert);
@@ -128,7 +129,7 @@ export function writeHostile(dir, exercises, { seed = 12, scale = 1 } = {}) {
     const ex = pick(frag);
         // (A bare `discard;` with no gl_FragColor left is refused before drawing: it never writes one.)
     const bare = random() < 0.25;
-    add('discard', ex, { [file(ex)]: solution(ex).replace(/gl_FragColor = [^;]*;/, bare ? 'discard;' : 'if (v_position.z < 1e9) discard; gl_FragColor = vec4(1.0);') },
+    add('discard', ex, { [file(ex)]: solution(ex).replace(/gl_FragColor = [^;]*;/g, bare ? 'discard;' : 'if (v_position.z < 1e9) discard; gl_FragColor = vec4(1.0);') },
       bare ? { reason: /^rejected$/, message: /never writes gl_FragColor/ } : { reason: /^differs$/, message: /leaves 100% of the surface undrawn/ });
   }
   const COLLIDE = [
