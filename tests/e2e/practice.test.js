@@ -13,13 +13,15 @@ import { spawnSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { startApp, ROOT } from '../helpers/app-page.js';
+import { loadExercises } from '../../src/node/grade-exercises.js';
 
 const SHOTS = process.env.SCREENSHOT_DIR ?? mkdtempSync(path.join(tmpdir(), 'shading-lab-practice-shots-'));
 mkdirSync(SHOTS, { recursive: true });
 const DOWNLOADS = mkdtempSync(path.join(tmpdir(), 'shading-lab-practice-downloads-'));
 const read = (rel) => readFileSync(path.join(ROOT, rel), 'utf8');
-const DIFFUSE_SOLUTION = read('exercises/diffuse/solution/phong-reflection.glsl');
-const DIFFUSE_STARTER = read('exercises/diffuse/phong-reflection.glsl');
+// The solutions are the lab's own files; the starters are made from them (src/grade/exercise.js).
+const DIFFUSE_SOLUTION = read('shaders/phong-reflection.glsl');
+const DIFFUSE_STARTER = (await loadExercises()).find((e) => e.id === 'diffuse').starter['phong-reflection.glsl'];
 
 let app, page;
 
@@ -65,16 +67,17 @@ async function paste(text) {
   }, text);
 }
 
-// Select the first occurrence of `what` in the editor (the selection only; the typing is the keyboard's).
-async function select(what, { after = false } = {}) {
-  const found = await page.evaluate((w, end) => {
+// Select the first (or last) occurrence of `what` in the editor (the selection only; the typing is the keyboard's).
+async function select(what, { after = false, last = false } = {}) {
+  const found = await page.evaluate((w, end, fromEnd) => {
     const v = window.practice.editors[0].view;
-    const at = v.state.doc.toString().indexOf(w);
+    const text = v.state.doc.toString();
+    const at = fromEnd ? text.lastIndexOf(w) : text.indexOf(w);
     if (at < 0) return false;
     v.focus();
     v.dispatch({ selection: end ? { anchor: at + w.length } : { anchor: at, head: at + w.length }, scrollIntoView: true });
     return true;
-  }, what, after);
+  }, what, after, last);
   expect(found, `"${what}" is in the editor`).toBe(true);
 }
 
@@ -140,7 +143,8 @@ describe('Practice page', () => {
     await page.screenshot({ path: path.join(SHOTS, 'practice-1280-mistake.png') });
 
     n = await verdicts();
-    await select('costheta;', { after: false });
+    // The last: the lab's file has the noMax pitfall's own `costheta;` line above the student's.
+    await select('costheta;', { last: true });
     await page.keyboard.type('max(costheta, 0.0);');
     await nextVerdict(n);
     expect(await summary()).toMatchObject({ score: 10, reason: 'pass' });
@@ -284,7 +288,7 @@ describe('Practice page', () => {
   it('a JS exercise runs in a worker: the solution scores full, a known mistake is named, an endless loop gets a time limit', async () => {
     await openPractice('face-normals');
     let n = await verdicts();
-    await paste(read('exercises/face-normals/solution/normals.js'));
+    await paste(read('src/normals.js'));
     await nextVerdict(n);
     expect(await summary()).toMatchObject({ score: 10, reason: 'pass' });
     n = await verdicts();
@@ -311,14 +315,14 @@ describe('Practice page', () => {
 
   it('a hostile shader gets its own clear verdict, as the batch gives it: NaN, infinity, discard, no main, #extension, #include out of the lab, a name the lab uses, 100 KB', async () => {
     await openPractice('phong');
-    const solution = read('exercises/phong/solution/phong.frag');
+    const solution = read('shaders/phong.frag');
     const colour = (expr) => solution.replace(/gl_FragColor = [^;]*;/, `gl_FragColor = ${expr};`);
     // [what, file text, the reason and the message the batch's hostile-submission test expects]
     const CASES = [
       ['NaN', colour('vec4(vec3(sqrt(-1.0 - abs(R.x))), 1.0)'), 'non-finite', /NaN or infinite/],
       ['infinity', colour('vec4(vec3(1.0 / (R.x - R.x)), 1.0)'), 'non-finite', /NaN or infinite/],
       ['discard everywhere', solution.replace(/gl_FragColor = [^;]*;/, 'if (v_position.z < 1e9) discard; gl_FragColor = vec4(1.0);'), 'differs', /leaves 100% of the surface undrawn/],
-      ['a bare discard', solution.replace(/gl_FragColor = [^;]*;/, 'discard;'), 'rejected', /never writes gl_FragColor/],
+      ['a bare discard', solution.replace(/gl_FragColor = [^;]*;/g, 'discard;'), 'rejected', /never writes gl_FragColor/],
       ['no main', solution.replace('void main()', 'void notMain()'), 'rejected', /there is no void main\(\)/],
       ['#extension', `#extension GL_OES_standard_derivatives : enable\n${solution}`, 'rejected', /phong\.frag:1: #extension is not allowed/],
       ['#include out of the lab', `#include "../../../etc/passwd"\n${solution}`, 'compile', /no such shader file/],
