@@ -243,7 +243,8 @@ export function exerciseTexts(parts, lab, { stubs: extra = {} } = {}) {
  * and a starter's stubs of the other regions cost nothing. Apply it to every file drawn as the
  * student's, the starter's too; the solution and the mistakes' files come out unchanged.
  * Returns { files, lines }: lines[name][k] is the student's line (1-based) of line k + 1 of
- * files[name], 0 on a line put back from the lab; a compiler's line goes through it.
+ * files[name] (their region's marker line for a line put back from the lab): a compiler's or a
+ * stack trace's line goes through it, e.g. as the line tagFiles writes into each line's tag.
  */
 export function gradedFiles(ex, files) {
   const out = { ...files };

@@ -81,7 +81,8 @@ export function replaceRegion(text, id, body, source) {
  * `keep` alone, the rest of the file as they wrote it (helpers, their own lines around it).
  * A region the student's file lacks, or split differently, stays as the student wrote it; so does
  * the whole file when its markers do not read (an unclosed region). Returns { text, lines }:
- * lines[k] is the student's line (1-based) of line k + 1 of the result, 0 on a line of the lab's.
+ * lines[k] is the student's line (1-based) of line k + 1 of the result; a line put back from the
+ * lab's is their marker line of that region (where a compiler's complaint about it belongs).
  */
 export function withLabRegions(text, lab, keep) {
   let mine;
@@ -104,7 +105,7 @@ export function withLabRegions(text, lab, keep) {
     lines.push(k + 1);
     const p = put.get(k);
     if (!p) continue;
-    for (let j = p.from.begin + 1; j < p.from.end; j++) { out.push(labLines[j]); lines.push(0); }
+    for (let j = p.from.begin + 1; j < p.from.end; j++) { out.push(labLines[j]); lines.push(k + 1); }
     k = p.end - 1; // the student's body is dropped; their END line comes next
   }
   return { text: out.join('\n'), lines };

@@ -93,8 +93,9 @@ describe('the grader\'s splice (gradedFiles, withLabRegions)', () => {
     const student = 'top\nhelper\n// ---- YOUR CODE (a) ----\nstub\n// ---- END OF YOUR CODE (a) ----\nmid\n// ---- YOUR CODE (b) ----\nmine1\nmine2\n// ---- END OF YOUR CODE (b) ----\nend';
     const r = withLabRegions(student, labText, 'b');
     expect(r.text).toBe('top\nhelper\n// ---- YOUR CODE (a) ----\nA1\nA2\n// ---- END OF YOUR CODE (a) ----\nmid\n// ---- YOUR CODE (b) ----\nmine1\nmine2\n// ---- END OF YOUR CODE (b) ----\nend');
-    // mine1 is the student's line 8, now line 9 of what is drawn: a compiler's line 9 is theirs 8.
-    expect(r.lines).toEqual([1, 2, 3, 0, 0, 5, 6, 7, 8, 9, 10, 11]);
+    // mine1 is the student's line 8, now line 9 of what is drawn: a compiler's line 9 is theirs 8;
+    // the lab's A1, A2 are put at the student's marker of region a (line 3).
+    expect(r.lines).toEqual([1, 2, 3, 3, 3, 5, 6, 7, 8, 9, 10, 11]);
   });
 
   it('leaves a region the student split differently, or a file whose markers do not read, as the student wrote it', () => {
