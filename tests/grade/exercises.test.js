@@ -101,6 +101,11 @@ describe('every exercise', () => {
       expect(sol.score, sol.tests.map((t) => t.verdict.message).join('\n')).toBe(sol.max);
       const start = exerciseOf(subs.find((s) => s.ex === ex.id && s.kind === 'starter'));
       expect(start.score).toBeLessThan(start.max);
+      // As handed out (every region of the file stubbed), it compiles and draws (or runs) too.
+      for (const t of start.tests) {
+        if (ex.kind === 'glsl') expect(t.image, t.verdict.message).toBeTruthy();
+        else expect([null, 'differs'], t.verdict.message).toContain(t.verdict.reason);
+      }
     });
 
     it(`${ex.id}: the starter as the grader draws it compiles, draws (or runs) and scores below full; the answer written into it scores full`, () => {
