@@ -182,15 +182,20 @@ export function labPath(kind, file) {
  *   solution: { file: text }  the lab's file (a full-score submission)
  *   starter:  { file: text }  the lab's file with EVERY region stubbed: this exercise's with its
  *                             stub, the others with theirs, so that no starter shows another
- *                             exercise's answer (the grader puts the lab's back: gradedFiles)
+ *                             exercise's answer
+ *   given:    [region]        the other regions of its files whose exercises come before it in
+ *                             lecture order: the grader puts the lab's code back there (gradedFiles)
  *   mistakes[k].files         the lab's file with this exercise's region replaced by the variant
  * `parts`: [{ exercise (readExercise's), source, stubs: { file: body }, variants: { mistakeId:
  * { file: body } } }]; `lab`: { "shaders/x" | "src/x": text }; `stubs`: { region: { file: body } }
- * for regions no exercise in `parts` writes (a course's folder beside the lab's exercises).
+ * and `orders`: { region: order } for regions no exercise in `parts` writes (a course's folder
+ * beside the lab's exercises).
  * Returns the exercises, completed, in lecture order. Throws an ExerciseError naming the file.
  */
-export function exerciseTexts(parts, lab, { stubs: extra = {} } = {}) {
+export function exerciseTexts(parts, lab, { stubs: extra = {}, orders = {} } = {}) {
   const stubOf = new Map();
+  const orderOf = new Map(Object.entries(orders));
+  for (const { exercise: ex } of parts) orderOf.set(ex.region, ex.order);
   const give = (region, file, body) => { if (!stubOf.has(`${region}|${file}`)) stubOf.set(`${region}|${file}`, body); };
   for (const { exercise: ex, source, stubs } of parts) {
     for (const f of Object.keys(stubs)) if (!ex.files.includes(f)) throw new ExerciseError(source, `stub/${f}`, `"${f}" is not one of the exercise's files (${ex.files.join(', ')}): a stub is the starter's body of the region in one of them`);
@@ -202,6 +207,7 @@ export function exerciseTexts(parts, lab, { stubs: extra = {} } = {}) {
   const out = parts.map(({ exercise: ex, source, stubs, variants }) => {
     ex.starter = {};
     ex.solution = {};
+    const given = new Set();
     ex.files.forEach((f, k) => {
       const where = labPath(ex.kind, f);
       const text = lab[where];
@@ -211,6 +217,7 @@ export function exerciseTexts(parts, lab, { stubs: extra = {} } = {}) {
       let starter = text;
       for (const id of [...new Set(regions.map((r) => r.id))]) {
         const body = id === ex.region ? stubs[f] : stubOf.get(`${id}|${f}`);
+        if (id !== ex.region && orderOf.get(id) < ex.order) given.add(id);
         if (body === undefined) throw new ExerciseError(source, `files[${k}]`, `the lab's ${where} has a region "${id}" that no exercise gives a stub for (exercises/${id}/stub/${f}), so the starter would show its answer`);
         try {
           starter = replaceRegion(starter, id, body, where);
@@ -221,6 +228,7 @@ export function exerciseTexts(parts, lab, { stubs: extra = {} } = {}) {
       ex.solution[f] = text;
       ex.starter[f] = starter;
     });
+    ex.given = [...given];
     for (const [k, m] of ex.mistakes.entries()) {
       m.files = {};
       for (const [f, body] of Object.entries(variants[m.id] ?? {})) {
@@ -238,9 +246,12 @@ export function exerciseTexts(parts, lab, { stubs: extra = {} } = {}) {
 
 /**
  * What the grader draws or runs for exercise `ex` from a student's `files` ({ name: text }):
- * each of the exercise's files with every OTHER exercise's region put back as the lab has it
- * (regions.js withLabRegions), so that the student is graded on this exercise's region alone
- * and a starter's stubs of the other regions cost nothing. Apply it to every file drawn as the
+ * each of the exercise's files with the regions of the exercises before it (ex.given) put back
+ * as the lab has them (regions.js withLabRegions), so that the student is graded on this
+ * exercise's region, their starter's stubs of the earlier ones cost nothing, and no later
+ * exercise's answer is theirs to call (face-normals cannot call the lab's vertexNormals). The
+ * exercises' scenes never run a later exercise's region (tests/grade/exercises.test.js: the
+ * lab's answer written into the starter scores full). Apply it to every file drawn as the
  * student's, the starter's too; the solution and the mistakes' files come out unchanged.
  * Returns { files, lines }: lines[name][k] is the student's line (1-based) of line k + 1 of
  * files[name] (their region's marker line for a line put back from the lab): a compiler's or a
@@ -251,7 +262,7 @@ export function gradedFiles(ex, files) {
   const lines = {};
   for (const f of ex.files) {
     if (typeof files[f] !== 'string' || typeof ex.solution?.[f] !== 'string') continue;
-    const r = withLabRegions(files[f], ex.solution[f], ex.region);
+    const r = withLabRegions(files[f], ex.solution[f], ex.given ?? []);
     out[f] = r.text;
     lines[f] = r.lines;
   }

@@ -8,7 +8,8 @@
 // has one per light type, each its own exercise), and one exercise's region may come in several
 // blocks of a file (the ambient light and the point light's loop are apart in lights.glsl). A
 // starter has every region of the file stubbed, its own and the others (no starter shows another
-// exercise's answer); the grader puts the lab's code back in the others (withLabRegions). A body
+// exercise's answer); the grader puts the lab's code back in those of the exercises before it
+// (withLabRegions). A body
 // for several blocks (a stub, a mistake variant) separates them with a line
 // `// ---- NEXT BLOCK ----`. `//` comments mean the same in GLSL and JavaScript, so one marker
 // serves both.
@@ -76,15 +77,15 @@ export function replaceRegion(text, id, body, source) {
 }
 
 /**
- * `text` (a student's file) with the body of every region of `lab` other than `keep` replaced by
- * the lab's, where `text` has that region in as many blocks: the student is graded on region
- * `keep` alone, the rest of the file as they wrote it (helpers, their own lines around it).
+ * `text` (a student's file) with the body of each region of `lab` named in `restore` replaced by
+ * the lab's, where `text` has that region in as many blocks; the rest of the file stays as they
+ * wrote it (their own region, helpers, their own lines around it).
  * A region the student's file lacks, or split differently, stays as the student wrote it; so does
  * the whole file when its markers do not read (an unclosed region). Returns { text, lines }:
  * lines[k] is the student's line (1-based) of line k + 1 of the result; a line put back from the
  * lab's is their marker line of that region (where a compiler's complaint about it belongs).
  */
-export function withLabRegions(text, lab, keep) {
+export function withLabRegions(text, lab, restore) {
   let mine;
   try { mine = findRegions(text); } catch { mine = null; }
   const src = text.split('\n');
@@ -94,7 +95,7 @@ export function withLabRegions(text, lab, keep) {
   const labLines = lab.split('\n');
   const put = new Map(); // begin line of a student's block -> the lab's block
   for (const id of new Set(theirs.map((r) => r.id))) {
-    if (id === keep) continue;
+    if (!restore.includes(id)) continue;
     const a = mine.filter((r) => r.id === id), b = theirs.filter((r) => r.id === id);
     if (a.length === b.length) a.forEach((r, k) => put.set(r.begin, { end: r.end, from: b[k] }));
   }

@@ -72,11 +72,12 @@ export async function loadExercises(dir = EXERCISES_DIR) {
   const parts = [];
   for (const folder of await folders(dir)) parts.push(await readParts(folder));
   if (!parts.length) throw new Error(`no exercises in ${dir} (each is a folder with an exercise.json)`);
-  const stubs = {};
+  const stubs = {}, orders = {};
   if (path.resolve(dir) !== EXERCISES_DIR) {
     for (const folder of await folders(EXERCISES_DIR)) {
       const { exercise: ex, stubs: s } = await readParts(folder);
       stubs[ex.region] = { ...s, ...stubs[ex.region] };
+      orders[ex.region] ??= ex.order;
     }
   }
   const lab = {};
@@ -86,7 +87,7 @@ export async function loadExercises(dir = EXERCISES_DIR) {
       if (!(where in lab)) lab[where] = await readFile(path.join(ROOT, where), 'utf8').then((t) => t.replace(/\r\n/g, '\n'), () => undefined);
     }
   }
-  return exerciseTexts(parts, lab, { stubs });
+  return exerciseTexts(parts, lab, { stubs, orders });
 }
 
 /**

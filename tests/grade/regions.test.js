@@ -75,23 +75,35 @@ describe('the exercises are made from the lab\'s files', () => {
 });
 
 describe('the grader\'s splice (gradedFiles, withLabRegions)', () => {
-  it('gives the starter the lab\'s code in every other region, and leaves the solution and the mistakes as they are', () => {
+  it('gives the starter the lab\'s code in the regions of the exercises before it, keeps the later ones stubbed, and leaves the solution and the mistakes as they are', () => {
     for (const ex of exercises) {
       const { files, lines } = gradedFiles(ex, ex.starter);
       for (const f of ex.files) {
-        const stub = regionBody(ex.starter[f], ex.region);
-        expect(files[f], `${ex.id}: ${f}`).toBe(replaceRegion(ex.solution[f], ex.region, stub));
+        const ids = [...new Set(findRegions(ex.solution[f]).map((r) => r.id))];
+        const orderOf = (id) => exercises.find((e) => e.region === id).order;
+        expect(ex.given.sort(), ex.id).toEqual(ids.filter((id) => id !== ex.region && orderOf(id) < ex.order).sort());
+        for (const id of ids) {
+          const want = ex.given.includes(id) ? ex.solution[f] : ex.starter[f];
+          expect(regionBody(files[f], id), `${ex.id}: region ${id}`).toBe(regionBody(want, id));
+        }
         expect(lines[f]).toHaveLength(files[f].split('\n').length);
       }
       expect(gradedFiles(ex, ex.solution).files).toEqual(ex.solution);
       for (const m of ex.mistakes.filter((x) => x.variant)) expect(gradedFiles(ex, m.files).files).toEqual(m.files);
     }
+    // The later exercise's answer is not the earlier one's to call: face-normals keeps vertexNormals' stub.
+    const fn = byId.get('face-normals');
+    expect(fn.given).toEqual([]);
+    expect(gradedFiles(fn, fn.starter).files['normals.js']).toBe(fn.starter['normals.js']);
+    expect(byId.get('vertex-normals').given).toEqual(['face-normals']);
+    expect(byId.get('blinn-phong').given.sort()).toEqual(['diffuse', 'specular']);
+    expect(byId.get('diffuse').given).toEqual([]);
   });
 
   it('keeps what the student wrote outside the regions and maps each line back to theirs', () => {
     const labText = 'top\n// ---- YOUR CODE (a) ----\nA1\nA2\n// ---- END OF YOUR CODE (a) ----\nmid\n// ---- YOUR CODE (b) ----\nB1\n// ---- END OF YOUR CODE (b) ----\nend';
     const student = 'top\nhelper\n// ---- YOUR CODE (a) ----\nstub\n// ---- END OF YOUR CODE (a) ----\nmid\n// ---- YOUR CODE (b) ----\nmine1\nmine2\n// ---- END OF YOUR CODE (b) ----\nend';
-    const r = withLabRegions(student, labText, 'b');
+    const r = withLabRegions(student, labText, ['a']);
     expect(r.text).toBe('top\nhelper\n// ---- YOUR CODE (a) ----\nA1\nA2\n// ---- END OF YOUR CODE (a) ----\nmid\n// ---- YOUR CODE (b) ----\nmine1\nmine2\n// ---- END OF YOUR CODE (b) ----\nend');
     // mine1 is the student's line 8, now line 9 of what is drawn: a compiler's line 9 is theirs 8;
     // the lab's A1, A2 are put at the student's marker of region a (line 3).
@@ -101,9 +113,9 @@ describe('the grader\'s splice (gradedFiles, withLabRegions)', () => {
   it('leaves a region the student split differently, or a file whose markers do not read, as the student wrote it', () => {
     const labText = '// ---- YOUR CODE (a) ----\nA\n// ---- END OF YOUR CODE (a) ----\n// ---- YOUR CODE (a) ----\nA2\n// ---- END OF YOUR CODE (a) ----\n';
     const oneBlock = '// ---- YOUR CODE (a) ----\nmine\n// ---- END OF YOUR CODE (a) ----\n';
-    expect(withLabRegions(oneBlock, labText, 'b').text).toBe(oneBlock);
+    expect(withLabRegions(oneBlock, labText, ['a']).text).toBe(oneBlock);
     const unclosed = '// ---- YOUR CODE (a) ----\nmine\n';
-    expect(withLabRegions(unclosed, labText, 'b')).toEqual({ text: unclosed, lines: [1, 2, 3] });
+    expect(withLabRegions(unclosed, labText, ['a'])).toEqual({ text: unclosed, lines: [1, 2, 3] });
   });
 });
 
