@@ -146,6 +146,11 @@ describe('a broken exercise is named by its file and field', () => {
     expect(() => exerciseTexts([part()], labFiles)).toThrow(/exercises\/ex\/exercise.json: files\[0\]: the lab's shaders\/x.glsl has a region "other" that no exercise gives a stub for/);
   });
 
+  it('a region that is not an id', () => {
+    expect(() => readExercise({ ...raw, region: 'Diffuse term' }, { id: 'ex' })).toThrow(/exercises\/ex\/exercise.json: region: expected the id of a region of the lab's files/);
+    expect(readExercise(raw, { id: 'ex' }).region).toBe('ex');
+  });
+
   it('a file the lab does not have', () => {
     expect(() => exerciseTexts([part({ files: ['nope.glsl'] }, { 'nope.glsl': 's\n' })], labFiles)).toThrow(/exercises\/ex\/exercise.json: files\[0\]: the lab has no shaders\/nope.glsl/);
   });
