@@ -6,7 +6,7 @@ export default defineConfig({
   build: { target: 'es2022', rollupOptions: { input: { main: 'index.html', practice: 'practice.html' } } },
   // Pre-bundle every dependency the app imports, the lazily loaded models too: otherwise the
   // dev server discovers them on first use and reloads the page.
-  optimizeDeps: { include: ['gl-matrix', 'lil-gui', 'teapot', 'bunny'] },
+  optimizeDeps: { include: ['gl-matrix', 'lil-gui', 'teapot', 'bunny', 'glsl-tokenizer/string.js'] },
   test: {
     include: ['tests/**/*.test.js'],
     // headless-gl is a native addon: one process per test file, not worker threads.

@@ -1,15 +1,20 @@
 // A student's shader file before it reaches the GPU, and the GPU's complaints about it after.
 //
-// Before: checks that need no compiler and give the same answer on every machine (a size limit,
-// no control characters, no #extension or #version, a vertex shader that writes gl_Position and
-// a fragment shader that writes gl_FragColor).
+// Before (prepareFiles, run inside the GPU workers under their time limit): the text an editor
+// writes is made plain (a BOM dropped, CRLF and CR made LF, comments removed with their line
+// ends kept, runs of spaces, tabs and form feeds made one space), then read by a GLSL tokenizer
+// (glsl-tokenizer) for what the driver must not see: #extension or #version however spaced or
+// continued over lines, characters that are not GLSL, loops WebGL 1 refuses, a stage with no
+// main or output. Only the plain text is drawn, so the check sees what the driver compiles.
 //
 // After: the program the GPU compiles is pasted together from several files (src/shaders.js:
 // the preprocessor expands #include and drops the lab's switched-off code), so the GPU's line
 // numbers are lines of the pasted program. To say "phong-reflection.glsl line 12" instead, every
 // line of every file is tagged before pasting with a comment `//@@F.L` (file F, line L): a
 // comment changes nothing the compiler sees, survives the pasting, and names its line in the
-// pasted source. The tags are stripped from anything shown to a student.
+// pasted source. Comments are removed before tagging, so the tag is the line's only comment.
+// The tags are stripped from anything shown to a student.
+import tokenize from 'glsl-tokenizer/string.js';
 
 /** The most bytes a submitted shader file may have (the lab's largest file is about 7 KB). */
 export const SHADER_SIZE_LIMIT = 64 * 1024;
@@ -77,43 +82,144 @@ export function formatMessages(messages) {
   return messages.map((m) => `${m.file ? `${m.file}:${m.line}: ` : ''}${m.severity}: ${m.message}`).join('\n');
 }
 
-// Comments out, for the checks that look for a word (the line structure is kept).
+// The text without comments, the line structure kept: a line comment goes, a block comment
+// becomes one space and its line ends. One pass, each character looked at once or twice
+// (indexOf never re-reads what a comment skipped). `// @unroll` stays: the lab's preprocessor
+// reads it. Returns { code } or { unclosed: line } for a /* with no */.
 function stripComments(text) {
-  return text.replace(/\/\*[\s\S]*?\*\//g, (c) => c.replace(/[^\n]/g, ' ')).replace(/\/\/[^\n]*/g, '');
+  const parts = [];
+  let from = 0;
+  let line = 1;
+  for (let i = 0; i < text.length; i++) {
+    const c = text.charCodeAt(i);
+    if (c === 10) { line++; continue; }
+    if (c !== 47 || i + 1 >= text.length) continue; // '/'
+    const d = text.charCodeAt(i + 1);
+    if (d === 47) { // '//' to the line's end
+      parts.push(text.slice(from, i));
+      if (UNROLL_COMMENT.test(text.slice(i, i + 16))) parts.push('// @unroll');
+      const end = text.indexOf('\n', i);
+      i = (end < 0 ? text.length : end) - 1;
+      from = i + 1;
+    } else if (d === 42) { // '/*' to '*/'
+      parts.push(text.slice(from, i));
+      const end = text.indexOf('*/', i + 2);
+      if (end < 0) return { unclosed: line };
+      let lines = 0;
+      for (let k = i + 2; k < end; k++) if (text.charCodeAt(k) === 10) lines++;
+      parts.push(` ${'\n'.repeat(lines)}`);
+      line += lines;
+      i = end + 1;
+      from = end + 2;
+    }
+  }
+  parts.push(text.slice(from));
+  return { code: parts.join('') };
+}
+const UNROLL_COMMENT = /^\/\/ @unroll\b/;
+
+// Outside comments a shader holds GLSL ES 1.00's characters only (its spec, 3.1); `"` is read
+// on #include lines by the lab's preprocessor.
+const NOT_GLSL = /[^A-Za-z0-9_.+\-/*%<>[\](){}^|&~=!:;,?# \n"]/;
+const INDEX_TYPES = new Set(['int', 'float']);
+const PRECISIONS = new Set(['highp', 'mediump', 'lowp']);
+const RELATIONS = new Set(['<', '<=', '>', '>=', '==', '!=']);
+
+const lineAt = (code, index) => { let n = 1; for (let k = code.indexOf('\n'); k >= 0 && k < index; k = code.indexOf('\n', k + 1)) n++; return n; };
+
+function characterProblem(ch) {
+  const code = ch.codePointAt(0);
+  if (code < 32 || code === 127) return `a control character (code ${code}) is not GLSL`;
+  if (ch === '\\') return 'a backslash is not GLSL ES 1.00, which has no line continuation';
+  if (ch === '"') return 'a quote is not GLSL (only #include "file" has one)';
+  return `the character ${JSON.stringify(ch)} (U+${code.toString(16).toUpperCase().padStart(4, '0')}) is not GLSL: outside comments a shader holds only ASCII letters, digits and GLSL's symbols`;
+}
+
+// Whether `for (` at tokens[k] opens a loop WebGL 1 allows (GLSL ES 1.00, Appendix A: an int or
+// float index declared in it, compared with a bound, changed by ++, --, += or -=). A loop with
+// no way to end is removed by the driver's compiler, which then draws something: it must not
+// reach it. Returns the tokens of its three parts or null.
+function appendixALoop(tokens, k) {
+  if (tokens[k + 1]?.data !== '(') return null;
+  const parts = [[]];
+  let depth = 0;
+  for (let j = k + 2; j < tokens.length; j++) {
+    const t = tokens[j].data;
+    if (t === '(') depth++;
+    if (t === ')' && depth-- === 0) break;
+    if (t === ';' && depth === 0) parts.push([]); else parts[parts.length - 1].push(t);
+  }
+  if (parts.length !== 3) return null;
+  const [init, cond, step] = parts;
+  const i = PRECISIONS.has(init[0]) ? 1 : 0;
+  const index = init[i + 1];
+  if (!INDEX_TYPES.has(init[i]) || !/^[A-Za-z_]\w*$/.test(index ?? '') || init[i + 2] !== '=' || init.length < i + 4) return null;
+  if (cond[0] !== index || !RELATIONS.has(cond[1]) || cond.length < 3) return null;
+  const stepOk = (step.length === 2 && ((step[0] === index && /^(\+\+|--)$/.test(step[1])) || (step[1] === index && /^(\+\+|--)$/.test(step[0]))))
+    || (step.length >= 3 && step[0] === index && /^[+-]=$/.test(step[1]) && !(step.length === 3 && /^(0+\.?0*|\.0+)$/.test(step[2])));
+  return stepOk ? parts : null;
 }
 
 /**
- * The checks that need no compiler, for one submitted file. Returns null (fine) or
- * { reason, line } with line 1-based or null. `stage` is 'vertex', 'fragment' or null (a chunk
- * such as phong-reflection.glsl, included by both).
+ * One submitted file made plain and checked, by the rules at the top. Returns { code } (what
+ * the driver may compile, lines where the student wrote them) or { reason, line } with line
+ * 1-based or null. `stage` is 'vertex', 'fragment' or null (a chunk such as
+ * phong-reflection.glsl, included by both).
  */
-export function checkShaderFile(name, text, { stage = null, limit = SHADER_SIZE_LIMIT } = {}) {
+export function prepareShaderFile(name, text, { stage = null, limit = SHADER_SIZE_LIMIT } = {}) {
   if (typeof text !== 'string') return { reason: `${name} is not text`, line: null };
   const bytes = new TextEncoder().encode(text).length;
   if (bytes > limit) return { reason: `${name} is ${bytes.toLocaleString('en-US')} bytes; a shader file may have at most ${limit.toLocaleString('en-US')}`, line: null };
-  const lines = text.split('\n');
-  for (let k = 0; k < lines.length; k++) {
-    // eslint-disable-next-line no-control-regex
-    const bad = /[\x00-\x08\x0e-\x1f\x7f]/.exec(lines[k]);
-    if (bad) return { reason: `${name}:${k + 1}: a control character (code ${bad[0].charCodeAt(0)}) is not GLSL`, line: k + 1 };
+  const at = (line, why) => ({ reason: `${name}:${line}: ${why}`, line });
+  const stripped = stripComments(text.replace(/^\uFEFF/, '').replace(/\r\n?/g, '\n'));
+  if (stripped.unclosed) return at(stripped.unclosed, 'a /* comment is never closed (no */ after it), so everything after it would be lost');
+  const code = stripped.code.replace(/[ \t\f\v]+/g, ' ');
+  // Directives first: a continued `#ext\` + `ension` says what it is rather than "a backslash".
+  // (A run of = is refused before the tokenizer, which takes cubic time over one.)
+  const equals = /={3}/.exec(code);
+  if (equals) return at(lineAt(code, equals.index), '"===" is not GLSL');
+  const tokens = tokenize(code).filter((t) => t.type !== 'whitespace' && t.type !== 'eof');
+  for (const t of tokens) {
+    if (t.type !== 'preprocessor') continue;
+    const line = t.line - (t.data.match(/\n/g)?.length ?? 0);
+    const directive = /^#\s*(\w*)/.exec(t.data.replace(/\\\n/g, ''))[1];
+    if (directive === 'extension') return at(line, '#extension is not allowed: exercises are graded as plain GLSL ES 1.00 (WebGL 1) with no extensions, so that every machine draws the same picture');
+    if (directive === 'version') return at(line, '#version is not allowed: the lab\'s shaders are GLSL ES 1.00, and the program is pasted together from several files, so no file may begin it');
+    const body = tokenize(t.data.replace(/^#\s*\w*/, '')).map((b) => b.data);
+    if (directive === 'define' && body.some((b) => b === '#' || b === '##')) return at(line, 'the preprocessor\'s # and ## operators are not GLSL ES 1.00');
+    if (body.includes('while') || body.includes('do')) return at(line, 'a while or do loop is not allowed, even in a #define: WebGL 1 (GLSL ES 1.00, Appendix A) allows only for loops with a bound');
   }
-  const code = stripComments(text).split('\n');
-  for (let k = 0; k < code.length; k++) {
-    const d = /^[ \t]*#[ \t]*(extension|version)\b/.exec(code[k]);
-    if (d) {
-      return {
-        reason: d[1] === 'extension'
-          ? `${name}:${k + 1}: #extension is not allowed: exercises are graded as plain GLSL ES 1.00 (WebGL 1) with no extensions, so that every machine draws the same picture`
-          : `${name}:${k + 1}: #version is not allowed: the lab's shaders are GLSL ES 1.00, and the program is pasted together from several files, so no file may begin it`,
-        line: k + 1,
-      };
-    }
+  const bad = NOT_GLSL.exec(code);
+  if (bad && (bad[0] !== '"' || tokens.some((t) => t.type !== 'preprocessor' && t.data.includes('"')))) {
+    const k = bad[0] === '"' ? tokens.find((t) => t.type !== 'preprocessor' && t.data.includes('"')).position : bad.index;
+    return at(lineAt(code, k), characterProblem(String.fromCodePoint(code.codePointAt(k))));
   }
-  const joined = code.join('\n');
-  if (stage === 'fragment' && !/\bgl_Frag(Color|Data)\b/.test(joined)) return { reason: `${name}: the fragment shader never writes gl_FragColor, so its colour is undefined`, line: null };
-  if (stage === 'vertex' && !/\bgl_Position\b/.test(joined)) return { reason: `${name}: the vertex shader never writes gl_Position, so nothing is drawn where it should be`, line: null };
-  if (stage && !/\bvoid\s+main\s*\(/.test(joined)) return { reason: `${name}: there is no void main(), the function the GPU runs`, line: null };
-  return null;
+  for (let k = 0; k < tokens.length; k++) {
+    const t = tokens[k];
+    if (t.type !== 'keyword') continue;
+    if (t.data === 'while' || t.data === 'do') return at(t.line, `a ${t.data} loop is not allowed: WebGL 1 (GLSL ES 1.00, Appendix A) allows only for loops of the form for (int k = 0; k < N; k++), and the driver deletes a loop with no way to end instead of running it`);
+    if (t.data === 'for' && !appendixALoop(tokens, k)) return at(t.line, 'this for loop is not one WebGL 1 allows (GLSL ES 1.00, Appendix A): for (int k = 0; k < N; k++), its index declared in it, compared with a bound and changed by ++, --, += or -=');
+  }
+  if (stage === 'fragment' && !/\bgl_Frag(Color|Data)\b/.test(code)) return { reason: `${name}: the fragment shader never writes gl_FragColor, so its colour is undefined`, line: null };
+  if (stage === 'vertex' && !/\bgl_Position\b/.test(code)) return { reason: `${name}: the vertex shader never writes gl_Position, so nothing is drawn where it should be`, line: null };
+  if (stage && !/\bvoid\s+main\s*\(/.test(code)) return { reason: `${name}: there is no void main(), the function the GPU runs`, line: null };
+  return { code };
+}
+
+/**
+ * A program's files as the GPU workers draw them: `files` (name -> the student's raw text, or a
+ * known mistake's) made plain and checked (prepareShaderFile), over `lab` (the lab's files,
+ * trusted, as they are), and all of them tagged (tagFiles). Returns { files, names } or
+ * { rejected: { file, line, message } }.
+ */
+export function prepareFiles(files, lab) {
+  const plain = {};
+  for (const [name, text] of Object.entries(files)) {
+    const r = prepareShaderFile(name, text, { stage: stageOf(name) });
+    if (r.reason) return { rejected: { file: name, line: r.line, message: r.reason } };
+    plain[name] = r.code;
+  }
+  return tagFiles({ ...lab, ...plain });
 }
 
 /** The stage of a shader file by its name: *.vert vertex, *.frag fragment, else null. */
@@ -123,19 +229,21 @@ export function stageOf(name) {
 
 /**
  * A program that did not draw, as a verdict the batch (src/node/grade.js) and the page
- * (src/practice/grade-glsl.js) word alike: `error` is the GPU worker's { kind: 'compile' |
- * 'preprocess' | 'timeout' | ..., ... }, `names` the tagged files' names (tagFiles), `files` the
- * exercise's (the student's) files. Returns { reason, message, marks }: marks are the editor's
- * [{ file, line, severity, message }] (line null: the file's first line).
+ * (src/practice/grade-glsl.js) word alike: `error` is the GPU worker's { kind: 'rejected' |
+ * 'compile' | 'preprocess' | 'timeout' | 'memory' | ..., ... } (a compile error carries the
+ * tagged files' `names`), `files` the exercise's (the student's) files. Returns { reason,
+ * message, marks }: marks are the editor's [{ file, line, severity, message }] (line null: the
+ * file's first line).
  */
-export function drawFailure(error, names, files) {
+export function drawFailure(error, files) {
   const e = error;
+  if (e.kind === 'rejected') return { reason: 'rejected', message: e.message, marks: [{ file: e.file, line: e.line, severity: 'error', message: e.message.replace(/^[^:]+:\d+: /, '') }] };
   if (e.kind === 'compile') {
     if (e.stage === 'link') {
       const log = untag(String(e.log ?? '')).trim();
       return { reason: 'compile', message: `does not link: the vertex and the fragment shader compile, but do not fit together. A uniform or varying declared in both with different types, or a name the lab already uses (u_, a_ and v_ names are the lab's), does this.${log ? `\nThe driver says: ${log.slice(0, 600)}` : ' (The driver gave no message.)'}`, marks: [] };
     }
-    const messages = explainLog(e.log, e.source, names, e.lineOffset ?? 0);
+    const messages = explainLog(e.log, e.source, e.names, e.lineOffset ?? 0);
     const mine = messages.filter((m) => files.includes(m.file));
     const shown = (mine.length ? mine : messages).slice(0, 8);
     const lead = mine.length ? ''

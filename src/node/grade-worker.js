@@ -1,18 +1,22 @@
 // The GLSL grader's child process: draws programs made of a submission's shader files on an
 // exercise's scenes, in headless-gl, and sends the pictures back. It judges nothing (the parent
 // grades with src/grade, the pure core) and reads no submission from disk: the files arrive in
-// the job. One worker serves many jobs; the parent kills it when a job runs past its time limit
-// (a student's loop can hang the draw itself) and starts another.
+// the job, as the student wrote them, and are made plain, checked and tagged here
+// (src/grade/glsl.js prepareFiles), under the job's time limit and the worker's memory cap, not
+// in the grader. One worker serves many jobs; the parent kills it when a job runs past its time
+// limit (a student's loop can hang the draw itself) and starts another.
 //
 // Pictures are drawn into a float render target, so a colour that is NaN or infinite before it
 // becomes 8 bits can be seen and named (src/grade/float-target.js, the page's GPU worker's too).
 //
 // Protocol (process.send, 'advanced' serialization): in { id, files, scenes: [{ scene, width,
 // height, mode, pitfalls, coverage }] }; out { id, images: [{ width, height, data, nonFinite,
-// firstNonFinite, coverage? }] } or { id, error: { kind: 'compile' | 'preprocess' | 'draw', ... } }.
+// firstNonFinite, coverage? }] } or { id, error: { kind: 'rejected' (file, line, message) |
+// 'compile' (stage, file, log, source, lineOffset, names) | 'preprocess' | 'draw', ... } }.
 import { createHeadlessContext } from './headless.js';
 import { createRenderer } from '../renderer.js';
 import { SHADER_FILES } from '../shaders.js';
+import { prepareFiles } from '../grade/glsl.js';
 import { loadMesh } from '../mesh/load.js';
 import { withNormals } from '../mesh/prepare.js';
 import { floatTargets, floatToImage, otherBackground, addCoverage } from '../grade/float-target.js';
@@ -54,7 +58,9 @@ function draw(renderer, gpu, scene, { width, height, mode, pitfalls }) {
 
 async function run(job) {
   const t0 = performance.now();
-  const renderer = createRenderer(gl, { files: { ...SHADER_FILES, ...job.files } });
+  const program = prepareFiles(job.files, SHADER_FILES);
+  if (program.rejected) return { error: { kind: 'rejected', ...program.rejected } };
+  const renderer = createRenderer(gl, { files: program.files });
   try {
     const images = [];
     for (const s of job.scenes) {
@@ -72,7 +78,7 @@ async function run(job) {
     }
     return { images, ms: performance.now() - t0 };
   } catch (err) {
-    if (err.name === 'ShaderError') return { error: { kind: 'compile', stage: err.stage, file: err.file, log: err.log ?? '', source: err.source ?? '', lineOffset: err.stage === 'link' ? 0 : lineOffset(err.source ?? '') } };
+    if (err.name === 'ShaderError') return { error: { kind: 'compile', stage: err.stage, file: err.file, log: err.log ?? '', source: err.source ?? '', lineOffset: err.stage === 'link' ? 0 : lineOffset(err.source ?? ''), names: program.names } };
     if (/^shader /.test(err.message)) return { error: { kind: 'preprocess', message: err.message } };
     return { error: { kind: 'draw', message: err.message } };
   } finally {

@@ -13,13 +13,12 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { serialize, deserialize } from 'node:v8';
-import { SHADER_FILES } from '../shaders.js';
 import { gradeImages, invisibleMistakes } from '../grade/images.js';
 import { nameMistakes } from '../grade/diagnosis.js';
 import { encodeArgs } from '../grade/cases.js';
 import { decodeNumbers } from '../grade/outcome.js';
 import { JS_SIZE_LIMIT, labCase, concatOutcomes, invisibleCases, stoppedOutcome, notRun, stoppedIn, caseVerdicts } from '../grade/js.js';
-import { checkShaderFile, stageOf, tagFiles, explainLog, formatMessages, drawFailure, SHADER_SIZE_LIMIT } from '../grade/glsl.js';
+import { explainLog, formatMessages, drawFailure, SHADER_SIZE_LIMIT } from '../grade/glsl.js';
 import { pointsEach } from '../grade/exercise.js';
 import { createPool } from './grade-pool.js';
 import { runSandboxed } from './grade-sandbox.js';
@@ -139,7 +138,7 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
       });
       const mistakes = await Promise.all(ex.mistakes.map(async (m) => {
         const r = await pool.render(m.variant ? m.files : {}, scenesOf(ex, m.pitfall ? { pitfalls: { [m.pitfall]: true } } : {}));
-        if (r.error) throw new Error(`exercise ${ex.id}: mistake ${m.id} did not draw: ${r.error.message ?? formatMessages(explainLog(r.error.log, r.error.source, Object.keys(m.files)))}`);
+        if (r.error) throw new Error(`exercise ${ex.id}: mistake ${m.id} did not draw: ${r.error.message ?? formatMessages(explainLog(r.error.log, r.error.source, r.error.names))}`);
         return { ...m, images: r.images };
       }));
       // Per scene, the mistakes that do not show there (their picture passes as the reference).
@@ -209,18 +208,15 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
       const got = files[f];
       if (got.problem === 'missing') return failAll(ex, names, 'missing', `no ${f} in the submission: this exercise grades ${ex.files.join(' and ')}`);
       if (got.problem) return failAll(ex, names, 'file', got.problem);
-      const bad = checkShaderFile(f, got.text, { stage: stageOf(f) });
-      if (bad) return failAll(ex, names, 'rejected', bad.reason);
     }
     const student = Object.fromEntries(ex.files.map((f) => [f, files[f].text]));
     const key = hash([ex.id, student]);
     let result = glslCache.get(key);
     if (result) stats.glslCached++;
     else {
-      const tagged = tagFiles({ ...SHADER_FILES, ...student });
       stats.glslJobs++;
-      result = await pool.render(tagged.files, scenesOf(ex));
-      result.names = tagged.names;
+      // The student's files as they are: the worker makes them plain, checks and tags them.
+      result = await pool.render(student, scenesOf(ex));
       if (result.images) {
         stats.workerMs += result.ms;
         stats.firstSceneMs += result.images[0].ms;
@@ -230,7 +226,7 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
     }
     if (result.error) {
       if (result.error.kind === 'timeout') stats.timeouts++;
-      const { reason, message } = drawFailure(result.error, result.names, ex.files);
+      const { reason, message } = drawFailure(result.error, ex.files);
       return failAll(ex, names, reason, message);
     }
     const ref = refs.get(ex.id);

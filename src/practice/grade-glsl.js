@@ -5,10 +5,9 @@
 // gradeImages + nameMistakes decide. A verdict that is not a picture (does not compile, does not
 // link, time limit) is src/grade/glsl.js drawFailure's, the batch's own, so the page and the
 // batch say the same thing about the same file.
-import { SHADER_FILES } from '../shaders.js';
 import { gradeImages, invisibleMistakes } from '../grade/images.js';
 import { nameMistakes } from '../grade/diagnosis.js';
-import { checkShaderFile, stageOf, tagFiles, drawFailure } from '../grade/glsl.js';
+import { drawFailure } from '../grade/glsl.js';
 import { pointsEach } from '../grade/exercise.js';
 
 const scenesOf = (ex, extra = {}) => ex.scenes.map((s) => ({ scene: s.scene, width: s.width, height: s.height, ...extra }));
@@ -58,15 +57,13 @@ export async function gradeGlsl(gpu, ex, refs, files, { limitMs } = {}) {
   for (const f of ex.files) {
     const text = files[f];
     if (typeof text !== 'string') return failAll(ex, 'missing', `no ${f}: this exercise grades ${ex.files.join(' and ')}`);
-    const bad = checkShaderFile(f, text, { stage: stageOf(f) });
-    if (bad) return failAll(ex, 'rejected', bad.reason, [{ file: f, line: bad.line, severity: 'error', message: bad.reason.replace(/^[^:]+:\d+: /, '') }]);
   }
+  // The student's files as they are: the GPU worker makes them plain, checks and tags them.
   const student = Object.fromEntries(ex.files.map((f) => [f, files[f]]));
-  const tagged = tagFiles({ ...SHADER_FILES, ...student });
-  const result = await gpu.render({ files: tagged.files, scenes: scenesOf(ex), limitMs, latest: 'student' });
+  const result = await gpu.render({ files: student, scenes: scenesOf(ex), limitMs, latest: 'student' });
   if (result.superseded) return result;
   if (result.error) {
-    const { reason, message, marks } = drawFailure(result.error, tagged.names, ex.files);
+    const { reason, message, marks } = drawFailure(result.error, ex.files);
     return failAll(ex, reason, message, marks);
   }
   const max = pointsEach(ex);

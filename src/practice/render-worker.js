@@ -20,12 +20,17 @@
 // Pictures are drawn into a float render target, so a colour that is NaN or infinite before it
 // becomes 8 bits can be seen and named (src/grade/float-target.js, the batch's worker's too).
 //
+// The files arrive as the student wrote them and are made plain, checked and tagged here
+// (src/grade/glsl.js prepareFiles), off the page's main thread, as in the batch's worker.
+//
 // Protocol: in { id, files, scenes: [{ scene, width, height, mode, pitfalls, coverage }],
 // limitMs }; out { id, images: [{ width, height, data, nonFinite, firstNonFinite, coverage?,
-// background? }], ms } or { id, error: { kind: 'compile' | 'preprocess' | 'timeout' | 'draw' |
+// background? }], ms } or { id, error: { kind: 'rejected' (file, line, message) | 'compile'
+// (stage, file, log, source, lineOffset, names) | 'preprocess' | 'timeout' | 'draw' |
 // 'context', ... } }. On start: { ready: true } or { ready: false, error }.
 import { createRenderer } from '../renderer.js';
 import { SHADER_FILES } from '../shaders.js';
+import { prepareFiles } from '../grade/glsl.js';
 import { loadMesh } from '../mesh/load.js';
 import { withNormals } from '../mesh/prepare.js';
 import { floatTargets, floatToImage, otherBackground, addCoverage } from '../grade/float-target.js';
@@ -99,7 +104,9 @@ function guardedDraw(renderer, m, scene, opts, budget) {
 async function run(job) {
   const t0 = performance.now();
   const budget = { deadline: t0 + job.limitMs };
-  const renderer = createRenderer(gl, { files: { ...SHADER_FILES, ...job.files } });
+  const program = prepareFiles(job.files, SHADER_FILES);
+  if (program.rejected) return { error: { kind: 'rejected', ...program.rejected } };
+  const renderer = createRenderer(gl, { files: program.files });
   try {
     const images = [];
     for (const s of job.scenes) {
@@ -117,7 +124,7 @@ async function run(job) {
     return { images, ms: performance.now() - t0 };
   } catch (err) {
     if (err instanceof TimeLimit) return { error: { kind: 'timeout', message: `drawing would take longer than ${(job.limitMs / 1000).toFixed(1)} s and was stopped: ${err.message}` } };
-    if (err.name === 'ShaderError') return { error: { kind: 'compile', stage: err.stage, file: err.file, log: err.log ?? '', source: err.source ?? '', lineOffset: 0 } };
+    if (err.name === 'ShaderError') return { error: { kind: 'compile', stage: err.stage, file: err.file, log: err.log ?? '', source: err.source ?? '', lineOffset: 0, names: program.names } };
     if (/^shader /.test(err.message)) return { error: { kind: 'preprocess', message: err.message } };
     return { error: { kind: gl.isContextLost() ? 'context' : 'draw', message: err.message } };
   } finally {

@@ -5,7 +5,7 @@ import { gradeImages, depthInside, differenceImage, invisibleMistakes } from '..
 import { nameMistakes } from '../../src/grade/diagnosis.js';
 import { gradeValues } from '../../src/grade/values.js';
 import { findRegions, regionBody, replaceRegion, sameOutsideRegion } from '../../src/grade/regions.js';
-import { tagFiles, untag, explainLog, checkShaderFile } from '../../src/grade/glsl.js';
+import { tagFiles, untag, explainLog, prepareShaderFile } from '../../src/grade/glsl.js';
 import { readExercise } from '../../src/grade/exercise.js';
 import { caseCalls, seeded } from '../../src/grade/cases.js';
 import { gradesCsv } from '../../src/grade/gradescope.js';
@@ -161,12 +161,12 @@ describe('GLSL before and after the compiler', () => {
     expect(untag(pasted)).not.toMatch(/@@/);
   });
   it('refuses what needs no compiler to refuse', () => {
-    expect(checkShaderFile('a.frag', 'x'.repeat(70_000))?.reason).toMatch(/70,000 bytes; a shader file may have at most 65,536/);
-    expect(checkShaderFile('a.glsl', 'ok\n#extension GL_OES_standard_derivatives : enable\n')).toMatchObject({ line: 2 });
-    expect(checkShaderFile('a.glsl', '// #extension in a comment is fine\nfloat f;\n')).toBeNull();
-    expect(checkShaderFile('a.frag', 'void main() { }', { stage: 'fragment' })?.reason).toMatch(/never writes gl_FragColor/);
-    expect(checkShaderFile('a.vert', 'void mian() { gl_Position = vec4(0.0); }', { stage: 'vertex' })?.reason).toMatch(/no void main/);
-    expect(checkShaderFile('a.glsl', 'float\u0000f;')?.reason).toMatch(/control character \(code 0\)/);
+    expect(prepareShaderFile('a.frag', 'x'.repeat(70_000))?.reason).toMatch(/70,000 bytes; a shader file may have at most 65,536/);
+    expect(prepareShaderFile('a.glsl', 'ok\n#extension GL_OES_standard_derivatives : enable\n')).toMatchObject({ line: 2 });
+    expect(prepareShaderFile('a.glsl', '// #extension in a comment is fine\nfloat f;\n')).toEqual({ code: '\nfloat f;\n' });
+    expect(prepareShaderFile('a.frag', 'void main() { }', { stage: 'fragment' })?.reason).toMatch(/never writes gl_FragColor/);
+    expect(prepareShaderFile('a.vert', 'void mian() { gl_Position = vec4(0.0); }', { stage: 'vertex' })?.reason).toMatch(/no void main/);
+    expect(prepareShaderFile('a.glsl', 'float\u0000f;')?.reason).toMatch(/control character \(code 0\)/);
   });
 });
 
