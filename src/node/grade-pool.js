@@ -2,38 +2,56 @@
 // headless-gl context, serving jobs one at a time. A job that runs past `timeoutMs` (a shader
 // whose loop hangs the draw) has its worker killed and answers { error: { kind: 'timeout' } };
 // a worker that dies under a job (a driver crash) answers { error: { kind: 'crash' } } after one
-// retry in a fresh worker. Either way the pool starts a new worker and goes on: no job can stop,
-// hang or crash the batch.
+// retry in a fresh worker; one that dies at its memory cap (`memoryMb` of data segment, set by
+// prlimit before the worker starts: a macro bomb grows the driver's compiler without bound)
+// answers { error: { kind: 'memory' } }. Either way the pool starts a new worker and goes on: no
+// job can stop, hang or crash the batch. A worker dies with the process that started it
+// (setpriv --pdeathsig: the kernel kills it even while a student's loop holds it in a draw).
 //
 // The workers render with Mesa's softpipe unless told otherwise (driver: 'llvmpipe'), its vertex
 // stage interpreted too (DRAW_USE_LLVM=0): a batch of distinct student programs spends its time
 // compiling, and for the grader's small pictures an interpreter that compiles in milliseconds
 // beats a JIT that takes 50-100 ms a program to draw faster (npm run bench -- grade measures both).
 import { fork } from 'node:child_process';
+import { existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';
 
 const WORKER = fileURLToPath(new URL('./grade-worker.js', import.meta.url));
 const RAW_HOOKS = path.resolve(path.dirname(WORKER), '..', '..', 'scripts', 'register-raw.mjs');
+// How a process dies at its data limit: malloc fails in the driver (C++ throws bad_alloc and
+// aborts) or in V8.
+const OUT_OF_MEMORY = /bad_alloc|out of memory|Cannot allocate memory|allocation failed/i;
 
-export function createPool({ size = 2, timeoutMs = 10_000, driver = 'softpipe', env = {} } = {}) {
+// util-linux's, on every Linux the grader runs on (Debian, Ubuntu, Gradescope's images).
+function tool(name) {
+  const found = (process.env.PATH ?? '/usr/bin:/bin').split(path.delimiter).map((d) => path.join(d, name)).find((p) => existsSync(p));
+  if (!found) throw new Error(`the GLSL grader needs ${name} (util-linux) to cap its workers' memory and tie them to the grader; install util-linux`);
+  return found;
+}
+
+export function createPool({ size = 2, timeoutMs = 10_000, memoryMb = 1024, driver = 'softpipe', env = {} } = {}) {
   const queue = [];
   const workers = [];
   let closed = false;
   let nextId = 1;
-  const stats = { jobs: 0, timeouts: 0, crashes: 0, restarts: 0 };
+  const stats = { jobs: 0, timeouts: 0, crashes: 0, memory: 0, restarts: 0 };
+  const prlimit = tool('prlimit');
+  const setpriv = tool('setpriv');
   let saidGl;
   const glInfo = new Promise((resolve) => { saidGl = resolve; });
 
   function spawn() {
+    // prlimit and setpriv each exec the next, so the worker keeps their pid and the IPC channel.
     const child = fork(WORKER, [], {
-      execArgv: ['--import', RAW_HOOKS],
+      execPath: prlimit,
+      execArgv: [`--data=${memoryMb * 1024 * 1024}`, '--', setpriv, '--pdeathsig', 'KILL', '--', process.execPath, '--import', RAW_HOOKS],
       serialization: 'advanced',
       stdio: ['ignore', 'ignore', 'pipe', 'ipc'],
       env: { ...process.env, ...(driver === 'softpipe' ? { GALLIUM_DRIVER: 'softpipe', DRAW_USE_LLVM: '0' } : { GALLIUM_DRIVER: 'llvmpipe' }), ...env },
     });
     const w = { child, ready: false, job: null, timer: null, stderr: '' };
-    child.stderr.on('data', (d) => { if (w.stderr.length < 4096) w.stderr += d; });
+    child.stderr.on('data', (d) => { w.stderr = (w.stderr + d).slice(-4096); });
     child.on('message', (m) => {
       if (m.ready) { w.ready = true; saidGl(m.gl); pump(); return; }
       const job = w.job;
@@ -44,14 +62,18 @@ export function createPool({ size = 2, timeoutMs = 10_000, driver = 'softpipe', 
       job.resolve(m);
       pump();
     });
-    child.on('exit', (code, signal) => {
+    // 'close', not 'exit': the worker's last words on stderr (out of memory?) have been read.
+    child.on('close', (code, signal) => {
       const i = workers.indexOf(w);
       if (i >= 0) workers.splice(i, 1);
       clearTimeout(w.timer);
       const job = w.job;
       w.job = null;
       if (job && !job.killed) {
-        if (!job.retried) { job.retried = true; queue.unshift(job); } else {
+        if (OUT_OF_MEMORY.test(w.stderr)) {
+          stats.memory++;
+          job.resolve({ id: job.id, error: { kind: 'memory', message: `drawing needed more than the ${memoryMb} MB a program may use and was stopped (a macro that expands to millions of tokens does this)` } });
+        } else if (!job.retried) { job.retried = true; queue.unshift(job); } else {
           stats.crashes++;
           job.resolve({ id: job.id, error: { kind: 'crash', message: `the renderer process died (${signal ?? `exit code ${code}`})${w.stderr ? `: ${w.stderr.trim().split('\n').slice(-3).join(' / ')}` : ''}` } });
         }

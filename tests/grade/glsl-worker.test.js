@@ -1,15 +1,19 @@
 // The GLSL grade workers (src/node/grade-pool.js, grade-worker.js) given a student's raw files:
 // the text an editor writes is normalized in the worker (a BOM, CRLF, tabs, comments holding
 // any characters) and draws the same picture as the clean file; what must not reach the driver
-// is refused there with the file, the line and the reason.
+// is refused there with the file, the line and the reason; a worker has a memory cap as well
+// as a time limit, and dies with the grader that started it.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { mkdtempSync, mkdirSync, writeFileSync } from 'node:fs';
+import { spawn, execFileSync } from 'node:child_process';
+import { mkdtempSync, mkdirSync, writeFileSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
+import { fileURLToPath } from 'node:url';
 import path from 'node:path';
 import { loadExercises } from '../../src/node/grade-exercises.js';
 import { createPool } from '../../src/node/grade-pool.js';
 import { createGrader } from '../../src/node/grade.js';
 
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const exercises = await loadExercises();
 const ex = exercises.find((e) => e.id === 'diffuse');
 const file = ex.files[0];
@@ -96,7 +100,7 @@ describe('what must not reach the driver is refused in the worker, with its line
   }, 30_000);
 });
 
-describe('loops', () => {
+describe('limits', () => {
   it('a while (true) gets the same refusal every time', async () => {
     const text = at(`${ANCHOR} while (true) { costheta += 0.0001; }`);
     const a = await pool.render({ [file]: text }, scenes);
@@ -122,4 +126,42 @@ describe('loops', () => {
       }
     } finally { grader.close(); }
   }, 120_000);
+
+  it("a macro bomb is stopped by the worker's memory cap: that job answers 'memory', the next draws", async () => {
+    const small = createPool({ size: 1, timeoutMs: 120_000, memoryMb: 700 });
+    try {
+      const bomb = `#define A0 1.0+\n${Array.from({ length: 28 }, (_, k) => `#define A${k + 1} A${k} A${k}`).join('\n')}\nfloat bomb() { return A28 1.0; }\n${solution}`;
+      const r = await small.render({ [file]: bomb }, scenes);
+      expect(r.error?.kind).toBe('memory');
+      expect(r.error.message).toMatch(/700 MB/);
+      const next = await small.render({ [file]: solution }, scenes);
+      expect(next.error).toBeUndefined();
+    } finally { small.close(); }
+  }, 180_000);
+
+  it('a worker dies with its grader, even while a student loop holds it in a draw', async () => {
+    // A grader of its own: starts a pool, gives it a loop that runs long, says its pid, waits.
+    const script = `
+      import { createPool } from ${JSON.stringify(path.join(ROOT, 'src/node/grade-pool.js'))};
+      const pool = createPool({ size: 1, timeoutMs: 600000 });
+      await pool.glInfo;
+      pool.render({ ${JSON.stringify(file)}: ${JSON.stringify(at(`${ANCHOR} for (int q = 0; q < 1000000000; q++) { costheta += 1e-9; }`))} }, ${JSON.stringify(scenes)});
+      setTimeout(() => process.stdout.write('drawing\\n'), 1500);
+      setInterval(() => {}, 1000);`;
+    const parent = spawn(process.execPath, ['--import', path.join(ROOT, 'scripts/register-raw.mjs'), '--input-type=module', '-e', script], { stdio: ['ignore', 'pipe', 'inherit'] });
+    await new Promise((resolve, reject) => {
+      parent.stdout.on('data', (d) => { if (String(d).includes('drawing')) resolve(); });
+      parent.on('exit', (code) => reject(new Error(`the test grader exited (${code})`)));
+    });
+    const children = execFileSync('pgrep', ['-P', String(parent.pid)], { encoding: 'utf8' }).trim().split('\n').map(Number);
+    expect(children.length).toBeGreaterThan(0);
+    // Gone, or a zombie waiting for whoever adopted it to reap it.
+    const alive = (pid) => { try { return !/^\d+ \(.*\) Z/.test(readFileSync(`/proc/${pid}/stat`, 'utf8')); } catch { return false; } };
+    expect(children.every(alive)).toBe(true);
+    parent.kill('SIGKILL');
+    for (let k = 0; k < 200 && children.some(alive); k++) await new Promise((r) => setTimeout(r, 100));
+    const left = children.filter(alive);
+    for (const pid of left) process.kill(pid, 'SIGKILL'); // not to leave a loop running when this fails
+    expect(left).toEqual([]);
+  }, 60_000);
 });
