@@ -118,8 +118,8 @@ function stripComments(text) {
 }
 const UNROLL_COMMENT = /^\/\/ @unroll\b/;
 
-// Outside comments a shader holds GLSL ES 1.00's characters only (its spec, 3.1); `"` is read
-// on #include lines by the lab's preprocessor.
+// Outside comments a shader holds GLSL ES 1.00's characters only (its spec, 3.1); and `"`, on
+// #include lines only (the lab's preprocessor reads them).
 const NOT_GLSL = /[^A-Za-z0-9_.+\-/*%<>[\](){}^|&~=!:;,?# \n"]/;
 const INDEX_TYPES = new Set(['int', 'float']);
 const PRECISIONS = new Set(['highp', 'mediump', 'lowp']);
@@ -135,30 +135,45 @@ function characterProblem(ch) {
   return `the character ${JSON.stringify(ch)} (U+${code.toString(16).toUpperCase().padStart(4, '0')}) is not GLSL: outside comments a shader holds only ASCII letters, digits and GLSL's symbols`;
 }
 
-// Whether `for (` at tokens[k] opens a loop WebGL 1 allows (GLSL ES 1.00, Appendix A: an int or
-// float index declared in it, compared with a bound, changed by ++, --, += or -=). A loop with
-// no way to end is removed by the driver's compiler, which then draws something: it must not
-// reach it. Returns the tokens of its three parts or null.
-function appendixALoop(tokens, k) {
-  if (tokens[k + 1]?.data !== '(') return null;
+// Why the `for` at tokens[k] is not a loop WebGL 1 allows (GLSL ES 1.00, Appendix A: an int or
+// float index declared in it, compared with a bound, changed by ++, --, += or -= there and
+// nowhere in the body), or null when it is. A loop with no way to end is removed by the
+// driver's compiler, which then draws something: it must not reach it.
+function appendixAProblem(tokens, k) {
+  const form = 'this for loop is not one WebGL 1 allows (GLSL ES 1.00, Appendix A): for (int k = 0; k < N; k++), its index declared in it, compared with a bound and changed by ++, --, += or -=';
+  if (tokens[k + 1]?.data !== '(') return form;
   const parts = [[]];
   let depth = 0;
-  for (let j = k + 2; j < tokens.length; j++) {
+  let j = k + 2;
+  for (; j < tokens.length; j++) {
     const t = tokens[j].data;
     if (t === '(') depth++;
     if (t === ')' && depth-- === 0) break;
     if (t === ';' && depth === 0) parts.push([]); else parts[parts.length - 1].push(t);
   }
-  if (parts.length !== 3) return null;
+  if (parts.length !== 3) return form;
   const [init, cond, step] = parts;
   const i = PRECISIONS.has(init[0]) ? 1 : 0;
   const index = init[i + 1];
-  if (!INDEX_TYPES.has(init[i]) || !/^[A-Za-z_]\w*$/.test(index ?? '') || init[i + 2] !== '=' || init.length < i + 4) return null;
-  if (cond[0] !== index || !RELATIONS.has(cond[1]) || cond.length < 3) return null;
-  const stepOk = (step.length === 2 && ((step[0] === index && /^(\+\+|--)$/.test(step[1])) || (step[1] === index && /^(\+\+|--)$/.test(step[0]))))
+  if (!INDEX_TYPES.has(init[i]) || !/^[A-Za-z_]\w*$/.test(index ?? '') || init[i + 2] !== '=' || init.length < i + 4) return form;
+  if (cond[0] !== index || !RELATIONS.has(cond[1]) || cond.length < 3) return form;
+  const stepOk = (step.length === 2 && ((step[0] === index && STEPS.has(step[1])) || (step[1] === index && STEPS.has(step[0]))))
     || (step.length >= 3 && step[0] === index && /^[+-]=$/.test(step[1]) && !(step.length === 3 && /^(0+\.?0*|\.0+)$/.test(step[2])));
-  return stepOk ? parts : null;
+  if (!stepOk) return form;
+  // The body: a { block } or one statement.
+  const end = tokens[j + 1]?.data === '{' ? '}' : ';';
+  depth = 0;
+  for (let b = j + 1; b < tokens.length; b++) {
+    const t = tokens[b].data;
+    if (t === '{' || t === '(') depth++;
+    if (t === '}' || t === ')') depth--;
+    if (t === index && (ASSIGNMENTS.has(tokens[b + 1]?.data) || STEPS.has(tokens[b - 1]?.data))) return `the loop index ${index} is changed inside the loop: WebGL 1 (GLSL ES 1.00, Appendix A) lets only the for (...) change it`;
+    if (t === end && depth <= 0) break;
+  }
+  return null;
 }
+const STEPS = new Set(['++', '--']);
+const ASSIGNMENTS = new Set(['=', '+=', '-=', '*=', '/=', '++', '--']);
 
 /**
  * One submitted file made plain and checked, by the rules at the top. Returns { code } (what
@@ -174,11 +189,12 @@ export function prepareShaderFile(name, text, { stage = null, limit = SHADER_SIZ
   const stripped = stripComments(text.replace(/^\uFEFF/, '').replace(/\r\n?/g, '\n'));
   if (stripped.unclosed) return at(stripped.unclosed, 'a /* comment is never closed (no */ after it), so everything after it would be lost');
   const code = stripped.code.replace(/[ \t\f\v]+/g, ' ');
+  const checked = code.replace(/\/\/ @unroll/g, ''); // the one comment kept, the lab's
   // Directives first: a continued `#ext\` + `ension` says what it is rather than "a backslash".
   // (A run of = is refused before the tokenizer, which takes cubic time over one.)
-  const equals = /={3}/.exec(code);
-  if (equals) return at(lineAt(code, equals.index), '"===" is not GLSL');
-  const tokens = tokenize(code).filter((t) => t.type !== 'whitespace' && t.type !== 'eof');
+  const equals = /={3}/.exec(checked);
+  if (equals) return at(lineAt(checked, equals.index), '"===" is not GLSL');
+  const tokens = tokenize(checked).filter((t) => t.type !== 'whitespace' && t.type !== 'eof');
   for (const t of tokens) {
     if (t.type !== 'preprocessor') continue;
     const line = t.line - (t.data.match(/\n/g)?.length ?? 0);
@@ -186,23 +202,23 @@ export function prepareShaderFile(name, text, { stage = null, limit = SHADER_SIZ
     if (directive === 'extension') return at(line, '#extension is not allowed: exercises are graded as plain GLSL ES 1.00 (WebGL 1) with no extensions, so that every machine draws the same picture');
     if (directive === 'version') return at(line, '#version is not allowed: the lab\'s shaders are GLSL ES 1.00, and the program is pasted together from several files, so no file may begin it');
     const body = tokenize(t.data.replace(/^#\s*\w*/, '')).map((b) => b.data);
-    if (directive === 'define' && body.some((b) => b === '#' || b === '##')) return at(line, 'the preprocessor\'s # and ## operators are not GLSL ES 1.00');
-    if (body.includes('while') || body.includes('do')) return at(line, 'a while or do loop is not allowed, even in a #define: WebGL 1 (GLSL ES 1.00, Appendix A) allows only for loops with a bound');
+    if (directive === 'define' && body.some((b) => b.startsWith('#'))) return at(line, 'the preprocessor\'s # and ## operators are not GLSL ES 1.00');
+    if (['while', 'do', 'for'].some((w) => body.includes(w))) return at(line, 'a loop in a #define is not allowed: WebGL 1 (GLSL ES 1.00, Appendix A) allows only for loops of the form for (int k = 0; k < N; k++), and they are checked where they are written');
   }
-  const bad = NOT_GLSL.exec(code);
-  if (bad && (bad[0] !== '"' || tokens.some((t) => t.type !== 'preprocessor' && t.data.includes('"')))) {
-    const k = bad[0] === '"' ? tokens.find((t) => t.type !== 'preprocessor' && t.data.includes('"')).position : bad.index;
-    return at(lineAt(code, k), characterProblem(String.fromCodePoint(code.codePointAt(k))));
-  }
+  const bad = NOT_GLSL.exec(checked);
+  const quote = tokens.find((t) => t.type !== 'preprocessor' && t.data.includes('"'));
+  const first = Math.min(bad?.index ?? Infinity, quote ? quote.position + quote.data.indexOf('"') : Infinity);
+  if (first < Infinity) return at(lineAt(checked, first), characterProblem(String.fromCodePoint(checked.codePointAt(first))));
   for (let k = 0; k < tokens.length; k++) {
     const t = tokens[k];
     if (t.type !== 'keyword') continue;
     if (t.data === 'while' || t.data === 'do') return at(t.line, `a ${t.data} loop is not allowed: WebGL 1 (GLSL ES 1.00, Appendix A) allows only for loops of the form for (int k = 0; k < N; k++), and the driver deletes a loop with no way to end instead of running it`);
-    if (t.data === 'for' && !appendixALoop(tokens, k)) return at(t.line, 'this for loop is not one WebGL 1 allows (GLSL ES 1.00, Appendix A): for (int k = 0; k < N; k++), its index declared in it, compared with a bound and changed by ++, --, += or -=');
+    const loop = t.data === 'for' ? appendixAProblem(tokens, k) : null;
+    if (loop) return at(t.line, loop);
   }
-  if (stage === 'fragment' && !/\bgl_Frag(Color|Data)\b/.test(code)) return { reason: `${name}: the fragment shader never writes gl_FragColor, so its colour is undefined`, line: null };
-  if (stage === 'vertex' && !/\bgl_Position\b/.test(code)) return { reason: `${name}: the vertex shader never writes gl_Position, so nothing is drawn where it should be`, line: null };
-  if (stage && !/\bvoid\s+main\s*\(/.test(code)) return { reason: `${name}: there is no void main(), the function the GPU runs`, line: null };
+  if (stage === 'fragment' && !/\bgl_Frag(Color|Data)\b/.test(checked)) return { reason: `${name}: the fragment shader never writes gl_FragColor, so its colour is undefined`, line: null };
+  if (stage === 'vertex' && !/\bgl_Position\b/.test(checked)) return { reason: `${name}: the vertex shader never writes gl_Position, so nothing is drawn where it should be`, line: null };
+  if (stage && !/\bvoid\s+main\s*\(/.test(checked)) return { reason: `${name}: there is no void main(), the function the GPU runs`, line: null };
   return { code };
 }
 

@@ -51,10 +51,24 @@ describe('text an editor writes draws what the clean file draws', () => {
     'comments holding any characters': at(`// " \\ @ $ \` ' \u0000 \u0007 \u001b #extension all : warn\n  /* #version 300 es ' " \\\n */ ${ANCHOR} /* /* nested-looking */`),
     'a /*/ that does not close its comment': at(`/*/ still a comment */ ${ANCHOR}`),
     'a comment ending in a backslash': at(`${ANCHOR} // C:\\path\\`),
+    'loops of the forms WebGL 1 allows': at(`${ANCHOR}\n  for (int q = 0; q < 3; ++q) { costheta += 0.0; }\n  for (mediump float t = 1.0; t >= 0.5; t -= 0.25) costheta += 0.0 * t;`),
   };
   for (const [name, text] of Object.entries(honest)) {
     it(name, async () => sameImages(await pool.render({ [file]: text }, scenes)), 30_000);
   }
+
+  it('every GLSL exercise: its solution with a BOM, CRLF and a comment after every brace draws as the plain one', async () => {
+    for (const e of exercises.filter((x) => x.kind === 'glsl')) {
+      const sc = e.scenes.map((s) => ({ scene: s.scene, width: s.width, height: s.height }));
+      const plain = Object.fromEntries(e.files.map((f) => [f, e.solution[f]]));
+      const edited = Object.fromEntries(e.files.map((f) => [f, `\uFEFF${e.solution[f].replace(/\{\n/g, "{// it's the student's — ‘note’\n").replace(/\n/g, '\r\n')}`]));
+      const a = await pool.render(plain, sc);
+      const b = await pool.render(edited, sc);
+      expect(a.error, `${e.id}: ${JSON.stringify(a.error)?.slice(0, 300)}`).toBeUndefined();
+      expect(b.error, `${e.id}: ${JSON.stringify(b.error)?.slice(0, 300)}`).toBeUndefined();
+      b.images.forEach((img, k) => expect(Buffer.compare(Buffer.from(img.data), Buffer.from(a.images[k].data)), `${e.id} scene ${k}`).toBe(0));
+    }
+  }, 120_000);
 
   it("a compile error in a CRLF, commented file still names the student's own line", async () => {
     const text = at(`/* a comment\n   over lines */ ${ANCHOR}\n  float broken = ;`).replace(/\n/g, '\r\n');
@@ -76,6 +90,9 @@ describe('what must not reach the driver is refused in the worker, with its line
     'a backslash in code': [at(`${ANCHOR} float a\\\nb = 1.0;`), /backslash/, 'float a\\'],
     'a while loop, which WebGL 1 refuses and the driver deletes': [at(`${ANCHOR} while (true) { costheta += 0.0001; }`), /while loop is not allowed/, 'while'],
     'a for loop with no index': [at(`${ANCHOR} for (;;) { costheta += 0.0001; }`), /for loop/, 'for (;;)'],
+    'a for loop that never counts': [at(`${ANCHOR} for (int q = 0; q < 10; q += 0) { costheta += 0.0001; }`), /for loop/, 'q += 0'],
+    'a for loop whose body moves its index back': [at(`${ANCHOR}\n  for (int q = 0; q < 10; q++) {\n    q -= 1;\n  }`), /loop index q is changed inside the loop/, 'for (int q'],
+    'a while hidden in a #define': [`#define FOREVER while (true)\n${solution}`, /a loop in a #define is not allowed/, 'FOREVER'],
     'a non-ASCII character in code': [at(`${ANCHOR} float é = 1.0;`), /U\+00E9/, 'é'],
     'a control character in code': [at(`${ANCHOR} float a\u0007b = 1.0;`), /control character \(code 7\)/, 'a\u0007b'],
     'an unclosed comment': [at(`${ANCHOR} /* never closed`), /never closed/, 'never closed'],
