@@ -135,45 +135,76 @@ function characterProblem(ch) {
   return `the character ${JSON.stringify(ch)} (U+${code.toString(16).toUpperCase().padStart(4, '0')}) is not GLSL: outside comments a shader holds only ASCII letters, digits and GLSL's symbols`;
 }
 
-// Why the `for` at tokens[k] is not a loop WebGL 1 allows (GLSL ES 1.00, Appendix A: an int or
-// float index declared in it, compared with a bound, changed by ++, --, += or -= there and
-// nowhere in the body), or null when it is. A loop with no way to end is removed by the
-// driver's compiler, which then draws something: it must not reach it.
-function appendixAProblem(tokens, k) {
-  const form = 'this for loop is not one WebGL 1 allows (GLSL ES 1.00, Appendix A): for (int k = 0; k < N; k++), its index declared in it, compared with a bound and changed by ++, --, += or -=';
-  if (tokens[k + 1]?.data !== '(') return form;
+const LOOP_FORM = 'this for loop is not one WebGL 1 allows (GLSL ES 1.00, Appendix A): for (int k = 0; k < N; k++), its index declared in it, compared with a bound and changed by ++, --, += or -=';
+const STEPS = new Set(['++', '--']);
+const ASSIGNMENTS = new Set(['=', '+=', '-=', '*=', '/=', '++', '--']);
+const DECLARES = new Set(['int', 'float', 'bool', 'const', 'highp', 'mediump', 'lowp']);
+
+// The header of the `for` at tokens[k]: { index, next } (next: the body's first token), or null
+// when it is not of Appendix A's form. It stops at a brace or another for, so the headers it
+// reads never overlap: one pass over the tokens in all.
+function loopHeader(tokens, k) {
+  if (tokens[k + 1]?.data !== '(') return null;
   const parts = [[]];
   let depth = 0;
   let j = k + 2;
-  for (; j < tokens.length; j++) {
-    const t = tokens[j].data;
+  for (; ; j++) {
+    const t = tokens[j]?.data;
+    if (t === undefined || t === '{' || t === '}' || t === 'for' || parts.length > 3) return null;
     if (t === '(') depth++;
     if (t === ')' && depth-- === 0) break;
     if (t === ';' && depth === 0) parts.push([]); else parts[parts.length - 1].push(t);
   }
-  if (parts.length !== 3) return form;
+  if (parts.length !== 3) return null;
   const [init, cond, step] = parts;
   const i = PRECISIONS.has(init[0]) ? 1 : 0;
   const index = init[i + 1];
-  if (!INDEX_TYPES.has(init[i]) || !/^[A-Za-z_]\w*$/.test(index ?? '') || init[i + 2] !== '=' || init.length < i + 4) return form;
-  if (cond[0] !== index || !RELATIONS.has(cond[1]) || cond.length < 3) return form;
+  if (!INDEX_TYPES.has(init[i]) || !/^[A-Za-z_]\w*$/.test(index ?? '') || init[i + 2] !== '=' || init.length < i + 4) return null;
+  if (cond[0] !== index || !RELATIONS.has(cond[1]) || cond.length < 3) return null;
   const stepOk = (step.length === 2 && ((step[0] === index && STEPS.has(step[1])) || (step[1] === index && STEPS.has(step[0]))))
     || (step.length >= 3 && step[0] === index && /^[+-]=$/.test(step[1]) && !(step.length === 3 && /^(0+\.?0*|\.0+)$/.test(step[2])));
-  if (!stepOk) return form;
-  // The body: a { block } or one statement.
-  const end = tokens[j + 1]?.data === '{' ? '}' : ';';
-  depth = 0;
-  for (let b = j + 1; b < tokens.length; b++) {
-    const t = tokens[b].data;
-    if (t === '{' || t === '(') depth++;
-    if (t === '}' || t === ')') depth--;
-    if (t === index && (ASSIGNMENTS.has(tokens[b + 1]?.data) || STEPS.has(tokens[b - 1]?.data))) return `the loop index ${index} is changed inside the loop: WebGL 1 (GLSL ES 1.00, Appendix A) lets only the for (...) change it`;
-    if (t === end && depth <= 0) break;
-  }
-  return null;
+  return stepOk ? { index, next: j + 1 } : null;
 }
-const STEPS = new Set(['++', '--']);
-const ASSIGNMENTS = new Set(['=', '+=', '-=', '*=', '/=', '++', '--']);
+
+// The first loop WebGL 1 does not allow (GLSL ES 1.00, Appendix A): { line, why } or null. A
+// loop with no way to end is removed by the driver's compiler, which then draws something: it
+// must not reach it. One pass: the loops open at each token are a stack, each index counted
+// while its body lasts (a { block }, or one statement: to its ; or closing brace). A change to
+// an index is named only when the file's braces balance: otherwise the compiler's message about
+// the braces is the one that helps.
+function loopProblem(tokens) {
+  const open = []; // [{ index, block, braces }]
+  const active = new Map(); // index -> loops open with it
+  let braces = 0;
+  let changed = null;
+  const close = (test) => {
+    while (open.length && test(open[open.length - 1])) {
+      const { index } = open.pop();
+      active.set(index, active.get(index) - 1);
+    }
+  };
+  for (let k = 0; k < tokens.length; k++) {
+    const t = tokens[k].data;
+    if (tokens[k].type === 'keyword' && (t === 'while' || t === 'do')) return { line: tokens[k].line, why: `a ${t} loop is not allowed: WebGL 1 (GLSL ES 1.00, Appendix A) allows only for loops of the form for (int k = 0; k < N; k++), and the driver deletes a loop with no way to end instead of running it` };
+    if (t === 'for') {
+      const h = loopHeader(tokens, k);
+      if (!h) return { line: tokens[k].line, why: LOOP_FORM };
+      open.push({ index: h.index, block: tokens[h.next]?.data === '{', braces });
+      active.set(h.index, (active.get(h.index) ?? 0) + 1);
+      k = h.next - 1;
+      continue;
+    }
+    if (t === '{') braces++;
+    else if (t === '}') {
+      braces--;
+      close((l) => l.braces >= braces); // blocks that end here, and the statements they were
+    } else if (t === ';') close((l) => !l.block && l.braces === braces);
+    else if (!changed && active.get(t) > 0 && !DECLARES.has(tokens[k - 1]?.data) && (ASSIGNMENTS.has(tokens[k + 1]?.data) || STEPS.has(tokens[k - 1]?.data))) {
+      changed = { line: tokens[k].line, why: `the loop index ${t} is changed inside the loop: WebGL 1 (GLSL ES 1.00, Appendix A) lets only the for (...) change it` };
+    }
+  }
+  return braces === 0 ? changed : null;
+}
 
 /**
  * One submitted file made plain and checked, by the rules at the top. Returns { code } (what
@@ -209,13 +240,8 @@ export function prepareShaderFile(name, text, { stage = null, limit = SHADER_SIZ
   const quote = tokens.find((t) => t.type !== 'preprocessor' && t.data.includes('"'));
   const first = Math.min(bad?.index ?? Infinity, quote ? quote.position + quote.data.indexOf('"') : Infinity);
   if (first < Infinity) return at(lineAt(checked, first), characterProblem(String.fromCodePoint(checked.codePointAt(first))));
-  for (let k = 0; k < tokens.length; k++) {
-    const t = tokens[k];
-    if (t.type !== 'keyword') continue;
-    if (t.data === 'while' || t.data === 'do') return at(t.line, `a ${t.data} loop is not allowed: WebGL 1 (GLSL ES 1.00, Appendix A) allows only for loops of the form for (int k = 0; k < N; k++), and the driver deletes a loop with no way to end instead of running it`);
-    const loop = t.data === 'for' ? appendixAProblem(tokens, k) : null;
-    if (loop) return at(t.line, loop);
-  }
+  const loop = loopProblem(tokens);
+  if (loop) return at(loop.line, loop.why);
   if (stage === 'fragment' && !/\bgl_Frag(Color|Data)\b/.test(checked)) return { reason: `${name}: the fragment shader never writes gl_FragColor, so its colour is undefined`, line: null };
   if (stage === 'vertex' && !/\bgl_Position\b/.test(checked)) return { reason: `${name}: the vertex shader never writes gl_Position, so nothing is drawn where it should be`, line: null };
   if (stage && !/\bvoid\s+main\s*\(/.test(checked)) return { reason: `${name}: there is no void main(), the function the GPU runs`, line: null };

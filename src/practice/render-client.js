@@ -6,6 +6,7 @@
 //
 //   const gpu = createRenderClient({ limitMs });
 //   const r = await gpu.render({ files, scenes, latest: 'student', limitMs });   // { images } | { error } | { superseded: true }
+//   (error.kind 'rejected' { file, line, message }: refused before WebGL; see render-worker.js)
 
 const HARD_MARGIN_MS = 2500; // on top of a job's own limit: worker start, context, mesh uploads
 
@@ -69,8 +70,9 @@ export function createRenderClient({ limitMs = 2000, onRestart } = {}) {
     /** Whether the worker has a WebGL context: { ready, error? }. */
     ready: () => ready,
     /**
-     * Draw `files` (name -> text, over the lab's own) on `scenes`. `latest`: a job of the same
-     * kind waiting (not started) is answered { superseded: true } and replaced by this one.
+     * Draw `files` (name -> the student's text as written, over the lab's own: the worker makes
+     * it plain, checks and tags it) on `scenes`. `latest`: a job of the same kind waiting (not
+     * started) is answered { superseded: true } and replaced by this one.
      */
     render({ files = {}, scenes, limitMs: ms = limitMs, latest = null }) {
       return new Promise((resolve) => {

@@ -64,3 +64,25 @@ describe('what is refused, with its line', () => {
     });
   }
 });
+
+describe('loops, read in one pass', () => {
+  it('allows the forms WebGL 1 allows, nested, in blocks or as one statement, and a body that declares its own names', () => {
+    const text = [
+      'void f() {',
+      '  for (int k = 0; k < 3; k++) for (int j = 0; j < 2; ++j) { float x = float(k + j); }',
+      '  for (int k = 0; k < 3; k++) if (k > 1) { int q = k; q += 1; } else { float y; }',
+      '  for (float t = 0.0; t <= 1.0; t += 0.5) { for (int k = 0; k < 2; k++) { float z = t; } }',
+      '  int k = 0; k = 2;',
+      '}',
+    ].join('\n');
+    expect(prepareShaderFile('a.glsl', text).reason).toBeUndefined();
+  });
+  it('leaves an unbalanced body to the compiler, which names the brace', () => {
+    expect(prepareShaderFile('a.glsl', 'void f() {\n  for (int k = 0; k < 3; k++) {\n    if (true) {\n  }\n  k = 1;\n}\n').reason).toBeUndefined();
+  });
+  it('names a change to an index in a nested body at its line', () => {
+    const r = prepareShaderFile('a.glsl', 'void f() {\n  for (int k = 0; k < 3; k++)\n    for (int j = 0; j < 2; j++) {\n      k++;\n    }\n}\n');
+    expect(r).toMatchObject({ line: 4 });
+    expect(r.reason).toMatch(/loop index k is changed/);
+  });
+});
