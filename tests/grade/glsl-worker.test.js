@@ -91,7 +91,7 @@ describe('what must not reach the driver is refused in the worker, with its line
     'a while loop, which WebGL 1 refuses and the driver deletes': [at(`${ANCHOR} while (true) { costheta += 0.0001; }`), /while loop is not allowed/, 'while'],
     'a for loop with no index': [at(`${ANCHOR} for (;;) { costheta += 0.0001; }`), /for loop/, 'for (;;)'],
     'a for loop that never counts': [at(`${ANCHOR} for (int q = 0; q < 10; q += 0) { costheta += 0.0001; }`), /for loop/, 'q += 0'],
-    'a for loop whose body moves its index back': [at(`${ANCHOR}\n  for (int q = 0; q < 10; q++) {\n    q -= 1;\n  }`), /loop index q is changed inside the loop/, 'for (int q'],
+    'a for loop whose body moves its index back': [at(`${ANCHOR}\n  for (int q = 0; q < 10; q++) {\n    q -= 1;\n  }`), /loop index q is changed inside the loop/, 'q -= 1'],
     'a while hidden in a #define': [`#define FOREVER while (true)\n${solution}`, /a loop in a #define is not allowed/, 'FOREVER'],
     'a non-ASCII character in code': [at(`${ANCHOR} float é = 1.0;`), /U\+00E9/, 'é'],
     'a control character in code': [at(`${ANCHOR} float a\u0007b = 1.0;`), /control character \(code 7\)/, 'a\u0007b'],
@@ -155,6 +155,13 @@ describe('limits', () => {
       expect(next.error).toBeUndefined();
     } finally { small.close(); }
   }, 180_000);
+
+  it('a link error that reserves much memory but uses little is still a link error, not a memory verdict', async () => {
+    // headless-gl reserves over 1 GB (untouched) to report this one: a cap on the address space
+    // or data segment at the cap itself turned it into "memory".
+    const r = await pool.render({ [file]: `${solution}\nuniform vec3 u_modelView;\n` }, scenes);
+    expect(r.error).toMatchObject({ kind: 'compile', stage: 'link' });
+  }, 60_000);
 
   it('a worker dies with its grader, even while a student loop holds it in a draw', async () => {
     // A grader of its own: starts a pool, gives it a loop that runs long, says its pid, waits.
