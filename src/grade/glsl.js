@@ -121,6 +121,7 @@ const UNROLL_COMMENT = /^\/\/ @unroll\b/;
 // Outside comments a shader holds GLSL ES 1.00's characters only (its spec, 3.1); and `"`, on
 // #include lines only (the lab's preprocessor reads them).
 const NOT_GLSL = /[^A-Za-z0-9_.+\-/*%<>[\](){}^|&~=!:;,?# \n"]/;
+const SYMBOL_RUN = /[^\w\s();]{12,}/g;
 const INDEX_TYPES = new Set(['int', 'float']);
 const PRECISIONS = new Set(['highp', 'mediump', 'lowp']);
 const RELATIONS = new Set(['<', '<=', '>', '>=', '==', '!=']);
@@ -221,10 +222,13 @@ export function prepareShaderFile(name, text, { stage = null, limit = SHADER_SIZ
   if (stripped.unclosed) return at(stripped.unclosed, 'a /* comment is never closed (no */ after it), so everything after it would be lost');
   const code = stripped.code.replace(/[ \t\f\v]+/g, ' ');
   const checked = code.replace(/\/\/ @unroll/g, ''); // the one comment kept, the lab's
+  // glsl-tokenizer takes cubic time over a long run of symbols with an = in it (`a <==-+-+...`):
+  // such a run, never GLSL, is refused before it. (GLSL's longest operator is 3 characters;
+  // honest code has runs such as `]*=-` or `}}}}}`.)
+  for (const run of checked.matchAll(SYMBOL_RUN)) {
+    if (run[0].includes('=')) return at(lineAt(checked, run.index), `a run of ${run[0].length} symbols is not GLSL`);
+  }
   // Directives first: a continued `#ext\` + `ension` says what it is rather than "a backslash".
-  // (A run of = is refused before the tokenizer, which takes cubic time over one.)
-  const equals = /={3}/.exec(checked);
-  if (equals) return at(lineAt(checked, equals.index), '"===" is not GLSL');
   const tokens = tokenize(checked).filter((t) => t.type !== 'whitespace' && t.type !== 'eof');
   for (const t of tokens) {
     if (t.type !== 'preprocessor') continue;
