@@ -72,7 +72,8 @@ if (chosen.some((e) => e.kind === 'glsl') && !process.env.DISPLAY && !process.en
   process.exit(r.status ?? 1);
 }
 
-const { createGrader, submissionsFrom } = await import('../src/node/grade.js');
+const { createGrader } = await import('../src/node/grade.js');
+const { submissionsFrom } = await import('../src/node/grade-submission.js');
 const { writeOutputs } = await import('../src/node/grade-report.js');
 const t0 = performance.now();
 let grader;

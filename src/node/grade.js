@@ -8,7 +8,7 @@
 //   const graded = await grader.grade([{ name, path }, ...]);    // [{ name, exercises: [...] }]
 //   grader.close();
 import { createHash } from 'node:crypto';
-import { lstat, readFile, readdir, mkdir, writeFile, rename } from 'node:fs/promises';
+import { readFile, readdir, mkdir, writeFile, rename } from 'node:fs/promises';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -18,13 +18,12 @@ import { gradeImages, invisibleMistakes } from '../grade/images.js';
 import { nameMistakes } from '../grade/diagnosis.js';
 import { encodeArgs } from '../grade/cases.js';
 import { decodeNumbers } from '../grade/outcome.js';
-import { JS_SIZE_LIMIT, labCase, concatOutcomes, invisibleCases, stoppedOutcome, notRun, stoppedIn, caseVerdicts } from '../grade/js.js';
-import { checkShaderFile, stageOf, tagFiles, explainLog, formatMessages, drawFailure, SHADER_SIZE_LIMIT } from '../grade/glsl.js';
+import { labCase, concatOutcomes, invisibleCases, stoppedOutcome, notRun, stoppedIn, caseVerdicts } from '../grade/js.js';
+import { checkShaderFile, stageOf, tagFiles, explainLog, formatMessages, drawFailure } from '../grade/glsl.js';
 import { pointsEach } from '../grade/exercise.js';
 import { createPool } from './grade-pool.js';
 import { runSandboxed } from './grade-sandbox.js';
-
-const JSON_SUBMISSION_LIMIT = 4 * 1024 * 1024;
+import { readSubmission } from './grade-submission.js';
 
 const hash = (x) => createHash('sha256').update(JSON.stringify(x)).digest('hex');
 
@@ -49,46 +48,6 @@ async function labSourceHash() {
   await walk(path.join(ROOT, 'src'));
   labHash = h.digest('hex');
   return labHash;
-}
-
-/**
- * Read the files a submission may hold: `where` is a folder, or a .json file
- * { "files": { "name": "text" } } (what the page's Practice mode will download). Only `names`
- * are read; each is { text } or { problem } (missing, a link, too large, not text).
- */
-export async function readSubmission(where, names) {
-  const files = {};
-  const s = await lstat(where).catch(() => null);
-  if (!s) throw new Error(`no submission at ${where}`);
-  if (s.isFile() && where.endsWith('.json')) {
-    if (s.size > JSON_SUBMISSION_LIMIT) throw new Error(`${where} is ${s.size} bytes; a submission file may have at most ${JSON_SUBMISSION_LIMIT}`);
-    let doc;
-    try { doc = JSON.parse(await readFile(where, 'utf8')); } catch (err) { throw new Error(`${where}: not valid JSON: ${err.message}`); }
-    const given = doc?.files;
-    if (!given || typeof given !== 'object') throw new Error(`${where}: expected { "files": { "<name>": "<text>" } }`);
-    for (const n of names) {
-      if (!(n in given)) files[n] = { problem: 'missing' };
-      else if (typeof given[n] !== 'string') files[n] = { problem: `${n} is not text` };
-      else files[n] = { text: given[n].replace(/\r\n/g, '\n') };
-    }
-    return files;
-  }
-  if (!s.isDirectory()) throw new Error(`${where} is neither a folder nor a .json submission file`);
-  for (const n of names) {
-    const file = path.join(where, n);
-    const f = await lstat(file).catch(() => null);
-    const limit = n.endsWith('.js') || n.endsWith('.mjs') ? JS_SIZE_LIMIT : SHADER_SIZE_LIMIT;
-    if (!f) files[n] = { problem: 'missing' };
-    else if (f.isSymbolicLink()) files[n] = { problem: `${n} is a symbolic link; submit the file itself` };
-    else if (!f.isFile()) files[n] = { problem: `${n} is not a file` };
-    else if (f.size > limit) files[n] = { problem: `${n} is ${f.size.toLocaleString('en-US')} bytes; a submitted file may have at most ${limit.toLocaleString('en-US')}` };
-    else {
-      const buf = await readFile(file);
-      const t = buf.toString('utf8');
-      files[n] = t.includes('\uFFFD') && !buf.includes(Buffer.from('\uFFFD')) ? { problem: `${n} is not UTF-8 text` } : { text: t.replace(/\r\n/g, '\n') };
-    }
-  }
-  return files;
 }
 
 // One scene's (or case's) test result: what results.json, grades.csv and the report show.
@@ -330,15 +289,4 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
 function decodeOutcome(o) {
   if (!o) return { error: 'no result' };
   return o.values ? { values: decodeNumbers(o.values) } : o;
-}
-
-/** Submissions from paths: names from the folder (or file) names, made unique. */
-export function submissionsFrom(paths) {
-  const seen = new Map();
-  return paths.map((p) => {
-    const base = path.basename(path.resolve(p)).replace(/\.json$/, '') || 'submission';
-    const n = (seen.get(base) ?? 0) + 1;
-    seen.set(base, n);
-    return { name: n === 1 ? base : `${base}-${n}`, path: path.resolve(p) };
-  });
 }
