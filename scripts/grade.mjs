@@ -88,7 +88,7 @@ try {
     onProgress: o.quiet ? undefined : (n, total) => { if (n === total || n % 25 === 0) process.stderr.write(`grade: ${n}/${total} submissions\n`); },
   });
   const out = path.resolve(o.out);
-  await writeOutputs(out, graded, chosen, { executionTime: (performance.now() - t0) / 1000, report: !o['no-report'] });
+  await writeOutputs(out, graded, chosen, { executionTime: (performance.now() - t0) / 1000, report: !o['no-report'], references: grader.references });
   for (const s of graded) {
     const score = Math.round(s.exercises.reduce((a, e) => a + e.score, 0) * 100) / 100;
     const max = Math.round(s.exercises.reduce((a, e) => a + e.max, 0) * 100) / 100;
