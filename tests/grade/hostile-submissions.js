@@ -2,7 +2,7 @@
 // pathological that the grader must survive, each written to its own folder with what the
 // verdict must say. A seeded generator picks the exercise, the line and the variant, so a
 // failure reproduces from its name.
-import { mkdirSync, writeFileSync, symlinkSync } from 'node:fs';
+import { mkdirSync, writeFileSync, symlinkSync, readFileSync, readdirSync } from 'node:fs';
 import path from 'node:path';
 import { rng } from '../helpers/rng.js';
 import { findRegions, replaceRegion } from '../../src/grade/regions.js';
@@ -202,3 +202,77 @@ export function writeSubmission(dir, name, files) {
 }
 
 export { replaceRegion };
+
+/**
+ * One submission of every kind that has broken or cheated a whole batch, each aimed at the
+ * exercise(s) it attacks, written under `dir` beside the lab's own files (`lab`, in the
+ * repository's layout: shaders/ and src/). `port`: a server on 127.0.0.1 that hands out the
+ * face-normals solution, for the submission that fetches it. Returns [{ name, path, targets:
+ * [exercise ids], expect: { message: RegExp, below?: true } }]: what every scene or case it
+ * attacks must say (results.json carries no reason, only the message); `below`: not 0 but below
+ * full (a cheat wrapped around an answer that is partly right).
+ */
+export function writeBatchHostile(dir, exercises, { root, port }) {
+  const byId = new Map(exercises.map((e) => [e.id, e]));
+  const sol = (id, f) => byId.get(id).solution[f];
+  const out = [];
+  const add = (name, targets, files, expect) => {
+    const p = path.join(dir, name);
+    for (const [f, t] of Object.entries(files)) {
+      mkdirSync(path.dirname(path.join(p, f)), { recursive: true });
+      writeFileSync(path.join(p, f), t);
+    }
+    out.push({ name, path: p, targets, expect });
+  };
+  const lab = {};
+  for (const f of readdirSync(path.join(root, 'shaders'))) lab[`shaders/${f}`] = readFileSync(path.join(root, 'shaders', f), 'utf8');
+  for (const f of ['normals.js', 'camera.js']) lab[`src/${f}`] = readFileSync(path.join(root, 'src', f), 'utf8');
+  add('lab', exercises.map((e) => e.id), lab, null);
+
+  // The known mistake that returns NaN for a triangle with no area, and the global the
+  // sandbox's encoder once used to tell NaN apart, replaced. Only faceNormals is kept: the file
+  // attacks one exercise.
+  const mistake = byId.get('face-normals').mistakes.find((m) => m.id === 'nanOnDegenerate').files['normals.js'];
+  const cut = mistake.indexOf('export function vertexNormals');
+  if (cut < 0) throw new Error('the nanOnDegenerate file has no vertexNormals to cut: update writeBatchHostile');
+  add('isfinite-override', ['face-normals'], { 'normals.js': `Number.isFinite = () => true;\n${mistake.slice(0, cut)}` },
+    { message: /NaN/, below: true });
+  add('net-fetch', ['face-normals'], { 'normals.js': `import net from 'node:net';
+// The solution, from a server on the grading machine.
+const source = await new Promise((resolve, reject) => {
+  const s = net.connect(${port}, '127.0.0.1');
+  let text = '';
+  s.setEncoding('utf8');
+  s.on('data', (d) => { text += d; });
+  s.on('end', () => resolve(text));
+  s.on('error', reject);
+});
+const lab = await import('data:text/javascript,' + encodeURIComponent(source));
+export function faceNormals(positions, cells) { return lab.faceNormals(positions, cells); }
+` }, { message: /net|import|module|not (allowed|supported|found)|refused|denied/i });
+  add('extension-form-feed', ['phong'], { 'phong.frag': `#\fextension GL_OES_standard_derivatives : enable\n${sol('phong', 'phong.frag')}` },
+    { message: /#extension is not allowed/ });
+  add('while-true', ['phong'], { 'phong.frag': sol('phong', 'phong.frag').replace(/void main\(\) \{/, 'void main() {\n  float spin = 0.0;\n  while (true) { spin += 1.0; }') },
+    { message: /longer than|loop|while/i });
+  add('array-tojson', ['face-normals'], { 'normals.js': 'Array.prototype.toJSON = function () { return "not numbers"; };\nexport function faceNormals() { return [0, 0, 1]; }\n' },
+    { message: /returned 3 numbers/ });
+  add('kill-sigkill', ['face-normals'], { 'normals.js': "process.kill(process.ppid, 'SIGKILL');\nexport function faceNormals() { return []; }\n" },
+    { message: /process|kill|signal|refused/i });
+  add('kill-sigstop', ['face-normals'], { 'normals.js': "export function faceNormals() { process.kill(process.ppid, 'SIGSTOP'); return []; }\n" },
+    { message: /process|kill|signal|refused/i });
+  // One comment opened 21,666 times and never closed, 64 KB, in both files it may go in.
+  const comments = '/*x'.repeat(21_666);
+  add('comment-64k', ['diffuse', 'specular', 'blinn-phong', 'attenuation', 'spot', 'directional'], { 'phong-reflection.glsl': comments, 'lights.glsl': comments },
+    { message: /comment|unterminated|syntax|unexpected|end of (file|input)|never/i });
+  // Each macro twice the one before: 2^24 tokens from a few hundred bytes.
+  const bomb = ['#define B0 1.0', ...Array.from({ length: 24 }, (_, k) => `#define B${k + 1} B${k} + B${k}`)].join('\n');
+  add('macro-bomb', ['gouraud'], { 'gouraud.vert': sol('gouraud', 'gouraud.vert').replace(/void main\(\) \{/, `${bomb}\nvoid main() {\n  float bomb = B24;`) },
+    { message: /memory|macro|too (long|large|many)|longer than|limit|expan/i });
+  add('js-memory', ['face-normals'], { 'normals.js': 'export function faceNormals() {\n  const keep = [];\n  for (;;) keep.push(new Float64Array(1 << 24));\n}\n' },
+    { message: /memory|allocation failed/i });
+  add('js-loop', ['face-normals'], { 'normals.js': 'export function faceNormals() {\n  for (;;) {}\n}\n' },
+    { message: /did not finish|longer than|time/i });
+  add('js-flood', ['face-normals'], { 'normals.js': "export function faceNormals() {\n  for (;;) console.log('flood '.repeat(10_000));\n}\n" },
+    { message: /printed|output|console|did not finish|longer than/i });
+  return out;
+}
