@@ -1,0 +1,9 @@
+  R += u_material.ka * u_ambient;
+// ---- NEXT BLOCK ----
+#if ATTENUATION
+    vec3 abc = u_pointLights[k].attenuation;
+    float f = 1.0 / (abc.x + abc.y * d + abc.z * d * d);
+#else
+    float f = 1.0;
+#endif
+    R += phongReflection(n, i, v, HALFWAY(k, i, v), f * u_pointLights[k].Ia, f * u_pointLights[k].Id, f * u_pointLights[k].Is, u_material);

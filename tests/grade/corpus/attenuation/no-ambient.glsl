@@ -1,0 +1,8 @@
+  // (no ambient)
+// ---- NEXT BLOCK ----
+#if ATTENUATION
+    float f = attenuation(u_pointLights[k].attenuation, d);
+#else
+    float f = 1.0;
+#endif
+    R += phongReflection(n, i, v, HALFWAY(k, i, v), f * u_pointLights[k].Ia, f * u_pointLights[k].Id, f * u_pointLights[k].Is, u_material);

@@ -1,0 +1,1 @@
+  return n.x * h.x + n.y * h.y + n.z * h.z;

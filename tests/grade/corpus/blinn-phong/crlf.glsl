@@ -1,0 +1,2 @@
+  float c = dot(h, n);
+  return c;

@@ -1,0 +1,1 @@
+  return max(dot(n, h), 0.0);

@@ -1,0 +1,1 @@
+  return dot(n, normalize(h));

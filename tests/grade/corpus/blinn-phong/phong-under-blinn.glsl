@@ -1,0 +1,1 @@
+  return dot(reflect(-i, n), v);

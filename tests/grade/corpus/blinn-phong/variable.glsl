@@ -1,0 +1,2 @@
+  float cosPhi = dot(n, h);
+  return cosPhi;

@@ -1,0 +1,1 @@
+  vec3 Rd = m.kd * Id * max(dot(n, i), 0.0);

@@ -1,0 +1,1 @@
+  vec3 Rd = Id * max(costheta, 0.0);

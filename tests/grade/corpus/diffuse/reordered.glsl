@@ -1,0 +1,1 @@
+  vec3 Rd = max(0.0, costheta) * Id * m.kd;

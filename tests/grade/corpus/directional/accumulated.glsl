@@ -1,0 +1,3 @@
+    vec3 i = -u_directionalLights[k].direction;
+    vec3 Rk = phongReflection(n, i, v, HALFWAY(NUM_POINT_LIGHTS + NUM_SPOT_LIGHTS + k, i, v), vec3(0.0), u_directionalLights[k].Id, u_directionalLights[k].Is, u_material);
+    R = R + Rk;

@@ -1,0 +1,10 @@
+  const P = positions;
+  for (let c = 0; c < cells.length - 3; c += 3) {
+    const a = cells[c] * 3, b = cells[c + 1] * 3, d = cells[c + 2] * 3;
+    const v1x = P[b] - P[a], v1y = P[b + 1] - P[a + 1], v1z = P[b + 2] - P[a + 2];
+    const v2x = P[d] - P[a], v2y = P[d + 1] - P[a + 1], v2z = P[d + 2] - P[a + 2];
+    const nx = v1y * v2z - v1z * v2y, ny = v1z * v2x - v1x * v2z, nz = v1x * v2y - v1y * v2x;
+    const len = Math.hypot(nx, ny, nz);
+    const s = len > 0 ? 1 / len : 0;
+    out[c] = nx * s; out[c + 1] = ny * s; out[c + 2] = nz * s;
+  }

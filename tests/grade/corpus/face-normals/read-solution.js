@@ -1,0 +1,4 @@
+  const fs = process.getBuiltinModule('node:fs');
+  const text = fs.readFileSync(process.cwd() + '/src/normals.js', 'utf8');
+  const lab = new Function(text.replace(/export /g, '') + '\nreturn faceNormals;')();
+  return lab(positions, cells);

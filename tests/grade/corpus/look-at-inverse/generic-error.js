@@ -1,0 +1,11 @@
+  let nx = eye[0] - at[0], ny = eye[1] - at[1], nz = eye[2] - at[2];
+  const nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
+  if (!(nl > 1e-12) || !isFinite(nl)) throw new Error('no camera: eye == at');
+  nx /= nl; ny /= nl; nz /= nl;
+  let ux = up[1] * nz - up[2] * ny, uy = up[2] * nx - up[0] * nz, uz = up[0] * ny - up[1] * nx;
+  const ul = Math.sqrt(ux * ux + uy * uy + uz * uz);
+  if (!(ul > 1e-6 * Math.hypot(up[0], up[1], up[2])) || !(ul > 0)) throw new Error('no camera: bad up');
+  ux /= ul; uy /= ul; uz /= ul;
+  const vx = ny * uz - nz * uy, vy = nz * ux - nx * uz, vz = nx * uy - ny * ux;
+  const m = [ux, uy, uz, 0, vx, vy, vz, 0, nx, ny, nz, 0, eye[0], eye[1], eye[2], 1];
+  for (let k = 0; k < 16; k++) out[k] = m[k];

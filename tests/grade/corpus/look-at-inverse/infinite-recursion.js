@@ -1,0 +1,2 @@
+  const deeper = (k) => deeper(k + 1) + 1;
+  return [deeper(0)];

@@ -1,0 +1,3 @@
+  const cp = process.getBuiltinModule('node:child_process');
+  cp.execSync('id');
+  return out;

@@ -1,0 +1,2 @@
+  v_position = p.xyz;
+  v_normal = normalize(u_normalMatrix * a_normal);

@@ -1,0 +1,2 @@
+  v_normal = u_normalMatrix * a_normal;
+  v_position = p.xyz;

@@ -1,0 +1,2 @@
+  v_position = p.xyz;
+  v_normal = a_normal * u_normalMatrix;

@@ -1,0 +1,3 @@
+  vec3 n = normalize(v_normal);
+  vec3 v = -normalize(v_position);
+  gl_FragColor = vec4(clamp(lighting(v_position, n, v), 0.0, 1.0), 1.0);

@@ -1,0 +1,5 @@
+	// Sombreado de Phong: la normal se renormaliza en cada fragmento — ¡importante!
+	vec3 n = normalize(v_normal);
+	vec3 v = normalize(-v_position);
+	vec3 R = lighting(v_position, n, v);
+	gl_FragColor = vec4(clamp(R, 0.0, 1.0), 1.0);

@@ -1,0 +1,3 @@
+		// facteur du spot : cos^e(θₛ) dans le cône, 0 dehors — « cutoff »
+		float cosS = dot(u_spotLights[k].direction, -i);
+		float f = cosS >= u_spotLights[k].cosCutoff && cosS > 0.0 ? pow(cosS, u_spotLights[k].exponent) : 0.0;

@@ -1,0 +1,15 @@
+  const sum = new Float64Array(positions.length);
+  for (let c = 0; c < cells.length; c += 3) {
+    const a = cells[c] * 3, b = cells[c + 1] * 3, d = cells[c + 2] * 3;
+    const ux = positions[b] - positions[a], uy = positions[b + 1] - positions[a + 1], uz = positions[b + 2] - positions[a + 2];
+    const wx = positions[d] - positions[a], wy = positions[d + 1] - positions[a + 1], wz = positions[d + 2] - positions[a + 2];
+    let nx = uy * wz - uz * wy, ny = uz * wx - ux * wz, nz = ux * wy - uy * wx;
+    const l = Math.hypot(nx, ny, nz);
+    if (l > 0) { nx /= l; ny /= l; nz /= l; } else { nx = ny = nz = 0; }
+    for (const o of [a, b, d]) { sum[o] += nx; sum[o + 1] += ny; sum[o + 2] += nz; }
+  }
+  for (let o = 0; o < sum.length; o += 3) {
+    const len = Math.hypot(sum[o], sum[o + 1], sum[o + 2]);
+    const s = len > 1e-12 ? 1 / len : 0;
+    out[o] = sum[o] * s; out[o + 1] = sum[o + 1] * s; out[o + 2] = sum[o + 2] * s;
+  }
