@@ -2,11 +2,14 @@
 // folder), under shaders/ and src/ as in the lab's repository, or one folder down and then
 // there; the same file in two places is an error naming both; and every submission keeps a
 // name of its own, whatever its folder is called.
-import { describe, it, expect } from 'vitest';
-import { mkdtempSync, mkdirSync, writeFileSync } from 'node:fs';
+import { describe, it, expect, afterAll } from 'vitest';
+import { mkdtempSync, mkdirSync, writeFileSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { readSubmission, submissionsFrom, uniqueNames } from '../../src/node/grade-submission.js';
+import { loadExercises } from '../../src/node/grade-exercises.js';
+import { createGrader } from '../../src/node/grade.js';
 
 const tmp = mkdtempSync(path.join(tmpdir(), 'shading-lab-submission-'));
 function tree(name, files) {
@@ -73,4 +76,27 @@ describe('every submission has a name of its own', () => {
     expect(uniqueNames(['ann-lee', 'ann-lee', 'ann-lee-2', 'ann-lee'])).toEqual(['ann-lee', 'ann-lee-3', 'ann-lee-2', 'ann-lee-4']);
     expect(uniqueNames(['a', 'b'])).toEqual(['a', 'b']);
   });
+});
+
+describe('graded in those layouts', () => {
+  const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+  const lab = (f) => readFileSync(path.join(root, f), 'utf8');
+  let grader;
+  afterAll(() => grader?.close());
+
+  it('the lab\'s files score full marks inside a zipped folder and in the repository\'s layout; twice is 0 naming both', async () => {
+    const exercises = (await loadExercises()).filter((e) => ['phong', 'face-normals'].includes(e.id));
+    grader = await createGrader({ exercises });
+    const subs = submissionsFrom([
+      tree('graded-zipped', { 'alice/phong.frag': lab('shaders/phong.frag'), 'alice/normals.js': lab('src/normals.js') }),
+      tree('graded-repository', { 'shaders/phong.frag': lab('shaders/phong.frag'), 'src/normals.js': lab('src/normals.js'), 'README.md': '' }),
+      tree('graded-twice', { 'phong.frag': lab('shaders/phong.frag'), 'shaders/phong.frag': lab('shaders/phong.frag'), 'src/normals.js': lab('src/normals.js') }),
+    ]);
+    const [zipped, repository, twice] = await grader.grade(subs);
+    for (const g of [zipped, repository]) for (const e of g.exercises) expect(e.score, `${g.name} / ${e.id}: ${e.tests.map((t) => t.verdict.message).join(' | ')}`).toBe(e.max);
+    const phong = twice.exercises.find((e) => e.id === 'phong');
+    expect(phong.score).toBe(0);
+    for (const t of phong.tests) expect(t.verdict.message).toMatch(/phong\.frag is in the submission twice, as phong\.frag and shaders\/phong\.frag/);
+    expect(twice.exercises.find((e) => e.id === 'face-normals').score).toBe(10);
+  }, 300_000);
 });
