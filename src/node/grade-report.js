@@ -98,7 +98,9 @@ async function summaryHtml(graded, exercises, references, image) {
     const rows = [];
     for (const [mi, m] of c.mistakes.entries()) {
       const images = ref?.mistakes?.find((r) => r.id === m.id)?.images;
-      const k = m.scene ?? 0;
+      // Where it was named; for a mistake nobody made, the first scene it shows on.
+      const shows = ex.kind === 'glsl' ? ex.scenes.findIndex((_, j) => !(ref?.invisible?.[j] ?? []).includes(m.id)) : -1;
+      const k = m.scene ?? Math.max(0, shows);
       const pic = images?.[k] ? `<img alt="${esc(m.name)}" src="${await image(`mistake-${xi + 1}-${mi + 1}.png`, images[k])}"><br><span class="small">${esc(ex.scenes[k].name)}</span>` : '';
       rows.push(`<tr data-mistake="${esc(m.id)}" data-count="${m.count}"><td>${esc(m.name)}</td><td>${m.count}</td><td>${pic}</td></tr>`);
     }

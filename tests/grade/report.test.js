@@ -21,7 +21,11 @@ const GLSL = {
 };
 const JS = { id: 'face-normals', title: 'Face normals', kind: 'js', cases: [{ name: 'a' }], mistakes: [{ id: 'notNormalized', name: 'not normalized' }] };
 const exercises = [GLSL, JS];
-const references = new Map([['specular', { mistakes: [{ id: 'noGuard', images: [picture(10, 0, 0), picture(20, 0, 0)] }, { id: 'reflectSign', images: [picture(0, 30, 0), picture(0, 40, 0)] }, { id: 'neverMade', images: [REF, REF] }] }]]);
+// neverMade does not show on the first scene (its picture there is the reference's).
+const references = new Map([['specular', {
+  mistakes: [{ id: 'noGuard', images: [picture(10, 0, 0), picture(20, 0, 0)] }, { id: 'reflectSign', images: [picture(0, 30, 0), picture(0, 40, 0)] }, { id: 'neverMade', images: [REF, picture(0, 0, 50)] }],
+  invisible: [['neverMade'], []],
+}]]);
 
 const passed = { pass: true, score: 1, reason: null, diagnosis: null, message: 'as the reference' };
 const failed = (reason, message, diagnosis = null, score = 0) => ({ pass: false, score, reason, diagnosis, message });
@@ -103,6 +107,9 @@ describe('report.html opens with the class', () => {
     const first = (r) => [...PNG.sync.read(readFileSync(path.join(out, attr(all(r, (n) => n.tagName === 'img')[0], 'src')))).data.subarray(0, 3)];
     expect(first(rows[0])).toEqual([20, 0, 0]);
     expect(first(rows[1])).toEqual([0, 30, 0]);
+    // A mistake nobody made: its picture on the first scene it shows on.
+    expect(first(rows[2])).toEqual([0, 0, 50]);
+    expect(text(rows[2])).toContain('behind');
   });
 
   it('how many did not compile, ran out of time, or were stopped otherwise', () => {
