@@ -125,7 +125,7 @@ table{border-collapse:collapse;margin:.5em 0 1.5em}td,th{border:1px solid #ddd;p
 img{width:128px;height:128px;image-rendering:pixelated;background:#000}.pass{color:#17692b}.fail{color:#a4161a}pre{white-space:pre-wrap;margin:0;font:12px/1.35 ui-monospace,monospace}
 .name{font-weight:600}.small{color:#666;font-size:12px}
 .histogram td,.histogram th{border:0;text-align:center;vertical-align:bottom;font-size:12px;min-width:2.5em}.bar{background:#4a6fa5;width:1.6em;margin:0 auto 2px}
-.stopped{margin-top:0}</style></head><body>
+.mistakes img{width:64px;height:64px}.stopped{margin-top:0}</style></head><body>
 <h1>Shading lab: grades</h1><p>${graded.length} submission${graded.length === 1 ? '' : 's'}, ${exercises.length} exercise${exercises.length === 1 ? '' : 's'}. Difference maps: black is within tolerance (the surface a faint grey), red to yellow to white is how far off a pixel is (white at 64/255), blue a pixel one picture covers and the other does not.</p>`);
   parts.push(await summaryHtml(graded, exercises, references, image));
   parts.push(`<h2>Submissions</h2><table class="scores"><tr><th>submission</th>${exercises.map((e) => `<th>${esc(e.id)}</th>`).join('')}<th>total</th></tr>
