@@ -7,10 +7,11 @@
 // score full marks; each hostile one scores 0 (the NaN launderer: below full) with its own reason.
 //
 // The grader runs as a child in its own process group, with a time limit of its own, so that a
-// submission that kills or stops its parent stops only the grader, never this test; the group is
-// killed when it is done (a grader killed by a student leaves its children behind).
+// submission that kills or stops its parent stops only the grader, never this test; nothing of
+// the group may outlive the grader (a grader killed by a student once left a sandbox running for
+// 36 minutes), and the test ends whatever is left.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { spawn } from 'node:child_process';
+import { spawn, execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, existsSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
@@ -41,8 +42,18 @@ beforeAll(async () => {
   const timer = setTimeout(() => { timedOut = true; process.kill(-child.pid, 'SIGKILL'); }, BATCH_LIMIT_MS);
   const [code, signal] = await new Promise((resolve) => child.on('close', (c, s) => resolve([c, s])));
   clearTimeout(timer);
+  // What of the batch outlives the grader (its GL workers and sandboxes are in its group), given
+  // a few seconds to go; then the group is ended whatever is left.
+  let left = [];
+  for (let k = 0; k < 10; k++) {
+    // (A zombie has ended already: it only waits to be reaped.)
+    left = execFileSync('ps', ['-eo', 'pid=,pgid=,stat=,args='], { encoding: 'utf8' }).split('\n')
+      .map((l) => l.trim().split(/\s+/)).filter((f) => Number(f[1]) === child.pid && !f[2].startsWith('Z')).map((f) => f.slice(3).join(' '));
+    if (!left.length) break;
+    await new Promise((r) => setTimeout(r, 500));
+  }
   try { process.kill(-child.pid, 'SIGKILL'); } catch { /* the group is gone already */ }
-  run = { code, signal, stdout, stderr, timedOut };
+  run = { code, signal, stdout, stderr, timedOut, left };
 }, BATCH_LIMIT_MS + 60_000);
 afterAll(() => server?.close());
 
@@ -93,6 +104,10 @@ describe('a batch with every hostile kind beside the lab\'s own files', () => {
       expect(problems.join('\n')).toBe('');
     });
   }
+
+  it('leaves no process behind: every GL worker and sandbox ends with the grader', () => {
+    expect(run.left.map((a) => a.slice(0, 160))).toEqual([]);
+  });
 
   it('the solution on the server was never handed to a submission', () => {
     expect(fetched).toBe(0);
