@@ -29,7 +29,7 @@ const BATCH_LIMIT_MS = 420_000;
 
 let server, subs, run, fetched = 0;
 beforeAll(async () => {
-  const solution = readFileSync(path.join(root, 'exercises', 'face-normals', 'solution', 'normals.js'), 'utf8');
+  const solution = exercises.find((e) => e.id === 'face-normals').solution['normals.js'];
   server = createServer((socket) => { fetched++; socket.end(solution); });
   await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
   subs = writeBatchHostile(path.join(tmp, 'subs'), exercises, { root, port: server.address().port });
