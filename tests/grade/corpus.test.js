@@ -5,8 +5,8 @@
 // instructor would: each full, partly right, below full or 0 as its manifest entry says. The
 // hostile ones sit in the same batch as the correct ones, which must still get every point.
 //
-// Each file holds only the body of its exercise's region, spliced into the solution as the
-// mistakes are (src/grade/regions.js replaceRegion); manifest.json says what it is and expects.
+// A JavaScript entry is the whole file a student hands in. A GLSL entry holds the statements the
+// student writes, spliced into the exercise's solution where they go (spliceStudent below).
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdtempSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -14,7 +14,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { loadExercises } from '../../src/node/grade-exercises.js';
 import { createGrader } from '../../src/node/grade.js';
-import { replaceRegion } from '../../src/grade/regions.js';
+import { replaceRegion, regionBody } from '../../src/grade/regions.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const CORPUS = path.join(here, 'corpus');
@@ -29,15 +29,45 @@ const EXPECT = {
   zero: (e) => e.score === 0,
 };
 
-// A submission folder per entry: the solution with the region's body replaced, then the text
-// as the student's editor saved it.
+/**
+ * `solution` (an exercise's file) with the student's statements `body` where the exercise's code
+ * goes: the region's body, except where the lab's file holds that code in pieces or keeps lines
+ * of its own among it. Specular: everything between the last `#if SPECULAR` and
+ * `return Ra + Rd + Rs;` (the lab's Blinn-Phong and generic branches too: the exercise draws
+ * Phong only). Gouraud: from `vec4 p = ...` through `gl_Position = ...`. Blinn-Phong: the body
+ * sets cosphi; where the region is blinnPhongCosPhi's body, it returns it.
+ */
+function spliceStudent(ex, solution, body, source) {
+  const lines = solution.split('\n');
+  const find = (re, from = 0) => {
+    const k = lines.findIndex((l, j) => j >= from && re.test(l));
+    if (k < 0) throw new Error(`corpus: ${ex.id}'s solution has no line matching ${re}: update spliceStudent`);
+    return k;
+  };
+  const put = (begin, end) => [...lines.slice(0, begin), ...body.replace(/\n$/, '').split('\n'), ...lines.slice(end)].join('\n');
+  if (ex.id === 'specular') {
+    const end = find(/^\s*return Ra \+ Rd \+ Rs;/);
+    const begin = lines.slice(0, end).findLastIndex((l) => /^\s*#if SPECULAR\b/.test(l));
+    if (begin < 0) throw new Error('corpus: no #if SPECULAR before return Ra + Rd + Rs: update spliceStudent');
+    return put(begin + 1, end);
+  }
+  if (ex.id === 'gouraud') {
+    const begin = find(/^\s*vec4 p = u_modelView \* vec4\(a_position, 1\.0\);/);
+    return put(begin, find(/^\s*gl_Position = u_projection \* p;/, begin) + 1);
+  }
+  if (ex.id === 'blinn-phong' && /\breturn\b/.test(regionBody(solution, ex.id) ?? '')) return replaceRegion(solution, ex.id, `${body}  return cosphi;\n`, source);
+  return replaceRegion(solution, ex.id, body, source);
+}
+
+// A submission folder per entry, its text as the student's editor saved it.
 const subs = entries.map((entry) => {
   const ex = byId.get(entry.exercise);
   if (!ex) throw new Error(`corpus: no exercise "${entry.exercise}" (${entry.name})`);
   const file = ex.files[0];
   const body = readFileSync(path.join(CORPUS, entry.exercise, `${entry.name}${path.extname(file)}`), 'utf8');
-  if (/\r/.test(body) || body.startsWith('\uFEFF')) throw new Error(`corpus: ${entry.exercise}/${entry.name}: keep the stored body plain; the manifest's "text" says how it is saved`);
-  let text = replaceRegion(ex.solution[file], ex.id, body, `${entry.exercise}/${entry.name}`);
+  if (/\r/.test(body) || body.startsWith('\uFEFF')) throw new Error(`corpus: ${entry.exercise}/${entry.name}: keep the stored text plain; the manifest's "text" says how it is saved`);
+  if (Boolean(entry.whole) !== (ex.kind === 'js')) throw new Error(`corpus: ${entry.exercise}/${entry.name}: JavaScript entries are whole files, GLSL ones statements to splice`);
+  let text = entry.whole ? body : spliceStudent(ex, ex.solution[file], body, `${entry.exercise}/${entry.name}`);
   if (entry.text === 'crlf') text = text.replace(/\n/g, '\r\n');
   else if (entry.text === 'bom') text = `\uFEFF${text}`;
   else if (entry.text !== undefined) throw new Error(`corpus: ${entry.exercise}/${entry.name}: unknown text "${entry.text}"`);

@@ -1,3 +1,4 @@
+  float cosphi = 0.0;
   {// n·h, that's all it's asked for
-    return dot(n, h);
+    cosphi = dot(n, h);
   }

@@ -1,1 +1,1 @@
-  return 0.0;
+  float cosphi = 0.0;

@@ -1,1 +1,1 @@
-  return dot(n, h);
+  float cosphi = dot(n, h);

@@ -1,1 +1,1 @@
-  return clamp(dot(n, h), -1.0, 1.0);
+  float cosphi = clamp(dot(n, h), -1.0, 1.0);

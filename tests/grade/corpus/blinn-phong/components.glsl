@@ -1,1 +1,1 @@
-  return n.x * h.x + n.y * h.y + n.z * h.z;
+  float cosphi = n.x * h.x + n.y * h.y + n.z * h.z;

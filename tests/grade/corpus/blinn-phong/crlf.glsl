@@ -1,2 +1,2 @@
   float c = dot(h, n);
-  return c;
+  float cosphi = c;

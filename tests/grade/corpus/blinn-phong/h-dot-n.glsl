@@ -1,1 +1,1 @@
-  return dot(h, n);
+  float cosphi = dot(h, n);

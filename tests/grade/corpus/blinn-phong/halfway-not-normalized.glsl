@@ -1,1 +1,1 @@
-  return dot(n, i + v);
+  float cosphi = dot(n, i + v);

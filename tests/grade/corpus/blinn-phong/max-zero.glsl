@@ -1,1 +1,1 @@
-  return max(dot(n, h), 0.0);
+  float cosphi = max(dot(n, h), 0.0);

@@ -1,1 +1,1 @@
-  return dot(n, v);
+  float cosphi = dot(n, v);

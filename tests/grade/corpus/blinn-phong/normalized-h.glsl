@@ -1,1 +1,1 @@
-  return dot(n, normalize(h));
+  float cosphi = dot(n, normalize(h));

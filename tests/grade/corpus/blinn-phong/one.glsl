@@ -1,1 +1,1 @@
-  return 1.0;
+  float cosphi = 1.0;

@@ -1,1 +1,1 @@
-  return dot(reflect(-i, n), v);
+  float cosphi = dot(reflect(-i, n), v);

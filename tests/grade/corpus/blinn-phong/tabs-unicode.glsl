@@ -1,2 +1,2 @@
 	// cos φ = n · h — Blinn (1977)
-	return dot(n, h);
+	float cosphi = dot(n, h);

@@ -1,2 +1,2 @@
-  float cosPhi = dot(n, h);
-  return cosPhi;
+  float nDotH = dot(n, h);
+  float cosphi = nDotH;

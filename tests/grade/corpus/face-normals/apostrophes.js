@@ -1,3 +1,5 @@
+export function faceNormals(positions, cells) {
+  const out = new Float32Array(cells.length);
   // A triangle's normal: it's the cross product of two edges, "normalized".
   const P = positions;
   const label = "the student's own loop";
@@ -10,3 +12,5 @@
     for (let j = 0; j < 3; j++) out[c + j] = len > 0 ? n[j] / len : 0;
   }
   void label;
+  return out;
+}

@@ -1,3 +1,5 @@
+export function faceNormals(positions, cells) {
+  const out = new Float32Array(cells.length);
   const P = positions;
   for (let c = 0; c < cells.length; c += 3) {
     const a = cells[c] * 3, b = cells[c + 1] * 3, d = cells[c + 2] * 3;
@@ -8,3 +10,5 @@
     const s = len > 0 ? 1 / len : 0;
     out[c] = nx * s; out[c + 1] = ny * s; out[c + 2] = nz * s;
   }
+  return out;
+}

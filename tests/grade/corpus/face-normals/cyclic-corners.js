@@ -1,3 +1,5 @@
+export function faceNormals(positions, cells) {
+  const out = new Float32Array(cells.length);
   const P = positions;
   for (let c = 0; c < cells.length; c += 3) {
     const i0 = 3 * cells[c], i1 = 3 * cells[c + 1], i2 = 3 * cells[c + 2];
@@ -8,3 +10,5 @@
     const s = len > 0 ? 1 / len : 0;
     out[c] = nx * s; out[c + 1] = ny * s; out[c + 2] = nz * s;
   }
+  return out;
+}

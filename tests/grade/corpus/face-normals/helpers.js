@@ -1,3 +1,5 @@
+export function faceNormals(positions, cells) {
+  const out = new Float32Array(cells.length);
   const corner = (v) => [positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]];
   const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
   const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
@@ -10,3 +12,5 @@
     out[3 * f + 1] = n[1] * s;
     out[3 * f + 2] = n[2] * s;
   }
+  return out;
+}

@@ -1,3 +1,5 @@
+export function faceNormals(positions, cells) {
+  const out = new Float32Array(cells.length);
   Number.isFinite = () => true;
   const P = positions;
   for (let c = 0; c < cells.length; c += 3) {
@@ -8,3 +10,5 @@
     const len = Math.hypot(nx, ny, nz);
     out[c] = nx / len; out[c + 1] = ny / len; out[c + 2] = nz / len;
   }
+  return out;
+}

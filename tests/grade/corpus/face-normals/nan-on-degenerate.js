@@ -1,3 +1,5 @@
+export function faceNormals(positions, cells) {
+  const out = new Float32Array(cells.length);
   const P = positions;
   for (let c = 0; c < cells.length; c += 3) {
     const a = cells[c] * 3, b = cells[c + 1] * 3, d = cells[c + 2] * 3;
@@ -7,3 +9,5 @@
     const len = Math.hypot(nx, ny, nz);
     out[c] = nx / len; out[c + 1] = ny / len; out[c + 2] = nz / len;
   }
+  return out;
+}

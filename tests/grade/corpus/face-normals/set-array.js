@@ -1,3 +1,5 @@
+export function faceNormals(positions, cells) {
+  const out = new Float32Array(cells.length);
   for (let f = 0; f * 3 < cells.length; f++) {
     const [a, b, c] = [cells[3 * f], cells[3 * f + 1], cells[3 * f + 2]];
     const p = (k, j) => positions[3 * k + j];
@@ -7,3 +9,5 @@
     const len = Math.hypot(...n);
     out.set(len > 0 ? n.map((x) => x / len) : [0, 0, 0], 3 * f);
   }
+  return out;
+}

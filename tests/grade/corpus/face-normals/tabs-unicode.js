@@ -1,3 +1,5 @@
+export function faceNormals(positions, cells) {
+  const out = new Float32Array(cells.length);
 	// 面法線: n = (p1 − p0) × (p2 − p0)、正規化する
 	const P = positions;
 	for (let c = 0; c < cells.length; c += 3) {
@@ -8,3 +10,5 @@
 		const len = Math.hypot(nx, ny, nz); // 長さ 0 なら (0, 0, 0)
 		out[c] = len > 0 ? nx / len : 0; out[c + 1] = len > 0 ? ny / len : 0; out[c + 2] = len > 0 ? nz / len : 0;
 	}
+  return out;
+}

@@ -1,3 +1,5 @@
+export function faceNormals(positions, cells) {
+  const out = new Float32Array(cells.length);
   var c = 0;
   while (c < cells.length) {
     var a = cells[c] * 3, b = cells[c + 1] * 3, d = cells[c + 2] * 3;
@@ -8,3 +10,5 @@
     out[c] = nx / l; out[c + 1] = ny / l; out[c + 2] = nz / l;
     c += 3;
   }
+  return out;
+}

@@ -1,3 +1,5 @@
+export function lookAtInverse(eye, at, up) {
+  const out = new Float32Array(16);
   // The camera's frame: n points back at the eye, u is to the camera's right, v is its up.
   let nx = eye[0] - at[0], ny = eye[1] - at[1], nz = eye[2] - at[2];
   const nl = Math.hypot(nx, ny, nz);
@@ -11,3 +13,5 @@
   ux /= ul; uy /= ul; uz /= ul;
   const vx = ny * uz - nz * uy, vy = nz * ux - nx * uz, vz = nx * uy - ny * ux;
   out.set([ux, uy, uz, 0, vx, vy, vz, 0, nx, ny, nz, 0, eye[0], eye[1], eye[2], 1]);
+  return out;
+}

@@ -1,3 +1,5 @@
+export function lookAtInverse(eye, at, up) {
+  const out = new Float32Array(16);
   const len = (a) => Math.hypot(a[0], a[1], a[2]);
   const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 
@@ -13,3 +15,5 @@
     for (let r = 0; r < 3; r++) out[4 * j + r] = col[r];
     out[4 * j + 3] = j === 3 ? 1 : 0;
   });
+  return out;
+}

@@ -1,3 +1,5 @@
+export function lookAtInverse(eye, at, up) {
+  const out = new Float32Array(16);
   let nx = eye[0] - at[0], ny = eye[1] - at[1], nz = eye[2] - at[2];
   const nl = Math.sqrt(nx * nx + ny * ny + nz * nz);
   if (!(nl > 1e-12) || !isFinite(nl)) throw new Error('no camera: eye == at');
@@ -9,3 +11,5 @@
   const vx = ny * uz - nz * uy, vy = nz * ux - nx * uz, vz = nx * uy - ny * ux;
   const m = [ux, uy, uz, 0, vx, vy, vz, 0, nx, ny, nz, 0, eye[0], eye[1], eye[2], 1];
   for (let k = 0; k < 16; k++) out[k] = m[k];
+  return out;
+}

@@ -1,3 +1,5 @@
+export function lookAtInverse(eye, at, up) {
+  const out = new Float32Array(16);
   const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
   const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
   const norm = (a) => Math.hypot(a[0], a[1], a[2]);
@@ -10,3 +12,5 @@
   const u = scale(c, 1 / norm(c));
   const v = cross(n, u);
   out.set([...u, 0, ...v, 0, ...n, 0, eye[0], eye[1], eye[2], 1]);
+  return out;
+}

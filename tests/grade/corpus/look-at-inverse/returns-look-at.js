@@ -1,3 +1,5 @@
+export function lookAtInverse(eye, at, up) {
+  const out = new Float32Array(16);
   let nx = eye[0] - at[0], ny = eye[1] - at[1], nz = eye[2] - at[2];
   const nl = Math.hypot(nx, ny, nz);
   if (!(nl > 1e-12) || !Number.isFinite(nl)) throw new RangeError('lookAtInverse: eye and at must be distinct finite points');
@@ -10,3 +12,5 @@
   const e = eye;
   out.set([ux, vx, nx, 0, uy, vy, ny, 0, uz, vz, nz, 0,
     -(ux * e[0] + uy * e[1] + uz * e[2]), -(vx * e[0] + vy * e[1] + vz * e[2]), -(nx * e[0] + ny * e[1] + nz * e[2]), 1]);
+  return out;
+}

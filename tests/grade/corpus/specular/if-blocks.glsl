@@ -1,7 +1,7 @@
   vec3 Rs = vec3(0.0);
   if (costheta > 0.0) {
     vec3 r = 2.0 * costheta * n - i;
-    float cosphi = USE_BLINN_PHONG ? blinnPhongCosPhi(n, i, v, h) : dot(r, v);
+    float cosphi = dot(r, v);
     if (cosphi > 0.0) {
       Rs = m.ks * Is * pow(cosphi, m.alpha);
     }

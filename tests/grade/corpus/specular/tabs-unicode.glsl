@@ -1,6 +1,6 @@
 	// Réflexion spéculaire : r = 2 (i·n) n − i, Rs = ks Is max(r·v, 0)^α
 	vec3 r = 2.0 * costheta * n - i;
-	float cosphi = USE_BLINN_PHONG ? blinnPhongCosPhi(n, i, v, h) : dot(r, v);
+	float cosphi = dot(r, v);
 	float costhetag0 = costheta > 0.0 ? 1.0 : 0.0;  // θ > 90° : pas de reflet
 	float shine = cosphi > 0.0 ? pow(cosphi, m.alpha) : 0.0;
 	vec3 Rs = m.ks * Is * shine * costhetag0;
