@@ -102,9 +102,9 @@ async function summaryHtml(graded, exercises, references, image) {
       const shows = ex.kind === 'glsl' ? ex.scenes.findIndex((_, j) => !(ref?.invisible?.[j] ?? []).includes(m.id)) : -1;
       const k = m.scene ?? Math.max(0, shows);
       const pic = images?.[k] ? `<img alt="${esc(m.name)}" src="${await image(`mistake-${xi + 1}-${mi + 1}.png`, images[k])}"><br><span class="small">${esc(ex.scenes[k].name)}</span>` : '';
-      rows.push(`<tr data-mistake="${esc(m.id)}" data-count="${m.count}"><td>${esc(m.name)}</td><td>${m.count}</td><td>${pic}</td></tr>`);
+      rows.push(`<tr data-mistake="${esc(m.id)}" data-count="${m.count}"><td>${esc(m.name)}</td><td>${m.count}</td>${ex.kind === 'glsl' ? `<td>${pic}</td>` : ''}</tr>`);
     }
-    if (rows.length) parts.push(`<table class="mistakes"><tr><th>named mistake</th><th>submissions</th>${ex.kind === 'glsl' ? '<th>its picture</th>' : '<th></th>'}</tr>${rows.join('')}</table>`);
+    if (rows.length) parts.push(`<table class="mistakes"><tr><th>named mistake</th><th>submissions</th>${ex.kind === 'glsl' ? '<th>its picture</th>' : ''}</tr>${rows.join('')}</table>`);
     parts.push(`<ul class="stopped">${c.stopped.map((s) => `<li data-reason="${esc(s.reason)}" data-count="${s.count}">${esc(STOPPED[s.reason] ?? s.reason)}: ${s.count}</li>`).join('')}</ul></section>`);
   }
   return parts.join('\n');
