@@ -1,0 +1,1 @@
+  float cosphi = dot(n, i + v);

@@ -1,0 +1,1 @@
+  float cosphi = max(dot(n, h), 0.0);

@@ -1,0 +1,1 @@
+  float cosphi = 1.0;

@@ -1,0 +1,2 @@
+  float nDotH = dot(n, h);
+  float cosphi = nDotH;
