@@ -3,6 +3,17 @@
 // matches on that scene (or case), and `what`, the description of where it is wrong; the
 // diagnosis is the best match that is consistent with every scene of the exercise.
 
+/**
+ * Partial credit from right/wrong counts: (gained - broken) / starterWrong, floored to hundredths
+ * in integer arithmetic (100 * n / d is exact enough for any picture: the floor never rounds a
+ * share up past a hundredth) and held in [0, 0.99]. A starter with nothing wrong leaves nothing
+ * to make progress on: 0 (the tests hold that no exercise has such a scene).
+ */
+export function progressScore(gained, broken, starterWrong) {
+  if (!(starterWrong > 0)) return 0;
+  return Math.min(Math.max(Math.floor((100 * (gained - broken)) / starterWrong) / 100, 0), 0.99);
+}
+
 /** The verdict with `diagnosis` (a match, or null) named in its message. */
 export function withDiagnosis(verdict, diagnosis) {
   const d = diagnosis ? { id: diagnosis.id, name: diagnosis.name, slide: diagnosis.slide, explain: diagnosis.explain } : null;
@@ -16,18 +27,19 @@ export function withDiagnosis(verdict, diagnosis) {
 /**
  * Name mistakes across the scenes of one exercise: a mistake is named only where it is
  * consistent with every scene, that is where the student's picture matches that mistake's on
- * every scene (passing a scene where the mistake shows rules it out). `verdicts` are one
- * exercise's, in scene order; returns them with each failing scene's diagnosis the best
- * consistent match (or none).
+ * every scene (passing a scene where the mistake shows rules it out), and where it is told
+ * apart from the untouched starter on a scene the student fails: a mistake that draws what the
+ * starter draws wherever the student matches it is no evidence of that mistake. `verdicts` are
+ * one exercise's, in scene order; `passMatches[k]` the ids of the mistakes whose picture passes
+ * as the reference on scene k; `likeStarter[k]` those whose picture is the starter's there.
+ * Returns the verdicts with each failing scene's diagnosis the best such match (or none).
  */
-export function nameMistakes(verdicts, passMatches = []) {
-  // A passing scene has no `matches`; there, a mistake is consistent if its picture is the
-  // reference's too (passMatches[k]: the ids whose picture passes as the reference on scene k).
+export function nameMistakes(verdicts, passMatches = [], likeStarter = []) {
   const consistent = (id) => verdicts.every((v, k) => (v.pass ? (passMatches[k] ?? []).includes(id) : (v.matches ?? []).some((m) => m.id === id)));
+  const distinct = (id) => verdicts.some((v, k) => !v.pass && !(likeStarter[k] ?? []).includes(id) && (v.matches ?? []).some((m) => m.id === id));
   return verdicts.map((v) => {
     if (v.pass || !v.matches) return v;
-    const best = v.matches.find((m) => consistent(m.id)) ?? null;
+    const best = v.matches.find((m) => consistent(m.id) && distinct(m.id)) ?? null;
     return withDiagnosis(v, best);
   });
 }
-

@@ -15,20 +15,28 @@
 // as errors.js splits it: the silhouette (the reference's one-pixel outline, and any pixel
 // only one image covers) and the interior (the rest). A scene passes when at most
 // tolerance.interior of the interior pixels and tolerance.silhouette of the silhouette pixels
-// are wrong; a passing scene scores 1. A failing one scores the fraction of the surface that
-// is right (never 1; 0 with partialCredit false), and 0 for NaN or infinite output.
+// are wrong; a passing scene scores 1. A failing one scores the progress from the starter
+// (options.starter, the picture the untouched starter draws): of the pixels the starter gets
+// wrong, the share the student gets right, less the pixels the student gets wrong that the
+// starter had right, floored to hundredths and held in [0, 0.99] (0 with partialCredit false);
+// without a starter, as from one that gets every pixel wrong. NaN or infinite output scores 0.
+// The verdict says whether the picture is the starter's (asStarter) or options.blank's (asBlank:
+// the starter's stub with its numbers at 0, the region contributing nothing) within tolerance.match.
 //
 // A mistake is { id, name, slide, explain, image }: the picture a known mistake draws (the
 // lab's pitfall programs, or a mistake variant of the solution). A failing student image that
 // is within tolerance.match of a mistake's image is diagnosed as that mistake.
 import { pixelDelta, silhouetteMask } from '../reference/errors.js';
-import { withDiagnosis } from './diagnosis.js';
+import { withDiagnosis, progressScore } from './diagnosis.js';
 
 export const DEFAULT_TOLERANCE = Object.freeze({
   pixel: 3,          // 8-bit levels a pixel may be off: float rounding, operation order, interpolation
+  neighbourhood: 1,  // 1: or off by more, but within `pixel` of a value the reference takes half a pixel away
   interior: 0.005,   // fraction of the interior that may be wrong
   silhouette: 0.05,  // fraction of the silhouette that may be wrong (coverage rounds either way there)
-  match: Object.freeze({ pixel: 4, fraction: 0.01 }), // how close to a mistake's picture is "that mistake"
+  // How close to a mistake's picture is "that mistake": within `pixel` on all but `fraction` of the
+  // surface, leaving at most `unexplained` of the student's wrong pixels unexplained.
+  match: Object.freeze({ pixel: 4, fraction: 0.01, unexplained: 0.1 }),
 });
 
 /** The tolerance with `t`'s fields over the defaults (match merged too). */
@@ -96,8 +104,30 @@ function summarize(delta, mask, wrong) {
   return { pixels, wrong: bad, max, mean: pixels ? sum / pixels : 0, p99 };
 }
 
+// Whether the student's colour at pixel k lies within `tol` of the values the reference takes
+// up to half a pixel away (between its own value and the midpoints to its covered 4-neighbours),
+// channel by channel, with `radius` 1 (0: no such allowance). Float differences of the same
+// formula in another form (normalizing before interpolating, another order of operations)
+// move a steep highlight by a fraction of a pixel, and such a pixel is right.
+function nearNeighbour(S, R, rc, width, height, k, tol, radius) {
+  if (radius < 1) return false;
+  const x = k % width, y = (k - x) / width, o = k * 4;
+  const around = [x > 0 ? k - 1 : -1, x < width - 1 ? k + 1 : -1, y > 0 ? k - width : -1, y < height - 1 ? k + width : -1];
+  for (let c = 0; c < 3; c++) {
+    let lo = R[o + c], hi = lo;
+    for (const j of around) {
+      if (j < 0 || rc[j] !== 1) continue;
+      const mid = (R[o + c] + R[j * 4 + c]) / 2;
+      if (mid < lo) lo = mid;
+      if (mid > hi) hi = mid;
+    }
+    if (S[o + c] < lo - tol || S[o + c] > hi + tol) return false;
+  }
+  return true;
+}
+
 // The per-pixel comparison both the grade and a mistake match use.
-function compare(student, reference, studentCoverage, pixelTolerance, edge) {
+function compare(student, reference, studentCoverage, pixelTolerance, edge, radius = 0) {
   const n = reference.width * reference.height;
   const delta = pixelDelta(student, reference);
   const rc = reference.coverage;
@@ -107,9 +137,17 @@ function compare(student, reference, studentCoverage, pixelTolerance, edge) {
     const r = rc[k] === 1, a = studentCoverage[k] === 1;
     if (!r && !a) continue;
     if (edge[k] || r !== a) silhouette[k] = 1; else interior[k] = 1;
-    if (r !== a) { wrong[k] = 1; if (r) uncovered++; else extra++; } else if (delta[k] > pixelTolerance) wrong[k] = 1;
+    if (r !== a) { wrong[k] = 1; if (r) uncovered++; else extra++; } else if (delta[k] > pixelTolerance && !(radius > 0 && nearNeighbour(student.data, reference.data, rc, reference.width, reference.height, k, pixelTolerance, radius))) wrong[k] = 1;
   }
   return { delta, interior, silhouette, wrong, uncovered, extra };
+}
+
+// Whether the student's picture is `other`'s (the starter's, a blank answer's) within tolerance.match.
+function within(student, sc, other, reference, t, edge) {
+  const same = compare(student, { ...other, coverage: coverageOf(other, reference) }, sc, t.match.pixel, edge);
+  let differ = 0, covered = 0;
+  for (let k = 0; k < same.wrong.length; k++) { if (same.interior[k] || same.silhouette[k]) covered++; if (same.wrong[k]) differ++; }
+  return differ <= t.match.fraction * Math.max(1, covered);
 }
 
 const passes = (m, t) => m.interior.wrong <= t.interior * m.interior.pixels && m.silhouette.wrong <= t.silhouette * m.silhouette.pixels;
@@ -154,7 +192,7 @@ function describeWhere(c, student, reference, depth) {
  * Grade one picture. Returns a plain, JSON-ready verdict:
  * { pass, score, reason, message, diagnosis, where, measures }.
  */
-export function gradeImages(student, reference, mistakes = [], { tolerance, partialCredit = true } = {}) {
+export function gradeImages(student, reference, mistakes = [], { tolerance, partialCredit = true, starter = null, blank = null } = {}) {
   const t = toleranceOf(tolerance);
   if (!reference.coverage) throw new Error('gradeImages: the reference has no coverage');
   if (student.width !== reference.width || student.height !== reference.height) {
@@ -166,7 +204,7 @@ export function gradeImages(student, reference, mistakes = [], { tolerance, part
   const { width, height } = reference;
   const edge = silhouetteMask(reference.coverage, width, height);
   const sc = coverageOf(student, reference);
-  const c = compare(student, reference, sc, t.pixel, edge);
+  const c = compare(student, reference, sc, t.pixel, edge, t.neighbourhood);
   const interior = summarize(c.delta, c.interior, c.wrong);
   const silhouette = summarize(c.delta, c.silhouette, c.wrong);
   const surface = interior.pixels + silhouette.pixels;
@@ -177,6 +215,19 @@ export function gradeImages(student, reference, mistakes = [], { tolerance, part
   };
   const pass = passes({ interior, silhouette }, t) && !(student.nonFinite > 0);
   const right = surface ? 1 - wrong / surface : 1;
+  // Progress from the starter, over every pixel either picture or the reference covers.
+  let starterWrong = 0, gained = 0, broken = 0, asStarter = false;
+  if (starter) {
+    const stc = compare(starter, reference, coverageOf(starter, reference), t.pixel, edge, t.neighbourhood);
+    for (let k = 0; k < stc.wrong.length; k++) {
+      if (stc.wrong[k]) { starterWrong++; if (!c.wrong[k]) gained++; } else if (c.wrong[k]) broken++;
+    }
+    asStarter = within(student, sc, starter, reference, t, edge);
+  } else {
+    starterWrong = surface; gained = surface - wrong;
+  }
+  measures.progress = { starterWrong, gained, broken };
+  const asBlank = !asStarter && Boolean(blank) && within(student, sc, blank, reference, t, edge);
 
   if (student.nonFinite > 0) {
     const at = student.firstNonFinite ? ` (the first at x = ${student.firstNonFinite[0]}, y = ${student.firstNonFinite[1]} from the top left)` : '';
@@ -195,16 +246,19 @@ export function gradeImages(student, reference, mistakes = [], { tolerance, part
   // The known mistakes whose pictures the student's matches: within tolerance.match of it, and
   // explaining (matching there too) nearly all of the pixels where the student is wrong.
   const matches = [];
+  let nearest = null;
   for (const m of mistakes) {
     if (!m.image) continue;
     const mc = compare(student, m.image.coverage ? m.image : { ...m.image, coverage: reference.coverage }, sc, t.match.pixel, edge);
     const mi = summarize(mc.delta, mc.interior, mc.wrong);
     const ms = summarize(mc.delta, mc.silhouette, mc.wrong);
     const fraction = (mi.wrong + ms.wrong) / Math.max(1, mi.pixels + ms.pixels);
-    if (fraction > t.match.fraction) continue;
     let unexplained = 0;
     for (let k = 0; k < c.wrong.length; k++) if (c.wrong[k] && mc.wrong[k]) unexplained++;
-    if (unexplained > 0.1 * wrong) continue;
+    // The nearest mistake (for the hint): the closest of those that explain most of the error.
+    if (unexplained <= 0.5 * wrong && (!nearest || fraction < nearest.fraction)) nearest = { id: m.id, fraction };
+    if (fraction > t.match.fraction) continue;
+    if (unexplained > t.match.unexplained * wrong) continue;
     const mean = (mi.mean * mi.pixels + ms.mean * ms.pixels) / Math.max(1, mi.pixels + ms.pixels);
     matches.push({ id: m.id, name: m.name, slide: m.slide ?? null, explain: m.explain ?? null, fraction, mean });
   }
@@ -219,10 +273,11 @@ export function gradeImages(student, reference, mistakes = [], { tolerance, part
   const what = `Wrong on ${pct(measures.wrongFraction)} of the surface (${wrong} of ${surface} pixels off by more than ${t.pixel}/255), ${where.text}.${coverageNote}${extraNote}`;
   return withDiagnosis({
     pass: false,
-    score: partialCredit ? Math.min(Math.floor(right * 100) / 100, 0.99) : 0,
+    score: partialCredit ? progressScore(gained, broken, starterWrong) : 0,
     reason: 'differs',
-    diagnosis: null, matches, where, measures, what,
-  }, matches[0] ?? null);
+    asStarter, asBlank, nearest,
+    diagnosis: null, matches: asStarter || asBlank ? [] : matches, where, measures, what,
+  }, asStarter || asBlank ? null : matches[0] ?? null);
 }
 
 /**
@@ -242,15 +297,15 @@ export function invisibleMistakes(reference, mistakes, { tolerance } = {}) {
 export function differenceImage(student, reference, { scale = 64, tolerance } = {}) {
   const t = toleranceOf(tolerance);
   const n = reference.width * reference.height;
-  const delta = pixelDelta(student, reference);
   const sc = coverageOf(student, reference);
   const rc = reference.coverage;
+  const { delta, wrong } = compare(student, reference, sc, t.pixel, new Uint8Array(n), t.neighbourhood);
   const data = new Uint8Array(n * 4);
   for (let k = 0; k < n; k++) {
     const o = k * 4;
     data[o + 3] = 255;
     if ((rc[k] === 1) !== (sc[k] === 1)) { data[o] = 40; data[o + 1] = 90; data[o + 2] = 255; continue; }
-    if (delta[k] <= t.pixel) {
+    if (!wrong[k]) {
       // Within tolerance: a faint grey where the surface is, so its shape stays visible.
       if (rc[k]) { data[o] = 24; data[o + 1] = 24; data[o + 2] = 24; }
       continue;

@@ -11,7 +11,7 @@
 // An item is right when each of its numbers is within tolerance.abs + tolerance.rel * |x| of the
 // reference's; NaN is never right (unless the reference is NaN too).
 
-import { withDiagnosis } from './diagnosis.js';
+import { withDiagnosis, progressScore } from './diagnosis.js';
 
 export const DEFAULT_VALUE_TOLERANCE = Object.freeze({ abs: 1e-5, rel: 1e-5, items: 0 });
 
@@ -44,7 +44,7 @@ export function sameValues(outcome, reference, tolerance) {
  * options.label(k): an item's name with what it was made from, for the example ("camera 3 (eye ...)");
  * options.short(k): its name alone, for the list of wrong ones ("camera 3"; default: label).
  */
-export function gradeValues(student, reference, mistakes = [], { tolerance, item = 1, label = (k) => `item ${k}`, short = label, partialCredit = true } = {}) {
+export function gradeValues(student, reference, mistakes = [], { tolerance, item = 1, label = (k) => `item ${k}`, short = label, partialCredit = true, starter = null } = {}) {
   const t = { ...DEFAULT_VALUE_TOLERANCE, ...tolerance };
   // The sandbox's own verdicts (a time limit, a crash, too much output) are failures whatever was expected.
   if (student.harness) return { pass: false, score: 0, reason: student.code ?? 'failed', diagnosis: null, message: student.error };
@@ -83,18 +83,37 @@ export function gradeValues(student, reference, mistakes = [], { tolerance, item
     }
     if (!ok) wrong.push(k);
   }
-  const measures = { items, wrong: wrong.length, nan };
+  // Progress from the starter's answer (none: as from one with every item wrong).
+  const okAt = (values, k) => { for (let j = k * item; j < (k + 1) * item; j++) if (!close(values[j], want[j], t)) return false; return true; };
+  const starterValues = Array.isArray(starter?.values) && starter.values.length === want.length ? starter.values : null;
+  const wrongSet = new Set(wrong);
+  let starterWrong = 0, gained = 0, broken = 0;
+  for (let k = 0; k < items; k++) {
+    if (!starterValues || !okAt(starterValues, k)) { starterWrong++; if (!wrongSet.has(k)) gained++; } else if (wrongSet.has(k)) broken++;
+  }
+  const asStarter = Boolean(starterValues) && matches_(got, starterValues, t);
+  const measures = { items, wrong: wrong.length, nan, progress: { starterWrong, gained, broken } };
   if (wrong.length <= t.items) {
     return { pass: true, score: 1, reason: null, diagnosis: null, measures, message: `all ${items} ${items === 1 ? 'result is' : 'results are'} right (within ${t.abs} + ${t.rel}·|x|)` };
   }
-  const matches = mistakes.filter((m) => m.outcome?.values && matches_(got, m.outcome.values, t)).map((m) => ({ id: m.id, name: m.name, slide: m.slide ?? null, explain: m.explain ?? null }));
+  const matches = asStarter ? [] : mistakes.filter((m) => m.outcome?.values && matches_(got, m.outcome.values, t)).map((m) => ({ id: m.id, name: m.name, slide: m.slide ?? null, explain: m.explain ?? null }));
+  // The mistake agreeing with the student on the most of the items it gets wrong (for the hint).
+  let nearest = null;
+  for (const m of mistakes) {
+    const mv = m.outcome?.values;
+    if (!mv || mv.length !== got.length) continue;
+    let agree = 0;
+    for (const k of wrong) { let ok = true; for (let j = k * item; j < (k + 1) * item; j++) if (!close(got[j], mv[j], t)) ok = false; if (ok) agree++; }
+    if (agree && (!nearest || agree > nearest.agree)) nearest = { id: m.id, agree };
+  }
   const first = wrong[0];
   const example = `${label(first)}: got ${vec(got.slice(first * item, (first + 1) * item))}, expected ${vec(want.slice(first * item, (first + 1) * item))}`;
   const what = `${wrong.length} of ${items} wrong (${listOf(wrong, short)}); ${example}${nan ? `. ${nan} number${nan === 1 ? ' is' : 's are'} NaN` : ''}.`;
   return withDiagnosis({
     pass: false,
-    score: partialCredit ? Math.min(Math.floor((1 - wrong.length / items) * 100) / 100, 0.99) : 0,
+    score: partialCredit ? progressScore(gained, broken, starterWrong) : 0,
     reason: 'differs',
+    asStarter, nearest,
     diagnosis: null, matches, measures, what,
   }, matches[0] ?? null);
 }
