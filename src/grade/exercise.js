@@ -9,7 +9,7 @@
 //   "kind": "glsl" | "js",
 //   "files": ["phong-reflection.glsl"],     what the student writes (names as under shaders/, or the JS module)
 //   "task": "...",                          what to write, in a few sentences
-//   "hints": ["..."],
+//   "hints": ["...", { "text": "...", "mistakes": ["id"], "where": ["rim"], "unwritten": true }],
 //   "points": 10,                           split evenly over the scenes (or cases)
 //   "partialCredit": true,                  a failing scene earns the fraction of it that is right
 //   "tolerance": { "pixel": 3, ... },       see src/grade/images.js (GLSL) or values.js (JS)
@@ -72,8 +72,37 @@ export function readExercise(raw, { id, source = `exercises/${id}/exercise.json`
     if (k === 'match') continue;
     if (typeof v !== 'number' || !(v >= 0)) fail(`tolerance.${k}`, `expected a number >= 0, got ${JSON.stringify(v)}`);
   }
-  const hints = raw.hints ?? [];
-  if (!Array.isArray(hints) || hints.some((h) => typeof h !== 'string')) fail('hints', 'expected a list of strings');
+  // A hint is its text, or { text, mistakes, where, unwritten, blank }: shown with a failing
+  // verdict whose answer is nearest one of `mistakes`, wrong mostly `where` (silhouette, rim,
+  // interior), still the starter's (`unwritten`), or one that gives nothing (`blank`: the region
+  // at 0, src/grade/core.js blankFiles); a plain hint is shown when no linked one fits.
+  const rawHints = raw.hints ?? [];
+  if (!Array.isArray(rawHints)) fail('hints', 'expected a list of hints (strings, or { "text", "mistakes", "where", "unwritten", "blank" })');
+  const mistakeIds = Array.isArray(raw.mistakes) ? raw.mistakes.map((m) => m?.id) : [];
+  const hintFor = rawHints.map((h, k) => {
+    const f = `hints[${k}]`;
+    if (typeof h === 'string') return {};
+    if (h === null || typeof h !== 'object' || Array.isArray(h)) fail(f, 'expected a string or { "text", "mistakes", "where", "unwritten", "blank" }');
+    for (const key of Object.keys(h)) if (!['text', 'mistakes', 'where', 'unwritten', 'blank'].includes(key)) fail(`${f}.${key}`, 'unknown key; allowed: text, mistakes, where, unwritten, blank');
+    text(h.text, `${f}.text`);
+    const out = {};
+    if (h.mistakes !== undefined) {
+      if (!Array.isArray(h.mistakes) || !h.mistakes.length) fail(`${f}.mistakes`, 'expected a list of mistake ids');
+      h.mistakes.forEach((id, j) => { if (!mistakeIds.includes(id)) fail(`${f}.mistakes[${j}]`, `no mistake "${id}" in this exercise (${mistakeIds.join(', ') || 'it has none'})`); });
+      out.mistakes = [...h.mistakes];
+    }
+    if (h.where !== undefined) {
+      if (!Array.isArray(h.where) || !h.where.length || h.where.some((w) => !['silhouette', 'rim', 'interior'].includes(w))) fail(`${f}.where`, 'expected a list of "silhouette", "rim", "interior"');
+      out.where = [...h.where];
+    }
+    for (const flag of ['unwritten', 'blank']) {
+      if (h[flag] === undefined) continue;
+      if (typeof h[flag] !== 'boolean') fail(`${f}.${flag}`, 'expected true or false');
+      if (h[flag]) out[flag] = true;
+    }
+    return out;
+  });
+  const hints = rawHints.map((h) => (typeof h === 'string' ? h : h.text));
 
   const out = {
     id,
@@ -83,7 +112,8 @@ export function readExercise(raw, { id, source = `exercises/${id}/exercise.json`
     kind,
     files: [...raw.files],
     task: text(raw.task, 'task'),
-    hints: [...hints],
+    hints,
+    hintFor,
     points,
     partialCredit: raw.partialCredit === undefined ? true : Boolean(raw.partialCredit),
     tolerance: { ...tolerance },

@@ -9,16 +9,11 @@
 
 const round2 = (x) => Math.round(x * 100) / 100;
 
-function testOutput(t, exercise) {
-  const v = t.verdict;
-  const lines = [v.pass ? `passed: ${v.message}` : v.message];
-  if (!v.pass && !v.diagnosis && exercise?.hints?.length && ['differs', 'mistake'].includes(v.reason)) lines.push(`Hint: ${exercise.hints[0]}`);
-  return lines.join('\n');
-}
+// The verdict's message holds the hint the core chose by what is wrong (src/grade/core.js).
+const testOutput = (t) => (t.verdict.pass ? `passed: ${t.verdict.message}` : t.verdict.message);
 
-/** results.json's object for `graded` (the batch grader's output), `exercises` for the hints. */
-export function gradescopeResults(graded, exercises = [], { executionTime } = {}) {
-  const byId = new Map(exercises.map((e) => [e.id, e]));
+/** results.json's object for `graded` (the batch grader's output; the exercises' list is not needed). */
+export function gradescopeResults(graded, _exercises = [], { executionTime } = {}) {
   const many = graded.length > 1;
   const tests = [];
   let number = 0;
@@ -32,14 +27,15 @@ export function gradescopeResults(graded, exercises = [], { executionTime } = {}
           score: t.score,
           max_score: t.max,
           status: t.pass ? 'passed' : 'failed',
-          output: testOutput(t, byId.get(ex.id)),
+          output: testOutput(t),
           visibility: 'visible',
         });
       }
     }
   }
-  const total = round2(tests.reduce((a, t) => a + t.score, 0));
-  const max = round2(tests.reduce((a, t) => a + t.max_score, 0));
+  // Totals round the sum of exact points (an exercise's `exact`), not a sum of rounded ones.
+  const total = round2(graded.reduce((a, s) => a + sum(s), 0));
+  const max = round2(graded.reduce((a, s) => a + sumMax(s), 0));
   const out = {
     score: total,
     output: many
@@ -54,8 +50,8 @@ export function gradescopeResults(graded, exercises = [], { executionTime } = {}
   return out;
 }
 
-const sum = (s) => s.exercises.reduce((a, e) => a + e.score, 0);
-const sumMax = (s) => s.exercises.reduce((a, e) => a + e.max, 0);
+const sum = (s) => s.exercises.reduce((a, e) => a + (e.exact ?? e.score), 0);
+const sumMax = (s) => s.exercises.reduce((a, e) => a + (e.exactMax ?? e.max), 0);
 
 const csvField = (v) => {
   const s = String(v);

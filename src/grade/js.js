@@ -7,7 +7,6 @@ import { lookAtInverse } from '../camera.js';
 import { caseCalls } from './cases.js';
 import { outcomeOf } from './outcome.js';
 import { gradeValues, sameValues } from './values.js';
-import { nameMistakes } from './diagnosis.js';
 
 /** The lab's own implementations: what a JS exercise's results are held against. */
 export const LAB_FUNCTIONS = Object.freeze({ faceNormals, vertexNormals, lookAtInverse });
@@ -70,18 +69,19 @@ export const notRun = (stopped) => ({ ...stopped, error: `not run: ${stopped.err
 export const stoppedIn = (ex, caseName) => `${ex.fn.name} on the case "${caseName}"`;
 
 /**
- * The verdicts of `ex`'s cases: `refs` { cases (from labCase), mistakes: [{ ...mistake,
- * outcomes }], invisible }, `studentOf(ci)` the student's outcome on case ci.
+ * The verdicts of `ex`'s cases (mistakes not yet named across cases): `refs` { cases (from
+ * labCase), starter (outcomes per case), mistakes: [{ ...mistake, outcomes }] }, `studentOf(ci)`
+ * the student's outcome on case ci.
  */
 export function caseVerdicts(ex, refs, studentOf) {
   // A function that throws on every input does not "throw where there is no answer".
   const answersSomewhere = refs.cases.some((c, ci) => c.expect !== 'throws' && studentOf(ci).error === undefined);
-  return nameMistakes(refs.cases.map((c, ci) => {
-    const student = studentOf(ci);
+  return refs.cases.map((c, ci) => {
+    const student = { ...studentOf(ci) };
     if (c.expect === 'throws' && !answersSomewhere && student.error !== undefined) student.throwsEverywhere = true;
     const mistakes = refs.mistakes.map((m) => ({ ...m, outcome: m.outcomes[ci] }));
     return c.expect === 'throws'
       ? gradeValues(student, { throws: true }, [], {})
-      : gradeValues(student, c.reference, mistakes, { tolerance: ex.tolerance, item: ex.fn.item, label: c.label, short: (k) => `${ex.fn.per} ${k}`, partialCredit: ex.partialCredit });
-  }), refs.invisible ?? []);
+      : gradeValues(student, c.reference, mistakes, { tolerance: ex.tolerance, item: ex.fn.item, label: c.label, short: (k) => `${ex.fn.per} ${k}`, partialCredit: ex.partialCredit, starter: refs.starter?.[ci] });
+  });
 }

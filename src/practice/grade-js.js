@@ -1,11 +1,11 @@
 // A JavaScript exercise graded in the page: the student's module runs in a dedicated Worker
 // (js-worker.js: no DOM, no page access, terminated at the time limit), their results are held
 // against the lab's own implementation (src/normals.js, src/camera.js) with the pure core's
-// gradeValues, and known mistakes are named across cases (diagnosis.js), as the batch grader
-// does (src/node/grade.js gradeJs), with the same rules (src/grade/js.js): a call that hangs is
-// charged to its case, and the calls after it are not run.
-import { JS_SIZE_LIMIT, labCase, concatOutcomes, invisibleCases, stoppedOutcome, notRun, stoppedIn, caseVerdicts } from '../grade/js.js';
-import { pointsEach } from '../grade/exercise.js';
+// gradeValues, and known mistakes are named across cases, by the grading core the batch grader
+// calls too (src/grade/core.js): a call that hangs is charged to its case, the function's calls
+// after it are not run.
+import { JS_SIZE_LIMIT } from '../grade/js.js';
+import { jsReferences, jsTests, jsCalls, perCase, runCalls, stoppedAt, failAll } from '../grade/core.js';
 
 /**
  * Run `modules` ({ file: text }) on `calls` in a fresh worker. Resolves { outcomes (per call,
@@ -37,48 +37,32 @@ export function runInWorker(modules, calls, { limitMs = 2000 } = {}) {
   });
 }
 
-/** The exercise's references: the lab's results per case, and each known mistake's. */
-export async function prepareJsReferences(ex) {
-  const cases = ex.cases.map((spec) => labCase(ex, spec));
-  const mistakes = [];
-  for (const m of ex.mistakes) {
-    const file = ex.files[0];
-    const flat = cases.flatMap((c, ci) => c.calls.map((args, k) => ({ ci, k, call: { file, name: ex.fn.name, args } })));
-    const run = await runInWorker(m.files, flat.map((x) => x.call), { limitMs: 20_000 });
-    if (run.failure) throw new Error(`the known mistake "${m.name}" did not run: ${run.failure.message}`);
-    const outcomes = cases.map((c, ci) => concatOutcomes(flat.map((x, i) => (x.ci === ci ? run.outcomes[i] : null)).filter(Boolean)));
-    mistakes.push({ ...m, outcomes });
-  }
-  return { cases, mistakes, invisible: invisibleCases(ex, cases, mistakes) };
-}
-
-function entry(name, max, verdict) {
-  return { name, score: Math.round(verdict.score * max * 100) / 100, max, pass: verdict.pass, verdict };
+/** The exercise's references (core.jsReferences), the starter and the mistakes run in workers. */
+export function prepareJsReferences(ex) {
+  return jsReferences(ex, (modules, calls) => runInWorker(modules, calls, { limitMs: 20_000 }));
 }
 
 /**
  * Grade the student's `files` on JS exercise `ex` with `refs` from prepareJsReferences:
- * { drawn: false, reason, message, messages: [{ line, message }], tests: [{ name, score, max, pass, verdict }] }.
+ * { drawn, reason, message, messages: [{ line, severity, message }], tests: [{ name, score, max, pass, verdict }] }.
  */
 export async function gradeJs(ex, refs, files, { limitMs = 2000 } = {}) {
   const file = ex.files[0];
-  const max = pointsEach(ex);
   const text = files[file];
-  const all = (reason, message) => ({ drawn: false, reason, message, messages: [], tests: refs.cases.map((c) => entry(c.spec.name, max, { pass: false, score: 0, reason, diagnosis: null, message })) });
+  const all = (reason, message) => ({ drawn: false, reason, message, messages: [], tests: failAll(ex, reason, message) });
   if (typeof text !== 'string') return all('missing', `no ${file}: this exercise grades ${file}`);
   const bytes = new TextEncoder().encode(text).length;
   if (bytes > JS_SIZE_LIMIT) return all('file', `${file} is ${bytes.toLocaleString('en-US')} bytes; a submitted file may have at most ${JS_SIZE_LIMIT.toLocaleString('en-US')}`);
-  const flat = refs.cases.flatMap((c, ci) => c.calls.map((args, k) => ({ ci, k, call: { file, name: ex.fn.name, args } })));
-  const run = await runInWorker({ [file]: text }, flat.map((x) => x.call), { limitMs });
-  const outcomes = run.outcomes.slice();
-  if (run.failure) {
-    const at = run.failure.call;
-    const culprit = at !== null && at !== undefined ? flat[at] : null;
-    const failed = stoppedOutcome(run.failure, culprit ? stoppedIn(ex, refs.cases[culprit.ci].spec.name) : `loading ${file}`);
-    flat.forEach((x, i) => { if (!outcomes[i]) outcomes[i] = i === at || !culprit ? failed : notRun(failed); });
-  }
-  const studentOf = (ci) => concatOutcomes(flat.map((x, i) => (x.ci === ci ? outcomes[i] : null)).filter(Boolean));
-  const verdicts = caseVerdicts(ex, refs, studentOf);
+  const calls = jsCalls(ex, refs.cases, file);
+  let failure = null;
+  const got = await runCalls(async (modules, some) => {
+    const run = await runInWorker(modules, some, { limitMs });
+    failure ??= run.failure;
+    return run;
+  }, { [file]: text }, calls, stoppedAt);
+  const each = perCase(ex, refs.cases, calls, got);
+  const tests = jsTests(ex, refs, (ci) => each[ci], { [file]: text });
+  const outcomes = calls.map((c) => got.get(c));
   const first = outcomes.find((o) => o?.structural) ?? null;
   // The editor marks each line an error names ("(at line N)": where it was thrown), once.
   const marks = new Map();
@@ -88,10 +72,10 @@ export async function gradeJs(ex, refs, files, { limitMs = 2000 } = {}) {
   }
   if (first && !marks.size) marks.set('top', { line: null, severity: 'error', message: first.error });
   return {
-    drawn: !run.failure && !first,
-    reason: run.failure ? (run.failure.kind === 'timeout' ? 'timeout' : run.failure.kind) : first ? 'threw' : null,
-    message: run.failure ? `${outcomes.find((o) => o?.harness)?.error ?? run.failure.message}` : first ? first.error : null,
+    drawn: !failure && !first,
+    reason: failure ? (failure.kind === 'timeout' ? 'timeout' : failure.kind) : first ? 'threw' : null,
+    message: failure ? `${outcomes.find((o) => o?.harness)?.error ?? failure.message}` : first ? first.error : null,
     messages: [...marks.values()],
-    tests: refs.cases.map((c, ci) => entry(c.spec.name, max, verdicts[ci])),
+    tests,
   };
 }

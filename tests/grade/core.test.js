@@ -8,7 +8,8 @@ import { findRegions, regionBody, replaceRegion, sameOutsideRegion } from '../..
 import { tagFiles, untag, explainLog, checkShaderFile } from '../../src/grade/glsl.js';
 import { readExercise } from '../../src/grade/exercise.js';
 import { caseCalls, seeded } from '../../src/grade/cases.js';
-import { gradesCsv } from '../../src/grade/gradescope.js';
+import { gradesCsv, gradescopeResults } from '../../src/grade/gradescope.js';
+import { entryOf, totalOf, hintOf } from '../../src/grade/core.js';
 
 const W = 32, H = 32;
 const BG = [20, 30, 60];
@@ -39,7 +40,8 @@ describe('gradeImages', () => {
   });
 
   it('fails one a level beyond it everywhere, saying where, by how much and which way', () => {
-    const v = gradeImages(plain(disc((x) => shade(x) + 4)), ref, [], { tolerance: { pixel: 3 } });
+    // neighbourhood 0: on this slope of 4 levels a pixel, 3 + half a pixel's 2 levels would allow +4 (see below).
+    const v = gradeImages(plain(disc((x) => shade(x) + 4)), ref, [], { tolerance: { pixel: 3, neighbourhood: 0 } });
     expect(v.pass).toBe(false);
     expect(v.score).toBeLessThan(0.05);
     expect(v.message).toMatch(/Wrong on 100% of the surface/);
@@ -191,5 +193,112 @@ describe('grades.csv', () => {
   it('quotes what needs quoting and keeps a name from becoming a formula', () => {
     const csv = gradesCsv([{ name: '=cmd|"x"', exercises: [{ id: 'a', score: 1, max: 2 }] }], [{ id: 'a' }]);
     expect(csv).toBe('submission,a,total,max\n"\'=cmd|""x""",1,1,2\n');
+  });
+});
+
+// The grading rule's edges, each pinned so that a change to it fails here.
+describe('the grading rule, pinned', () => {
+  const flat = (v) => disc(() => v);
+  const ZERO = { pixel: 0, interior: 0, silhouette: 0, neighbourhood: 0, match: { pixel: 0, fraction: 0, unexplained: 0 } };
+  // The covered pixels of the disc, in scan order.
+  const covered = [];
+  for (let k = 0; k < W * H; k++) if (flat(0).coverage[k]) covered.push(k);
+  const setPixels = (img, ks, v) => { const out = { ...img, data: img.data.slice() }; for (const k of ks) out.data.fill(v, k * 4, k * 4 + 3); return out; };
+
+  it('a perfect picture passes with every tolerance at 0', () => {
+    const r = disc(shade);
+    const v = gradeImages(plain(r), r, [], { tolerance: ZERO });
+    expect(v.pass).toBe(true);
+    expect(v.score).toBe(1);
+    expect(gradeImages(plain(setPixels(r, [covered[100]], 0)), r, [], { tolerance: ZERO }).pass).toBe(false);
+  });
+
+  it('a value the reference takes half a pixel away is right (neighbourhood 1), not with neighbourhood 0', () => {
+    const r = disc(shade); // 4 levels a pixel along x
+    const shifted = plain(disc((x) => shade(x + 0.5))); // 2 levels off, what a half-pixel shift gives
+    // A whole pixel's shift (4 levels) is more than half a pixel and the 1 level allowed.
+    expect(gradeImages(plain(disc((x) => shade(x + 1))), r, [], { tolerance: { pixel: 1 } }).measures.interior.wrong).toBeGreaterThan(300);
+    // (The outline's last pixel of each row has no neighbour as bright: the silhouette is not counted here.)
+    expect(gradeImages(shifted, r, [], { tolerance: { pixel: 1 } }).measures.interior.wrong).toBe(0);
+    expect(gradeImages(shifted, r, [], { tolerance: { pixel: 1, neighbourhood: 0 } }).measures.interior.wrong).toBeGreaterThan(300);
+    // On a flat surface there is no such value: 4 levels off is wrong either way.
+    expect(gradeImages(plain(flat(104)), flat(100), [], { tolerance: { pixel: 3 } }).pass).toBe(false);
+  });
+
+  it('partial credit is the progress from the starter, floored to hundredths: (gained - broken) / starter wrong', () => {
+    const r = flat(100);
+    // The starter is wrong on the first 300 covered pixels; the student gets 205 of them right
+    // and breaks 5 the starter had right: (205 - 5) / 300 = 0.6666…, floored 0.66 (rounded: 0.67).
+    const starter = setPixels(r, covered.slice(0, 300), 200);
+    const student = setPixels(setPixels(r, covered.slice(205, 300), 200), covered.slice(300, 305), 0);
+    const v = gradeImages(plain(student), r, [], { starter });
+    expect(v.measures.progress).toEqual({ starterWrong: 300, gained: 205, broken: 5 });
+    expect(v.score).toBe(0.66);
+    // Exactly 29 hundredths stays 0.29 (Math.floor(0.29 * 100) is 28).
+    const s29 = setPixels(r, covered.slice(29, 100), 200);
+    expect(gradeImages(plain(s29), r, [], { starter: setPixels(r, covered.slice(0, 100), 200) }).score).toBe(0.29);
+    // The untouched starter: 0, and said to be the starter's picture.
+    const same = gradeImages(plain(starter), r, [], { starter });
+    expect(same.score).toBe(0);
+    expect(same.asStarter).toBe(true);
+    // Breaking more than it gains is 0, never negative.
+    expect(gradeImages(plain(setPixels(r, covered.slice(0, 400), 200)), r, [], { starter }).score).toBe(0);
+  });
+
+  it('a mistake explains the error only while at most a tenth of the wrong pixels are left unexplained', () => {
+    const r = flat(100);
+    const student = setPixels(r, covered.slice(0, 20), 60); // 20 wrong pixels
+    const mistakeFor = (unexplained) => [{ id: 'm', name: 'the mistake', image: plain(setPixels(r, covered.slice(unexplained, 20), 60)) }];
+    expect(gradeImages(plain(student), r, mistakeFor(2)).diagnosis?.id).toBe('m'); // 2 of 20: at the limit
+    expect(gradeImages(plain(student), r, mistakeFor(3)).diagnosis).toBeNull(); // 3 of 20: just over it
+  });
+
+  it('JS partial credit: of the items the starter gets wrong, the share right, less those broken', () => {
+    const want = { values: [1, 0, 0, 0, 1, 0, 0, 0, 1] };
+    const starter = { values: [1, 0, 0, 0, 0, 0, 0, 0, 0] }; // item 0 right, items 1 and 2 wrong
+    expect(gradeValues({ values: [1, 0, 0, 0, 1, 0, 0, 0, 0] }, want, [], { item: 3, starter }).score).toBe(0.5);
+    expect(gradeValues({ values: [0, 0, 0, 0, 1, 0, 0, 0, 0] }, want, [], { item: 3, starter }).score).toBe(0); // 1 gained, 1 broken
+    const same = gradeValues(starter, want, [], { item: 3, starter });
+    expect(same.score).toBe(0);
+    expect(same.asStarter).toBe(true);
+  });
+
+  it('totals round the sum of exact points: 0.1 + 0.2 is 0.3, and three thirds of 10 are 10', () => {
+    const ex = { id: 'x', kind: 'glsl', points: 10, scenes: [{ name: 'a' }, { name: 'b' }, { name: 'c' }] };
+    const tests = ex.scenes.map((s) => entryOf(ex, s.name, { pass: true, score: 1 }));
+    expect(tests.map((t) => t.score)).toEqual([3.33, 3.33, 3.33]);
+    expect(totalOf(tests).score).toBe(10);
+    const sub = (parts) => ({ name: 's', exercises: parts.map(([id, e]) => ({ id, score: e, exact: e, max: 1, exactMax: 1, tests: [{ name: 'a', score: e, max: 1, pass: false, verdict: { message: '' } }] })) });
+    const results = gradescopeResults([sub([['a', 0.1], ['b', 0.2]])]);
+    expect(results.score).toBe(0.3);
+    expect(results.output).toMatch(/^0\.3 of 2 points/);
+    expect(gradesCsv([sub([['a', 0.1], ['b', 0.2]])], [{ id: 'a' }, { id: 'b' }]).split('\n')[1]).toBe('s,0.1,0.2,0.3,2');
+    const thirds = { name: 't', exercises: [{ id: 'x', ...totalOf(tests), tests }] };
+    expect(gradescopeResults([thirds]).score).toBe(10);
+  });
+});
+
+describe('the hint a failing verdict gets', () => {
+  const base = { title: 't', lecture: 'l', task: 'x', kind: 'js', files: ['normals.js'], function: { name: 'faceNormals', args: 'mesh', item: 3 }, cases: [{ name: 'c', generate: 'triangles', seed: 1 }], mistakes: [{ id: 'flip', name: 'flipped', variant: { 'normals.js': 'mistakes/flip.js' } }] };
+  const ex = readExercise({ ...base, hints: ['plain', { text: 'about flip', mistakes: ['flip'] }, { text: 'at the rim', where: ['rim'] }, { text: 'start here', unwritten: true }, { text: 'gives nothing', blank: true }] }, { id: 'h' });
+  const failing = (extra) => ({ pass: false, score: 0, reason: 'differs', diagnosis: null, ...extra });
+  it('is chosen by what is wrong: the nearest mistake, where, an unwritten region or a blank answer, else the plain one', () => {
+    expect(ex.hints).toEqual(['plain', 'about flip', 'at the rim', 'start here', 'gives nothing']);
+    expect(hintOf(ex, failing({ nearest: { id: 'flip' } }))).toBe('about flip');
+    expect(hintOf(ex, failing({ where: { region: 'rim' } }))).toBe('at the rim');
+    expect(hintOf(ex, failing({ reason: 'unwritten', asStarter: true }))).toBe('start here');
+    expect(hintOf(ex, failing({ asStarter: false, asBlank: true, nearest: { id: 'flip' } }))).toBe('gives nothing');
+    expect(hintOf(ex, failing({ asStarter: false, asBlank: false, nearest: { id: 'flip' } }))).toBe('about flip');
+    expect(hintOf(ex, failing({ where: { region: 'interior' } }))).toBe('plain');
+    // None where the verdict names the mistake (its explanation is there), passes, or did not run.
+    expect(hintOf(ex, failing({ diagnosis: { id: 'flip' } }))).toBeNull();
+    expect(hintOf(ex, { pass: true, score: 1 })).toBeNull();
+    expect(hintOf(ex, failing({ reason: 'compile' }))).toBeNull();
+  });
+  it("exercise.json's hints name their links' problems", () => {
+    expect(() => readExercise({ ...base, hints: [{ text: 'x', mistakes: ['nope'] }] }, { id: 'h' })).toThrow(/hints\[0\]\.mistakes\[0\]: no mistake "nope" in this exercise \(flip\)/);
+    expect(() => readExercise({ ...base, hints: [{ text: 'x', where: ['edge'] }] }, { id: 'h' })).toThrow(/hints\[0\]\.where: expected a list of "silhouette", "rim", "interior"/);
+    expect(() => readExercise({ ...base, hints: [{ txt: 'x' }] }, { id: 'h' })).toThrow(/hints\[0\]\.txt: unknown key/);
+    expect(() => readExercise({ ...base, hints: [7] }, { id: 'h' })).toThrow(/hints\[0\]: expected a string or/);
   });
 });
