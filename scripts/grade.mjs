@@ -1,5 +1,6 @@
 #!/usr/bin/env node
 // npm run grade -- --list
+// npm run grade -- --table [--exercises DIR]   the starter's, each mistake's and the solution's scores
 // npm run grade -- --exercise <id>|all SUBMISSION... [--out DIR] [--exercises DIR] [--timeout S] [--workers N]
 // Grades each submission (a folder holding the exercise's files, or a .json { "files": {...} })
 // and writes results.json (Gradescope's format), grades.csv and report.html into --out
@@ -11,6 +12,7 @@ import path from 'node:path';
 import { parseArgs } from 'node:util';
 
 const USAGE = `usage: npm run grade -- --list [--exercises DIR]
+       npm run grade -- --table [--exercises DIR] [--exercise <id>|all]
        npm run grade -- --exercise <id>|all SUBMISSION... [--out DIR] [--exercises DIR] [--timeout SECONDS] [--workers N] [--no-report] [--no-cache]
   SUBMISSION: a folder with the files the exercise names (e.g. phong-reflection.glsl, normals.js),
               or a .json file { "files": { "<name>": "<text>" } }`;
@@ -25,7 +27,7 @@ try {
   args = parseArgs({
     allowPositionals: true,
     options: {
-      list: { type: 'boolean' }, exercise: { type: 'string' }, exercises: { type: 'string' },
+      list: { type: 'boolean' }, table: { type: 'boolean' }, exercise: { type: 'string' }, exercises: { type: 'string' },
       out: { type: 'string', default: 'grades' }, timeout: { type: 'string', default: '10' },
       workers: { type: 'string' }, driver: { type: 'string', default: 'softpipe' },
       'no-report': { type: 'boolean' }, 'no-cache': { type: 'boolean' }, quiet: { type: 'boolean' }, help: { type: 'boolean', short: 'h' },
@@ -36,8 +38,8 @@ try {
 }
 const o = args.values;
 if (o.help) { process.stdout.write(`${USAGE}\n`); process.exit(0); }
-if (!o.list && !o.exercise) fail(`--list or --exercise is required\n${USAGE}`);
-if (o.exercise && !args.positionals.length) fail(`--exercise needs at least one SUBMISSION folder\n${USAGE}`);
+if (!o.list && !o.table && !o.exercise) fail(`--list, --table or --exercise is required\n${USAGE}`);
+if (o.exercise && !o.table && !args.positionals.length) fail(`--exercise needs at least one SUBMISSION folder\n${USAGE}`);
 const timeout = Number(o.timeout);
 if (!(timeout > 0 && timeout <= 600)) fail(`--timeout must be a number of seconds from 0 to 600, got "${o.timeout}"`);
 const workers = o.workers === undefined ? undefined : Number(o.workers);
@@ -60,7 +62,7 @@ if (o.list) {
   process.exit(0);
 }
 
-const chosen = o.exercise === 'all' ? exercises : exercises.filter((e) => e.id === o.exercise);
+const chosen = o.exercise === 'all' || (o.table && !o.exercise) ? exercises : exercises.filter((e) => e.id === o.exercise);
 if (!chosen.length) fail(`no exercise "${o.exercise}"; there are: ${exercises.map((e) => e.id).join(', ')} (or all)`);
 
 // headless-gl needs a display: without one, run again under xvfb-run -a (GLSL exercises only).
@@ -80,6 +82,16 @@ try {
   grader = await createGrader({ exercises: chosen, timeoutMs: timeout * 1000, workers, driver: o.driver, ...(o['no-cache'] ? { cacheDir: null } : {}) });
 } catch (err) {
   fail(err.message, 1);
+}
+if (o.table) {
+  // A markdown table: the untouched starter, each listed mistake and the solution, per exercise.
+  try {
+    const { scoreTableMarkdown } = await import('../src/grade/core.js');
+    process.stdout.write(scoreTableMarkdown(await grader.table()));
+  } finally {
+    grader.close();
+  }
+  process.exit(0);
 }
 try {
   const submissions = submissionsFrom(args.positionals);

@@ -38,7 +38,7 @@ export function nameMistakes(verdicts, passMatches = [], likeStarter = []) {
   const consistent = (id) => verdicts.every((v, k) => (v.pass ? (passMatches[k] ?? []).includes(id) : (v.matches ?? []).some((m) => m.id === id)));
   const distinct = (id) => verdicts.some((v, k) => !v.pass && !(likeStarter[k] ?? []).includes(id) && (v.matches ?? []).some((m) => m.id === id));
   return verdicts.map((v) => {
-    if (v.pass || !v.matches) return v;
+    if (v.pass || !v.matches || v.asStarter || v.asBlank) return v;
     const best = v.matches.find((m) => consistent(m.id) && distinct(m.id)) ?? null;
     return withDiagnosis(v, best);
   });

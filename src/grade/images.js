@@ -276,7 +276,7 @@ export function gradeImages(student, reference, mistakes = [], { tolerance, part
     score: partialCredit ? progressScore(gained, broken, starterWrong) : 0,
     reason: 'differs',
     asStarter, asBlank, nearest,
-    diagnosis: null, matches: asStarter || asBlank ? [] : matches, where, measures, what,
+    diagnosis: null, matches, where, measures, what,
   }, asStarter || asBlank ? null : matches[0] ?? null);
 }
 

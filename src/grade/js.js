@@ -80,8 +80,12 @@ export function caseVerdicts(ex, refs, studentOf) {
     const student = { ...studentOf(ci) };
     if (c.expect === 'throws' && !answersSomewhere && student.error !== undefined) student.throwsEverywhere = true;
     const mistakes = refs.mistakes.map((m) => ({ ...m, outcome: m.outcomes[ci] }));
-    return c.expect === 'throws'
-      ? gradeValues(student, { throws: true }, [], {})
-      : gradeValues(student, c.reference, mistakes, { tolerance: ex.tolerance, item: ex.fn.item, label: c.label, short: (k) => `${ex.fn.per} ${k}`, partialCredit: ex.partialCredit, starter: refs.starter?.[ci] });
+    if (c.expect === 'throws') {
+      const v = gradeValues(student, { throws: true }, [], {});
+      const starter = refs.starter?.[ci];
+      const same = starter && (starter.error !== undefined ? student.error !== undefined : sameValues(student, starter, ex.tolerance));
+      return v.pass || !same ? v : { ...v, asStarter: true, what: v.message };
+    }
+    return gradeValues(student, c.reference, mistakes, { tolerance: ex.tolerance, item: ex.fn.item, label: c.label, short: (k) => `${ex.fn.per} ${k}`, partialCredit: ex.partialCredit, starter: refs.starter?.[ci] });
   });
 }

@@ -96,7 +96,7 @@ export function gradeValues(student, reference, mistakes = [], { tolerance, item
   if (wrong.length <= t.items) {
     return { pass: true, score: 1, reason: null, diagnosis: null, measures, message: `all ${items} ${items === 1 ? 'result is' : 'results are'} right (within ${t.abs} + ${t.rel}·|x|)` };
   }
-  const matches = asStarter ? [] : mistakes.filter((m) => m.outcome?.values && matches_(got, m.outcome.values, t)).map((m) => ({ id: m.id, name: m.name, slide: m.slide ?? null, explain: m.explain ?? null }));
+  const matches = mistakes.filter((m) => m.outcome?.values && matches_(got, m.outcome.values, t)).map((m) => ({ id: m.id, name: m.name, slide: m.slide ?? null, explain: m.explain ?? null }));
   // The mistake agreeing with the student on the most of the items it gets wrong (for the hint).
   let nearest = null;
   for (const m of mistakes) {
@@ -115,5 +115,5 @@ export function gradeValues(student, reference, mistakes = [], { tolerance, item
     reason: 'differs',
     asStarter, nearest,
     diagnosis: null, matches, measures, what,
-  }, matches[0] ?? null);
+  }, asStarter ? null : matches[0] ?? null);
 }

@@ -14,6 +14,7 @@ import { gradeImages } from '../../src/grade/images.js';
 import { referenceImage } from '../../src/reference/index.js';
 import { loadMesh } from '../../src/mesh/load.js';
 import { withNormals } from '../../src/mesh/prepare.js';
+import { scoreTableMarkdown } from '../../src/grade/core.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const lab = (f) => readFileSync(path.join(root, 'shaders', f), 'utf8');
@@ -89,28 +90,67 @@ describe('every exercise', () => {
   });
 
   for (const ex of exercises) {
-    it(`${ex.id}: the solution scores full marks and the starter does not`, () => {
+    it(`${ex.id}: the solution scores full marks; the untouched starter 0 on every scene, not written yet, naming no mistake`, () => {
       const sol = exerciseOf(subs.find((s) => s.ex === ex.id && s.kind === 'solution'));
       expect(sol.score, sol.tests.map((t) => t.verdict.message).join('\n')).toBe(sol.max);
       const start = exerciseOf(subs.find((s) => s.ex === ex.id && s.kind === 'starter'));
-      expect(start.score).toBeLessThan(start.max);
+      for (const t of start.tests) {
+        expect(t.score, `${t.name}: ${t.verdict.message}`).toBe(0);
+        expect(t.pass).toBe(false);
+        expect(t.verdict.reason).toBe('unwritten');
+        expect(t.verdict.diagnosis).toBeNull();
+        expect(t.verdict.message).toMatch(new RegExp(`^Not written yet: the region "${ex.id}" is still the starter's`));
+        expect(t.verdict.message).not.toMatch(/known mistake/);
+      }
     });
   }
+
+  it('the starter fails every scene (case) but the few that need nothing from the region, and each exercise has one it fails', () => {
+    const passed = [];
+    for (const ex of exercises) {
+      const { starterPasses } = grader.references.get(ex.id);
+      expect(starterPasses.some((p) => !p), ex.id).toBe(true);
+      starterPasses.forEach((p, k) => { if (p) passed.push(`${ex.id} / ${ex.kind === 'glsl' ? ex.scenes[k].name : ex.cases[k].name}`); });
+    }
+    // Listed in docs/exercises.md "The grading rule": Rs = 0 is right where the light is behind.
+    expect(passed).toEqual(['specular / light behind the sphere']);
+  });
 });
+
+// Mistakes that draw what a blank answer draws (the starter's picture, or the region at 0)
+// wherever they show: no picture can tell them from any other answer that gives nothing, so
+// they are never named (docs/exercises.md says so, and which).
+const UNNAMED = ['specular/reflectSign', 'spot/axisReversed'];
 
 describe('known mistakes are scored below full and named', () => {
   for (const sub of subs.filter((s) => s.kind === 'mistake' || s.kind === 'pitfall')) {
-    it(`${sub.ex}: ${sub.kind === 'pitfall' ? `the lab's pitfall program ${sub.mistake.pitfall} as a student's file` : sub.mistake.id}`, () => {
+    it(`${sub.ex}: ${sub.kind === 'pitfall' ? `the lab's pitfall program ${sub.mistake.pitfall} as a student's file` : sub.mistake.id}${UNNAMED.includes(`${sub.ex}/${sub.mistake.id}`) ? ' (not named: a blank answer draws it)' : ''}`, () => {
       const e = exerciseOf(sub);
       const failing = e.tests.filter((t) => !t.pass);
       expect(failing.length, `every scene passed: ${sub.name}`).toBeGreaterThan(0);
       expect(e.score).toBeLessThan(e.max);
+      if (UNNAMED.includes(`${sub.ex}/${sub.mistake.id}`)) {
+        for (const t of e.tests) expect(t.verdict.diagnosis, t.verdict.message).toBeNull();
+        return;
+      }
       const named = failing.filter((t) => t.verdict.diagnosis?.name === sub.mistake.name);
       expect(named.length, failing.map((t) => t.verdict.message).join('\n')).toBeGreaterThan(0);
       expect(named[0].verdict.message).toContain(sub.mistake.name);
       if (sub.mistake.slide) expect(named[0].verdict.message).toContain(sub.mistake.slide);
     });
   }
+
+  it('exactly the UNNAMED mistakes draw a blank answer\'s picture on every scene where they show', () => {
+    const blankLike = [];
+    for (const ex of exercises) {
+      const ref = grader.references.get(ex.id);
+      for (const m of ref.mistakes) {
+        const shows = ref.cases ? ref.cases.map((_, k) => !ref.invisible[k].includes(m.id)) : ex.scenes.map((_, k) => !ref.invisible[k].includes(m.id));
+        if (shows.every((s, k) => !s || ref.likeStarter[k].includes(m.id))) blankLike.push(`${ex.id}/${m.id}`);
+      }
+    }
+    expect(blankLike).toEqual(UNNAMED);
+  });
 
   it('every mistake of every GLSL exercise shows on at least one of its scenes (its picture differs from the reference)', () => {
     for (const ex of exercises.filter((e) => e.kind === 'glsl')) {
@@ -150,5 +190,31 @@ describe("the grader's references", () => {
         expect(v.pass, `${ex.id} / ${s.name}: ${v.message}`).toBe(true);
       }
     }
+  });
+});
+
+describe('the score table (npm run grade -- --table)', () => {
+  const docs = readFileSync(path.join(root, 'docs', 'exercises.md'), 'utf8');
+  const between = (a, b) => { const i = docs.indexOf(a), j = docs.indexOf(b); return i >= 0 && j > i ? docs.slice(i + a.length, j) : ''; };
+  let rows;
+  beforeAll(async () => { rows = await grader.table(); }, 600_000);
+
+  it('each listed mistake scores below full, and above the untouched starter unless the docs say why it is worth no more', () => {
+    // "- `exercise/mistake`: why" lines in docs/exercises.md's list of such mistakes.
+    const listed = [...between('<!-- worth-nothing -->', '<!-- /worth-nothing -->').matchAll(/^- `([a-z-]+\/[A-Za-z]+)`: \S/gm)].map((m) => m[1]);
+    const atMost = [];
+    for (const r of rows) {
+      expect(r.starter, r.id).toBe(0);
+      expect(r.solution, r.id).toBe(r.max);
+      for (const m of r.mistakes) {
+        expect(m.score, `${r.id}/${m.id}`).toBeLessThan(r.max);
+        if (m.score <= r.starter) atMost.push(`${r.id}/${m.id}`);
+      }
+    }
+    expect(listed.sort()).toEqual(atMost.sort());
+  });
+
+  it('docs/exercises.md holds the table as the command prints it', () => {
+    expect(between('<!-- score-table -->\n', '<!-- /score-table -->')).toBe(scoreTableMarkdown(rows));
   });
 });
