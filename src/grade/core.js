@@ -212,14 +212,20 @@ export async function jsReferences(ex, runJs) {
   } catch (err) {
     throw new Error(`exercise ${ex.id}${/^case /.test(err.message) ? ', ' : ': '}${err.message}`);
   }
-  const runOf = async (files, what) => {
-    const calls = jsCalls(ex, cases);
-    const outcomes = await runCalls(runJs, files, calls);
-    const bad = [...outcomes.values()].find((o) => o.harness);
-    if (bad) throw new Error(`exercise ${ex.id}: ${what} did not run: ${bad.error}`);
-    return perCase(ex, cases, calls, outcomes);
-  };
-  const [starter, ...outcomes] = await Promise.all([runOf(ex.starter, 'the starter'), ...ex.mistakes.map((m) => runOf(m.files, `the known mistake "${m.name}"`))]);
+  // The starter and every mistake in one run, each module under a folder of its own (no
+  // mistake id begins with _).
+  const who = [{ key: '_starter', files: ex.starter, what: 'the starter' }, ...ex.mistakes.map((m) => ({ key: m.id, files: m.files, what: `the known mistake "${m.name}"` }))];
+  const modules = {};
+  const calls = who.map((w) => {
+    for (const [f, text] of Object.entries(w.files)) modules[`${w.key}/${f}`] = text;
+    return jsCalls(ex, cases, `${w.key}/${ex.files[0]}`);
+  });
+  const got = await runCalls(runJs, modules, calls.flat());
+  const [starter, ...outcomes] = who.map((w, j) => {
+    const bad = calls[j].map((c) => got.get(c)).find((o) => o.harness);
+    if (bad) throw new Error(`exercise ${ex.id}: ${w.what} did not run: ${bad.error}`);
+    return perCase(ex, cases, calls[j], got);
+  });
   const mistakes = ex.mistakes.map((m, j) => ({ ...m, outcomes: outcomes[j] }));
   return { cases, starter, mistakes, ...jsIndexes(ex, cases, starter, mistakes) };
 }

@@ -142,6 +142,16 @@ function compare(student, reference, studentCoverage, pixelTolerance, edge, radi
   return { delta, interior, silhouette, wrong, uncovered, extra };
 }
 
+// The starter's wrong pixels on a scene, the same for every answer: kept with the starter's picture.
+const starterMasks = new WeakMap();
+function starterWrongMask(starter, reference, t, edge) {
+  const kept = starterMasks.get(starter);
+  if (kept && kept.reference === reference && kept.pixel === t.pixel && kept.neighbourhood === t.neighbourhood) return kept.wrong;
+  const { wrong } = compare(starter, reference, coverageOf(starter, reference), t.pixel, edge, t.neighbourhood);
+  starterMasks.set(starter, { reference, pixel: t.pixel, neighbourhood: t.neighbourhood, wrong });
+  return wrong;
+}
+
 // Whether the student's picture is `other`'s (the starter's, a blank answer's) within tolerance.match.
 function within(student, sc, other, reference, t, edge) {
   const same = compare(student, { ...other, coverage: coverageOf(other, reference) }, sc, t.match.pixel, edge);
@@ -215,20 +225,6 @@ export function gradeImages(student, reference, mistakes = [], { tolerance, part
   };
   const pass = passes({ interior, silhouette }, t) && !(student.nonFinite > 0);
   const right = surface ? 1 - wrong / surface : 1;
-  // Progress from the starter, over every pixel either picture or the reference covers.
-  let starterWrong = 0, gained = 0, broken = 0, asStarter = false;
-  if (starter) {
-    const stc = compare(starter, reference, coverageOf(starter, reference), t.pixel, edge, t.neighbourhood);
-    for (let k = 0; k < stc.wrong.length; k++) {
-      if (stc.wrong[k]) { starterWrong++; if (!c.wrong[k]) gained++; } else if (c.wrong[k]) broken++;
-    }
-    asStarter = within(student, sc, starter, reference, t, edge);
-  } else {
-    starterWrong = surface; gained = surface - wrong;
-  }
-  measures.progress = { starterWrong, gained, broken };
-  const asBlank = !asStarter && Boolean(blank) && within(student, sc, blank, reference, t, edge);
-
   if (student.nonFinite > 0) {
     const at = student.firstNonFinite ? ` (the first at x = ${student.firstNonFinite[0]}, y = ${student.firstNonFinite[1]} from the top left)` : '';
     return {
@@ -242,6 +238,20 @@ export function gradeImages(student, reference, mistakes = [], { tolerance, part
       message: `matches the reference: ${pct(right)} of the surface within ${t.pixel}/255`,
     };
   }
+
+  // A failing scene: its progress from the starter, over every pixel either picture or the reference covers.
+  let starterWrong = 0, gained = 0, broken = 0, asStarter = false;
+  if (starter) {
+    const sw = starterWrongMask(starter, reference, t, edge);
+    for (let k = 0; k < sw.length; k++) {
+      if (sw[k]) { starterWrong++; if (!c.wrong[k]) gained++; } else if (c.wrong[k]) broken++;
+    }
+    asStarter = within(student, sc, starter, reference, t, edge);
+  } else {
+    starterWrong = surface; gained = surface - wrong;
+  }
+  measures.progress = { starterWrong, gained, broken };
+  const asBlank = !asStarter && Boolean(blank) && within(student, sc, blank, reference, t, edge);
 
   // The known mistakes whose pictures the student's matches: within tolerance.match of it, and
   // explaining (matching there too) nearly all of the pixels where the student is wrong.

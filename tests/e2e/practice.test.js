@@ -270,8 +270,9 @@ describe('Practice page', () => {
     expect(Object.keys(doc.files)).toEqual(['phong-reflection.glsl']);
     expect(doc.files['phong-reflection.glsl']).toContain('m.kd * Id * costheta;');
     const shown = doc.page.score;
-    expect(shown).toBeGreaterThan(0);
-    expect(shown).toBeLessThan(10);
+    // noMax gains the lit side and breaks the side turned away: 0, no more than the untouched
+    // starter (docs/exercises.md, The grading rule); the batch must say the same, naming it.
+    expect(shown).toBe(0);
     const out = mkdtempSync(path.join(tmpdir(), 'shading-lab-practice-grades-'));
     const r = spawnSync(process.execPath, [path.join(ROOT, 'scripts', 'grade.mjs'), '--exercise', 'diffuse', file, '--out', out], { cwd: ROOT, encoding: 'utf8', timeout: 120_000 });
     expect(r.status, r.stderr).toBe(0);
