@@ -76,6 +76,7 @@ if (chosen.some((e) => e.kind === 'glsl') && !process.env.DISPLAY && !process.en
 
 const { createGrader, submissionsFrom } = await import('../src/node/grade.js');
 const { writeOutputs } = await import('../src/node/grade-report.js');
+const { totalOf, scoreTableMarkdown } = await import('../src/grade/core.js');
 const t0 = performance.now();
 let grader;
 try {
@@ -86,7 +87,6 @@ try {
 if (o.table) {
   // A markdown table: the untouched starter, each listed mistake and the solution, per exercise.
   try {
-    const { scoreTableMarkdown } = await import('../src/grade/core.js');
     process.stdout.write(scoreTableMarkdown(await grader.table()));
   } finally {
     grader.close();
@@ -101,8 +101,7 @@ try {
   const out = path.resolve(o.out);
   await writeOutputs(out, graded, chosen, { executionTime: (performance.now() - t0) / 1000, report: !o['no-report'] });
   for (const s of graded) {
-    const score = Math.round(s.exercises.reduce((a, e) => a + e.score, 0) * 100) / 100;
-    const max = Math.round(s.exercises.reduce((a, e) => a + e.max, 0) * 100) / 100;
+    const { score, max } = totalOf(s.exercises);
     if (!o.quiet || graded.length <= 10) process.stdout.write(`${s.name}: ${score}/${max}\n`);
   }
   process.stdout.write(`grade: ${graded.length} submission${graded.length === 1 ? '' : 's'} in ${((performance.now() - t0) / 1000).toFixed(1)} s; wrote ${path.relative(process.cwd(), out) || '.'}/results.json, grades.csv${o['no-report'] ? '' : ', report.html'}\n`);

@@ -1,4 +1,4 @@
-// npm run grade as an instructor runs it: --list, then a batch written to --out as
+// npm run grade as an instructor runs it: --list, --table, then a batch written to --out as
 // results.json (validated against Gradescope's format with ajv), grades.csv and report.html;
 // exit 0 whatever the scores, the same results twice, nothing from a submission's name
 // reaching the page or a spreadsheet as markup or a formula.
@@ -50,6 +50,15 @@ describe('npm run grade', () => {
     expect(lines[0]).toMatch(/^diffuse\s+glsl\s+phong-reflection\.glsl/);
     expect(r.stdout).toMatch(/^face-normals\s+js\s+normals\.js/m);
     expect(r.stdout).toMatch(/^look-at-inverse\s+js\s+camera\.js/m);
+  });
+
+  it('--table prints the untouched starter, each listed mistake and the solution, per exercise', () => {
+    const r = grade('--table', '--exercise', 'spot');
+    expect(r.status, r.stderr).toBe(0);
+    const lines = r.stdout.trim().split('\n');
+    expect(lines[0]).toBe('| exercise | untouched starter | each listed mistake | solution |');
+    expect(lines).toHaveLength(3);
+    expect(lines[2]).toMatch(/^\| `spot` \| 0 \| noCutoff \d+(\.\d+)?; noExponent \d+(\.\d+)?; axisReversed \d+(\.\d+)? \| 10 \/ 10 \|$/);
   });
 
   it('exits 0 when grading ran, whatever the scores, and writes results.json, grades.csv and report.html', () => {
