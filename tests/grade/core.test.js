@@ -9,7 +9,7 @@ import { tagFiles, untag, explainLog, checkShaderFile } from '../../src/grade/gl
 import { readExercise } from '../../src/grade/exercise.js';
 import { caseCalls, seeded } from '../../src/grade/cases.js';
 import { gradesCsv, gradescopeResults } from '../../src/grade/gradescope.js';
-import { entryOf, totalOf, hintOf } from '../../src/grade/core.js';
+import { entryOf, totalOf, hintOf, blankFiles } from '../../src/grade/core.js';
 
 const W = 32, H = 32;
 const BG = [20, 30, 60];
@@ -300,5 +300,13 @@ describe('the hint a failing verdict gets', () => {
     expect(() => readExercise({ ...base, hints: [{ text: 'x', where: ['edge'] }] }, { id: 'h' })).toThrow(/hints\[0\]\.where: expected a list of "silhouette", "rim", "interior"/);
     expect(() => readExercise({ ...base, hints: [{ txt: 'x' }] }, { id: 'h' })).toThrow(/hints\[0\]\.txt: unknown key/);
     expect(() => readExercise({ ...base, hints: [7] }, { id: 'h' })).toThrow(/hints\[0\]: expected a string or/);
+  });
+});
+
+describe('a blank answer', () => {
+  it("is the starter with its region's decimal numbers at 0, comments and the rest of the file kept", () => {
+    const starter = 'float a = 1.5;\n// ---- YOUR CODE (x): f ----\n    float f = 1.0;  // TODO: 2.5 here\n    vec3 c = vec3(0.25, .5, 3.) * f + v2.x + float(k1);\n// ---- END OF YOUR CODE (x) ----\n';
+    const out = blankFiles({ id: 'x', starter: { 'a.glsl': starter } })['a.glsl'];
+    expect(out).toBe('float a = 1.5;\n// ---- YOUR CODE (x): f ----\n    float f = 0.0;  // TODO: 2.5 here\n    vec3 c = vec3(0.0, 0.0, 0.0) * f + v2.x + float(k1);\n// ---- END OF YOUR CODE (x) ----\n');
   });
 });
