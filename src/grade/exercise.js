@@ -11,7 +11,7 @@
 //   "task": "...",                          what to write, in a few sentences
 //   "hints": ["...", { "text": "...", "mistakes": ["id"], "where": ["rim"], "unwritten": true }],
 //   "points": 10,                           split evenly over the scenes (or cases)
-//   "partialCredit": true,                  a failing scene earns the fraction of it that is right
+//   "partialCredit": true,                  a failing scene earns its progress from the starter (src/grade/images.js)
 //   "tolerance": { "pixel": 3, ... },       see src/grade/images.js (GLSL) or values.js (JS)
 //   GLSL: "scenes": [{ "name", "why", "scene": { a scene file's JSON }, "width", "height" }]
 //   JS:   "function": { "name": "faceNormals", "args": "mesh" | "camera", "item": 3, "per": "triangle" },
@@ -40,7 +40,7 @@ function suggest(key, allowed) {
 
 /**
  * Check and complete an exercise.json object. `id` is its folder's name. Returns a new object
- * { id, title, order, lecture, kind, files, task, hints, points, partialCredit, tolerance,
+ * { id, title, order, lecture, kind, files, task, hints, hintFor, points, partialCredit, tolerance,
  *   scenes | (fn, cases), mistakes }.
  */
 export function readExercise(raw, { id, source = `exercises/${id}/exercise.json` } = {}) {
