@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // npm run grade -- --list
 // npm run grade -- --write-starters DIR [--exercise <id>|all]   what each student receives: DIR/<id>/<file>
+// npm run grade -- --table [--exercises DIR]   the starter's, each mistake's and the solution's scores
 // npm run grade -- --exercise <id>|all SUBMISSION... [--out DIR] [--exercises DIR] [--timeout S] [--workers N]
 // Grades each submission (a folder holding the exercise's files, or a .json { "files": {...} })
 // and writes results.json (Gradescope's format), grades.csv and report.html into --out
@@ -13,6 +14,7 @@ import { parseArgs } from 'node:util';
 
 const USAGE = `usage: npm run grade -- --list [--exercises DIR]
        npm run grade -- --write-starters DIR [--exercise <id>|all] [--exercises DIR]
+       npm run grade -- --table [--exercises DIR] [--exercise <id>|all]
        npm run grade -- --exercise <id>|all SUBMISSION... [--out DIR] [--exercises DIR] [--timeout SECONDS] [--workers N] [--no-report] [--no-cache]
   SUBMISSION: a folder with the files the exercise names (e.g. phong-reflection.glsl, normals.js),
               or a .json file { "files": { "<name>": "<text>" } }`;
@@ -27,7 +29,7 @@ try {
   args = parseArgs({
     allowPositionals: true,
     options: {
-      list: { type: 'boolean' }, 'write-starters': { type: 'string' }, exercise: { type: 'string' }, exercises: { type: 'string' },
+      list: { type: 'boolean' }, table: { type: 'boolean' }, 'write-starters': { type: 'string' }, exercise: { type: 'string' }, exercises: { type: 'string' },
       out: { type: 'string', default: 'grades' }, timeout: { type: 'string', default: '10' },
       workers: { type: 'string' }, driver: { type: 'string', default: 'softpipe' },
       'no-report': { type: 'boolean' }, 'no-cache': { type: 'boolean' }, quiet: { type: 'boolean' }, help: { type: 'boolean', short: 'h' },
@@ -38,8 +40,8 @@ try {
 }
 const o = args.values;
 if (o.help) { process.stdout.write(`${USAGE}\n`); process.exit(0); }
-if (!o.list && !o.exercise && !o['write-starters']) fail(`--list, --write-starters or --exercise is required\n${USAGE}`);
-if (o.exercise && !o['write-starters'] && !args.positionals.length) fail(`--exercise needs at least one SUBMISSION folder\n${USAGE}`);
+if (!o.list && !o.table && !o.exercise && !o['write-starters']) fail(`--list, --table, --write-starters or --exercise is required\n${USAGE}`);
+if (o.exercise && !o.table && !o['write-starters'] && !args.positionals.length) fail(`--exercise needs at least one SUBMISSION folder\n${USAGE}`);
 const timeout = Number(o.timeout);
 if (!(timeout > 0 && timeout <= 600)) fail(`--timeout must be a number of seconds from 0 to 600, got "${o.timeout}"`);
 const workers = o.workers === undefined ? undefined : Number(o.workers);
@@ -62,7 +64,7 @@ if (o.list) {
   process.exit(0);
 }
 
-const chosen = o.exercise === 'all' || (o['write-starters'] && !o.exercise) ? exercises : exercises.filter((e) => e.id === o.exercise);
+const chosen = o.exercise === 'all' || ((o.table || o['write-starters']) && !o.exercise) ? exercises : exercises.filter((e) => e.id === o.exercise);
 if (!chosen.length) fail(`no exercise "${o.exercise}"; there are: ${exercises.map((e) => e.id).join(', ')} (or all)`);
 
 if (o['write-starters']) {
@@ -85,12 +87,22 @@ if (chosen.some((e) => e.kind === 'glsl') && !process.env.DISPLAY && !process.en
 const { createGrader } = await import('../src/node/grade.js');
 const { submissionsFrom } = await import('../src/node/grade-submission.js');
 const { writeOutputs } = await import('../src/node/grade-report.js');
+const { totalOf, scoreTableMarkdown } = await import('../src/grade/core.js');
 const t0 = performance.now();
 let grader;
 try {
   grader = await createGrader({ exercises: chosen, timeoutMs: timeout * 1000, workers, driver: o.driver, ...(o['no-cache'] ? { cacheDir: null } : {}) });
 } catch (err) {
   fail(err.message, 1);
+}
+if (o.table) {
+  // A markdown table: the untouched starter, each listed mistake and the solution, per exercise.
+  try {
+    process.stdout.write(scoreTableMarkdown(await grader.table()));
+  } finally {
+    grader.close();
+  }
+  process.exit(0);
 }
 try {
   const submissions = submissionsFrom(args.positionals);
@@ -100,8 +112,7 @@ try {
   const out = path.resolve(o.out);
   await writeOutputs(out, graded, chosen, { executionTime: (performance.now() - t0) / 1000, report: !o['no-report'], references: grader.references });
   for (const s of graded) {
-    const score = Math.round(s.exercises.reduce((a, e) => a + e.score, 0) * 100) / 100;
-    const max = Math.round(s.exercises.reduce((a, e) => a + e.max, 0) * 100) / 100;
+    const { score, max } = totalOf(s.exercises);
     if (!o.quiet || graded.length <= 10) process.stdout.write(`${s.name}: ${score}/${max}\n`);
   }
   process.stdout.write(`grade: ${graded.length} submission${graded.length === 1 ? '' : 's'} in ${((performance.now() - t0) / 1000).toFixed(1)} s; wrote ${path.relative(process.cwd(), out) || '.'}/results.json, grades.csv${o['no-report'] ? '' : ', report.html'}\n`);

@@ -26,13 +26,16 @@ const UNROLL_MARK = /^[ \t]*\/\/ @unroll\b/;
 
 /**
  * Tag every line of every file: returns { files: name -> tagged text, names: [name by index] }.
+ * `lineNumbers[name][k]`, where given, is the number line k+1 is tagged with (a spliced file's
+ * line as the student wrote it: exercise.js gradedFiles).
  */
-export function tagFiles(files) {
+export function tagFiles(files, lineNumbers = {}) {
   const names = Object.keys(files);
   const out = {};
   names.forEach((name, f) => {
     const lines = files[name].split('\n');
-    out[name] = lines.map((line, k) => (k > 0 && UNROLL_MARK.test(lines[k - 1])) || line === '' && k === lines.length - 1 ? line : `${line} //@@${f}.${k + 1}`).join('\n');
+    const at = (k) => lineNumbers[name]?.[k] ?? k + 1;
+    out[name] = lines.map((line, k) => (k > 0 && UNROLL_MARK.test(lines[k - 1])) || line === '' && k === lines.length - 1 ? line : `${line} //@@${f}.${at(k)}`).join('\n');
   });
   return { files: out, names };
 }
@@ -258,14 +261,14 @@ export function prepareShaderFile(name, text, { stage = null, limit = SHADER_SIZ
  * trusted, as they are), and all of them tagged (tagFiles). Returns { files, names } or
  * { rejected: { file, line, message } }.
  */
-export function prepareFiles(files, lab) {
+export function prepareFiles(files, lab, lines = {}) {
   const plain = {};
   for (const [name, text] of Object.entries(files)) {
     const r = prepareShaderFile(name, text, { stage: stageOf(name) });
     if (r.reason) return { rejected: { file: name, line: r.line, message: r.reason } };
     plain[name] = r.code;
   }
-  return tagFiles({ ...lab, ...plain });
+  return tagFiles({ ...lab, ...plain }, lines);
 }
 
 /** The stage of a shader file by its name: *.vert vertex, *.frag fragment, else null. */

@@ -123,18 +123,21 @@ export function createPool({ size = 2, timeoutMs = 10_000, memoryMb = 1024, driv
         outOfMemory(job);
         w.child.kill('SIGKILL');
       }, MEMORY_POLL_MS);
-      w.child.send({ id: job.id, files: job.files, scenes: job.scenes });
+      w.child.send({ id: job.id, files: job.files, lines: job.lines, scenes: job.scenes });
     }
   }
 
   for (let k = 0; k < size; k++) workers.push(spawn());
 
   return {
-    /** Draw `scenes` with the lab's shader files, `files` replacing those of the same names. */
-    render(files, scenes) {
+    /**
+     * Draw `scenes` with the lab's shader files, `files` replacing those of the same names;
+     * `lines` (optional, per file) the student's line number of each line, for the tags.
+     */
+    render(files, scenes, lines = {}) {
       if (closed) return Promise.reject(new Error('the pool is closed'));
       return new Promise((resolve, reject) => {
-        queue.push({ id: nextId++, files, scenes, resolve, reject });
+        queue.push({ id: nextId++, files, lines, scenes, resolve, reject });
         pump();
       });
     },

@@ -58,7 +58,7 @@ function draw(renderer, gpu, scene, { width, height, mode, pitfalls }) {
 
 async function run(job) {
   const t0 = performance.now();
-  const program = prepareFiles(job.files, SHADER_FILES);
+  const program = prepareFiles(job.files, SHADER_FILES, job.lines);
   if (program.rejected) return { error: { kind: 'rejected', ...program.rejected } };
   const renderer = createRenderer(gl, { files: program.files });
   try {

@@ -71,17 +71,18 @@ export function createRenderClient({ limitMs = 2000, onRestart } = {}) {
     ready: () => ready,
     /**
      * Draw `files` (name -> the student's text as written, over the lab's own: the worker makes
-     * it plain, checks and tags it) on `scenes`. `latest`: a job of the same kind waiting (not
+     * it plain, checks and tags it) on `scenes`; `lines` (per file, optional) the student's
+     * line number of each line, for the tags. `latest`: a job of the same kind waiting (not
      * started) is answered { superseded: true } and replaced by this one.
      */
-    render({ files = {}, scenes, limitMs: ms = limitMs, latest = null }) {
+    render({ files = {}, lines = {}, scenes, limitMs: ms = limitMs, latest = null }) {
       return new Promise((resolve) => {
         if (latest) {
           for (let k = queue.length - 1; k >= 0; k--) {
             if (queue[k].latest === latest) { queue[k].resolve({ superseded: true }); queue.splice(k, 1); }
           }
         }
-        queue.push({ job: { id: nextId++, files, scenes, limitMs: ms }, resolve, latest });
+        queue.push({ job: { id: nextId++, files, lines, scenes, limitMs: ms }, resolve, latest });
         pump();
       });
     },

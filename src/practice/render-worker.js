@@ -104,7 +104,7 @@ function guardedDraw(renderer, m, scene, opts, budget) {
 async function run(job) {
   const t0 = performance.now();
   const budget = { deadline: t0 + job.limitMs };
-  const program = prepareFiles(job.files, SHADER_FILES);
+  const program = prepareFiles(job.files, SHADER_FILES, job.lines);
   if (program.rejected) return { error: { kind: 'rejected', ...program.rejected } };
   const renderer = createRenderer(gl, { files: program.files });
   try {
