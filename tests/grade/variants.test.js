@@ -29,25 +29,26 @@ function variant(id, body, { before, at = 'void main()' } = {}) {
   return { [f]: text };
 }
 
+// The specular region's three blocks: the generic program's cos phi (the lab's benchmark, never
+// graded: left as the starter has it), r and cos phi, then Rs with its guard.
+const specular = (r, rs) => `  float cosphi = 0.0;\n// ---- NEXT BLOCK ----\n${r}\n// ---- NEXT BLOCK ----\n${rs}`;
+
 const FULL = [
   ['diffuse', 'clamp instead of max', variant('diffuse', '  vec3 Rd = m.kd * Id * clamp(costheta, 0.0, 1.0);')],
   ['diffuse', 'reordered, dot(n, i) again', variant('diffuse', '  vec3 Rd = max(dot(n, i), 0.0) * Id * m.kd;')],
   ['diffuse', 'other names, in two steps', variant('diffuse', '  float lambert = max(costheta, 0.0);\n  vec3 diffuseLight = Id * lambert;\n  vec3 Rd = m.kd * diffuseLight;')],
-  ['specular', 'reflect(-i, n)', variant('specular', `  vec3 r = reflect(-i, n);
-  float cosphi = USE_BLINN_PHONG ? blinnPhongCosPhi(n, i, v, h) : dot(r, v);
-  float costhetag0 = costheta > 0.0 ? 1.0 : 0.0;
+  ['specular', 'reflect(-i, n)', variant('specular', specular(`  vec3 r = reflect(-i, n);
+  float cosphi = dot(r, v);`, `  float costhetag0 = costheta > 0.0 ? 1.0 : 0.0;
   float shine = cosphi > 0.0 ? pow(cosphi, m.alpha) : 0.0;
-  vec3 Rs = m.ks * Is * shine * costhetag0;`)],
-  ['specular', '2.0 * dot(n, i) * n - i, normalized, with an if', variant('specular', `  vec3 r = normalize(2.0 * dot(n, i) * n - i);
-  float cosphi = USE_BLINN_PHONG ? blinnPhongCosPhi(n, i, v, h) : dot(v, r);
-  vec3 Rs = vec3(0.0);
+  vec3 Rs = m.ks * Is * shine * costhetag0;`))],
+  ['specular', '2.0 * dot(n, i) * n - i, normalized, with an if', variant('specular', specular(`  vec3 r = normalize(2.0 * dot(n, i) * n - i);
+  float cosphi = dot(v, r);`, `  vec3 Rs = vec3(0.0);
   if (costheta > 0.0 && cosphi > 0.0) {
     Rs = Is * m.ks * pow(cosphi, m.alpha);
-  }`)],
-  ['specular', 'max inside pow, step for the guard', variant('specular', `  vec3 reflected = 2.0 * costheta * n - i;
-  float cp = USE_BLINN_PHONG ? blinnPhongCosPhi(n, i, v, h) : dot(reflected, v);
-  vec3 Rs = m.ks * Is * pow(max(cp, 0.0), m.alpha) * step(0.0, costheta) * (cp > 0.0 ? 1.0 : 0.0);`)],
-  ['blinn-phong', 'max(dot(h, n), 0.0)', variant('blinn-phong', '  return max(dot(h, n), 0.0);')],
+  }`))],
+  ['specular', 'max inside pow, step for the guard', variant('specular', specular(`  vec3 reflected = 2.0 * costheta * n - i;
+  float cosphi = dot(reflected, v);`, `  vec3 Rs = m.ks * Is * pow(max(cosphi, 0.0), m.alpha) * step(0.0, costheta) * (cosphi > 0.0 ? 1.0 : 0.0);`))],
+  ['blinn-phong', 'max(dot(h, n), 0.0)', variant('blinn-phong', '  float cosphi = max(dot(h, n), 0.0);')],
   ['attenuation', '1.0 / (a + b d + c d²) written out', variant('attenuation', `  R += u_ambient * u_material.ka;
 // ---- NEXT BLOCK ----
     vec3 abc = u_pointLights[k].attenuation;
@@ -76,11 +77,10 @@ const FULL = [
 // Wrong answers that must not be named as a mistake they are not, and the hint each gets.
 const MISNAMED = [
   // r = (i · n) n − i: the factor 2 missing. Not reflect(i, n), which is −r.
-  ['specular', 'r without its factor 2', 'reflectSign', /Hint: Rs is still 0: the highlight needs r = 2 \(i · n\) n − i/, variant('specular', `  vec3 r = dot(i, n) * n - i;
-  float cosphi = USE_BLINN_PHONG ? blinnPhongCosPhi(n, i, v, h) : dot(r, v);
-  float costhetag0 = costheta > 0.0 ? 1.0 : 0.0;
+  ['specular', 'r without its factor 2', 'reflectSign', /Hint: Rs is still 0: the highlight needs r = 2 \(i · n\) n − i/, variant('specular', specular(`  vec3 r = dot(i, n) * n - i;
+  float cosphi = dot(r, v);`, `  float costhetag0 = costheta > 0.0 ? 1.0 : 0.0;
   float shine = cosphi > 0.0 ? pow(cosphi, m.alpha) : 0.0;
-  vec3 Rs = m.ks * Is * shine * costhetag0;`)],
+  vec3 Rs = m.ks * Is * shine * costhetag0;`))],
   // The cutoff compared as if cosCutoff were the angle in degrees: never true, so no light at all.
   ['spot', 'the cutoff compared in degrees', 'axisReversed', /Hint: cosCutoff is already the cosine of the cutoff angle/, variant('spot', `    float cosS = dot(u_spotLights[k].direction, -i);
     float f = cosS >= 20.0 ? pow(cosS, u_spotLights[k].exponent) : 0.0;`)],
