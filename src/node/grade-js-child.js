@@ -1,75 +1,26 @@
-// The sandbox's inside: runs one student's JavaScript modules on the grader's inputs. Started by
-// src/node/grade-sandbox.js under Node's permission model (it may read this file and nothing
-// else: no writes, no child processes, no worker threads) with a time and memory limit; a
-// student's code is a stranger's code on the instructor's machine.
+// The batch's sandbox thread: a worker_thread holding QuickJS's compiled WebAssembly, which runs
+// each submission's JavaScript in an isolate of its own (src/grade/isolate.js: the language and
+// nothing else, a memory cap, a deadline). The student's code never touches this thread's Node:
+// no process, require, import, file, socket or signal reaches into the isolate. It is a thread
+// and not a process, so it ends with the grader, whatever the grader dies of.
 //
-// It reads one JSON object from stdin: { modules: { file: source }, calls: [{ file, name, args }] },
-// imports each module from its text (a data: URL, so nothing is resolved on disk and the module
-// is an ES module wherever it lies), calls each function and writes one line per call to file
-// descriptor 3 (a pipe of its own: what the student's code prints goes to stdout, apart),
-// "@@<nonce> <json>", where json is { values } (NaN and the infinities as strings), { type }
-// (not a list of numbers) or { error, code }. The nonce arrives on stdin, so lines the student's
-// own code prints cannot pass for results; "@@<nonce> call k" before each call lets the parent say
-// which call hung. It imports only src/grade/outcome.js (what a result is, the page's rule too),
-// which imports nothing: the sandbox lets it read that file and its own script, nothing more.
-import { writeSync } from 'node:fs';
-import { outcomeOf, encodeNumber } from '../grade/outcome.js';
+// In: { id, modules, calls, timeoutMs, memoryMb }. Out: { id, load: file } and { id, call: k }
+// as it goes (so the parent still knows where it was if it has to terminate the thread), then
+// { id, result: { outcomes, failure } }.
+import { parentPort } from 'node:worker_threads';
+import { readFileSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { runIsolated } from '../grade/isolate.js';
 
-// Kept before any student code runs, which may replace the globals.
-const stringify = JSON.stringify;
-function write(text) {
-  const buf = Buffer.from(`${text}\n`);
-  for (let at = 0; at < buf.length;) {
-    try { at += writeSync(3, buf, at); } catch (err) { if (err.code !== 'EAGAIN') throw err; }
-  }
-}
-const TYPED = { Float32Array, Float64Array, Uint32Array, Uint16Array, Int32Array, Uint8Array };
+// Compiled once per thread; each run instantiates it afresh, with its own memory.
+const wasmModule = new WebAssembly.Module(readFileSync(createRequire(import.meta.url).resolve('@jitl/quickjs-wasmfile-release-sync/wasm')));
 
-function describeError(err) {
-  if (err === null || typeof err !== 'object') return { error: `threw ${typeof err === 'string' ? JSON.stringify(err.slice(0, 200)) : String(err)} (not an Error)` };
-  let message = String(err.message ?? err).slice(0, 500);
-  if (err.code === 'ERR_ACCESS_DENIED') message = `${message} (${err.permission ?? 'permission'}${err.resource ? `: ${err.resource}` : ''})`;
-  const at = /data:text\/javascript[^:]*:(\d+):(\d+)/.exec(String(err.stack ?? ''));
-  return { error: `${err.name ?? 'Error'}: ${message}${at ? ` (at line ${at[1]})` : ''}`, code: typeof err.code === 'string' ? err.code : undefined };
-}
-
-function decodeArg(a) {
-  if (a && typeof a === 'object' && typeof a.typed === 'string' && TYPED[a.typed]) return TYPED[a.typed].from(a.data);
-  return Array.isArray(a) ? a.map(decodeArg) : a;
-}
-
-let text = '';
-process.stdin.setEncoding('utf8');
-for await (const chunk of process.stdin) text += chunk;
-const { nonce, modules, calls } = JSON.parse(text);
-const say = (k, obj) => write(`@@${nonce} ${k} ${stringify(obj)}`);
-
-const loaded = {};
-for (const [file, source] of Object.entries(modules)) {
-  write(`@@${nonce} load ${stringify(file)}`);
-  try {
-    loaded[file] = { module: await import(`data:text/javascript;base64,${Buffer.from(source, 'utf8').toString('base64')}`) };
-  } catch (err) {
-    loaded[file] = { failure: describeError(err) };
-  }
-}
-for (let k = 0; k < calls.length; k++) {
-  const c = calls[k];
-  write(`@@${nonce} call ${k}`);
-  const m = loaded[c.file];
-  let out;
-  // structural: the function could not be called at all (never an answer, not even a throw).
-  if (!m) out = { error: `no module ${c.file}`, structural: true };
-  else if (m.failure) out = { ...m.failure, error: `${c.file} did not load: ${m.failure.error}`, structural: true };
-  else if (typeof m.module[c.name] !== 'function') out = { error: `${c.file} does not export a function named ${c.name} (export function ${c.name}(...) { ... })`, structural: true };
-  else {
-    try {
-      out = outcomeOf(m.module[c.name](...c.args.map(decodeArg)), encodeNumber);
-    } catch (err) {
-      out = describeError(err);
-    }
-  }
-  say(`result ${k}`, out);
-}
-write(`@@${nonce} done`);
-process.exit(0);
+parentPort.on('message', async ({ id, modules, calls, timeoutMs, memoryMb }) => {
+  const result = await runIsolated(wasmModule, modules, calls, {
+    timeoutMs, memoryMb,
+    onLoad: (file) => parentPort.postMessage({ id, load: file }),
+    onCall: (k) => parentPort.postMessage({ id, call: k }),
+  });
+  parentPort.postMessage({ id, result });
+});
+parentPort.postMessage({ ready: true });
