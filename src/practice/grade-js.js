@@ -31,9 +31,10 @@ export function runInWorker(modules, calls, { limitMs = 2000 } = {}) {
       if (typeof data.call === 'number') current = data.call;
       else if (typeof data.result === 'number') { outcomes[data.result] = data.outcome; current = null; }
       else if (data.done) finish(null);
+      else if (data.failure) finish(data.failure); // the isolate's own time or memory limit
     };
     worker.onerror = (e) => { e.preventDefault?.(); finish({ kind: 'crash', message: `stopped before it finished (${e.message || 'an error outside any call'})`, call: current }); };
-    worker.postMessage({ nonce, modules, calls });
+    worker.postMessage({ nonce, modules, calls, limitMs });
   });
 }
 
@@ -80,11 +81,11 @@ export async function gradeJs(ex, refs, files, { limitMs = 2000 } = {}) {
   const studentOf = (ci) => concatOutcomes(flat.map((x, i) => (x.ci === ci ? outcomes[i] : null)).filter(Boolean));
   const verdicts = caseVerdicts(ex, refs, studentOf);
   const first = outcomes.find((o) => o?.structural) ?? null;
-  // The editor marks each line an error names ("(at line N)": where it was thrown), once.
+  // The editor marks each place an error names ("(at line N, column C)": where it was thrown), once.
   const marks = new Map();
   for (const o of outcomes) {
-    const at = o?.error && /\(at line (\d+)\)/.exec(o.error);
-    if (at && !marks.has(at[1])) marks.set(at[1], { line: Number(at[1]), severity: 'error', message: o.error.replace(/^not run: /, '') });
+    const at = o?.error && /\(at line (\d+)(?:, column (\d+))?\)/.exec(o.error);
+    if (at && !marks.has(at[1])) marks.set(at[1], { line: Number(at[1]), column: at[2] ? Number(at[2]) : null, severity: 'error', message: o.error.replace(/^not run: /, '') });
   }
   if (first && !marks.size) marks.set('top', { line: null, severity: 'error', message: first.error });
   return {
