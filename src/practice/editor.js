@@ -5,7 +5,8 @@
 // Tab left to move the focus (keyboard users can leave the editor).
 //
 //   const ed = createEditor(parent, { text, language: 'glsl' | 'js', label, onChange });
-//   ed.text; ed.setText(t); ed.setMessages([{ line, severity, message }]); ed.destroy();
+//   ed.text; ed.setText(t); ed.setMessages([{ line, column?, severity, message }]); ed.reveal(line);
+//   ed.destroy();
 import { EditorView, keymap, lineNumbers, highlightActiveLineGutter, highlightSpecialChars, drawSelection, highlightActiveLine } from '@codemirror/view';
 import { EditorState } from '@codemirror/state';
 import { StreamLanguage, HighlightStyle, syntaxHighlighting, defaultHighlightStyle, bracketMatching, indentOnInput } from '@codemirror/language';
@@ -42,7 +43,9 @@ function readable(color) {
 const highlightStyle = HighlightStyle.define(defaultHighlightStyle.specs.map((spec) => ({ ...spec, color: readable(spec.color) })));
 
 const theme = EditorView.theme({
-  '&': { fontSize: '13px', backgroundColor: '#fdfdfb', color: '#1a1a1a', border: '1px solid #556', borderRadius: '4px' },
+  // A scroller of its own: opening at the student's region moves the code, not the page.
+  '&': { fontSize: '13px', backgroundColor: '#fdfdfb', color: '#1a1a1a', border: '1px solid #556', borderRadius: '4px', maxHeight: '70vh' },
+  '.cm-scroller': { overflow: 'auto' },
   '&.cm-focused': { outline: '2px solid #6cf', outlineOffset: '1px' },
   '.cm-scroller': { fontFamily: 'ui-monospace, SFMono-Regular, Menlo, Consolas, monospace', lineHeight: '1.45' },
   '.cm-content': { caretColor: '#000' },
@@ -81,17 +84,28 @@ export function createEditor(parent, { text, language = 'glsl', label = 'code', 
       silent = false;
     },
     /**
-     * Show messages as diagnostics: [{ line (1-based, or null: the top of the file), severity,
-     * message }]. Lines past the end go on the last line.
+     * Show messages as diagnostics: [{ line (1-based, or null: the top of the file), column
+     * (1-based, optional: the mark starts there), severity, message }]. Lines past the end go
+     * on the last line, columns past the end at its end.
      */
     setMessages(messages) {
       const doc = view.state.doc;
       const diagnostics = messages.map((m) => {
         const line = doc.line(Math.min(Math.max(m.line ?? 1, 1), doc.lines));
-        const from = line.from + (line.text.length - line.text.trimStart().length);
-        return { from, to: Math.max(line.to, from), severity: m.severity === 'warning' ? 'warning' : 'error', message: m.message };
+        const from = m.column ? line.from + Math.min(m.column - 1, line.length) : line.from + (line.text.length - line.text.trimStart().length);
+        const to = m.column ? Math.min(from + 1, line.to) : line.to;
+        return { from, to: Math.max(to, from), severity: m.severity === 'warning' ? 'warning' : 'error', message: m.message };
       });
       view.dispatch(setDiagnostics(view.state, diagnostics));
+    },
+    /** The cursor at the start of `line` (1-based), scrolled to near the editor's top (not the page's). */
+    reveal(lineNumber) {
+      const line = view.state.doc.line(Math.min(Math.max(lineNumber, 1), view.state.doc.lines));
+      view.dispatch({ selection: { anchor: line.from } });
+      view.requestMeasure({
+        read: () => view.lineBlockAt(line.from).top - 2 * view.defaultLineHeight,
+        write: (top) => { view.scrollDOM.scrollTop = Math.max(0, top); },
+      });
     },
     focus() { view.focus(); },
     destroy() { view.destroy(); },

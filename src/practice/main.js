@@ -8,6 +8,7 @@ import { createRenderClient } from './render-client.js';
 import { prepareReferences, gradeGlsl, totalOf } from './grade-glsl.js';
 import { prepareJsReferences, gradeJs } from './grade-js.js';
 import { createEditor } from './editor.js';
+import { findRegions } from '../grade/regions.js';
 import { loadWork, saveWork, clearWork } from './storage.js';
 import { submissionJson, download } from './submission.js';
 import { renderList, markCurrent, renderText, renderResults, renderPending, el } from './views.js';
@@ -53,6 +54,17 @@ function referencesOf(ex) {
   return r;
 }
 
+// The first line the student writes: the one after the exercise's "YOUR CODE" marker (or the
+// top, in a file whose markers the student has taken out or broken).
+function regionStart(fileText, id) {
+  try {
+    const region = findRegions(fileText).find((r) => r.id === id);
+    return region ? region.begin + 2 : 1;
+  } catch {
+    return 1;
+  }
+}
+
 const filesOf = (c) => Object.fromEntries(c.editors.map(({ file, editor }) => [file, editor.text]));
 
 function showSaved(problem) {
@@ -87,6 +99,7 @@ function open(id) {
       onChange: () => changed(c),
     });
     c.editors.push({ file, editor });
+    editor.reveal(regionStart(editor.text, ex.id));
   }
   lab.editors = c.editors.map((x) => x.editor);
   showSaved(null);

@@ -88,40 +88,44 @@ const fmt = (x) => String(Math.round(x * 100) / 100);
 /**
  * The results: `graded` is the latest verdict ({ drawn, reason, message, tests, total }),
  * `shown` the latest that drew pictures (the same when the text compiles; the last version that
- * compiled when it does not, shown dimmed under the current verdict).
+ * compiled when it does not, its pictures shown dimmed under the current verdict: the badges
+ * and scores on every card are the current version's, as the summary's are).
  */
 export function renderResults(section, ex, graded, shown) {
   const { score, max } = graded.total;
   const pass = graded.tests.every((t) => t.pass);
+  const stale = Boolean(shown && shown !== graded && shown.tests.some((t) => t.image));
   // Why it is not full: the whole file's reason (does not compile, time limit), or the first failing scene's.
   const reason = graded.reason ?? (pass ? 'pass' : graded.tests.find((t) => !t.pass).verdict.reason);
   const summary = el('div', { id: 'summary', class: `summary ${pass ? 'pass' : 'fail'}`, 'data-score': score, 'data-max': max, 'data-reason': reason },
     el('p', { class: 'total' }, el('span', { class: 'badge', text: pass ? 'Pass' : 'Not yet' }), ` ${fmt(score)} / ${fmt(max)} points`));
   if (!graded.drawn && graded.message) {
-    const title = { compile: 'Does not compile', rejected: 'Not accepted', timeout: 'Time limit', threw: 'Does not run', crash: 'Does not run' }[graded.reason] ?? 'Not graded';
+    const title = { compile: 'Does not compile', rejected: 'Not accepted', refused: 'Not accepted', timeout: 'Time limit', memory: 'Memory limit', threw: 'Does not run', crash: 'Does not run' }[graded.reason] ?? 'Not graded';
     summary.append(el('p', { class: 'failure-title' }, el('strong', { text: `${title}:` })), el('pre', { class: 'failure', text: graded.message }));
-    if (shown && shown !== graded && ex.kind === 'glsl') summary.append(el('p', { class: 'note', text: `The pictures below are your last version that drew (${fmt(shown.total.score)} / ${fmt(shown.total.max)}).` }));
+    if (stale) summary.append(el('p', { class: 'note', text: `The pictures below are your last version that drew (${fmt(shown.total.score)} / ${fmt(shown.total.max)}).` }));
   }
-  const cards = (shown ?? graded).tests.map((t, k) => {
-    const live = graded.tests[k];
-    const stale = shown && shown !== graded;
+  // Each card's badge and score are the current version's, as the summary's are; when that
+  // version did not draw, the pictures are the last version's that did, dimmed and said so.
+  const cards = graded.tests.map((live, k) => {
+    const drawn = stale ? shown.tests[k] : live;
     const why = ex.kind === 'glsl' ? ex.scenes[k].why : ex.cases[k].why;
-    const v = stale ? t.verdict : live.verdict;
-    const head = el('h3', {}, el('span', { class: 'name', text: t.name }), ' ',
-      el('span', { class: 'badge', text: (stale ? t.pass : live.pass) ? 'Pass' : 'Fail' }), ' ',
-      el('span', { class: 'score', text: `${fmt(stale ? t.score : live.score)} / ${fmt(t.max)}` }));
-    const pictures = t.image
+    const v = live.verdict;
+    const head = el('h3', {}, el('span', { class: 'name', text: live.name }), ' ',
+      el('span', { class: 'badge', text: live.pass ? 'Pass' : 'Fail' }), ' ',
+      el('span', { class: 'score', text: `${fmt(live.score)} / ${fmt(live.max)}` }));
+    const pictures = drawn?.image
       ? el('div', { class: 'pictures' },
-        picture(stale ? 'Yours (last that drew)' : 'Yours', t.image, `your picture of the scene "${t.name}"`),
-        picture('Reference', t.reference, `the reference picture of the scene "${t.name}" (the lab's shaders)`),
-        picture('Difference', differenceImage(t.image, t.reference, { tolerance: ex.tolerance }), `the difference map of the scene "${t.name}": black where right, red to yellow to white as the error grows, blue where one picture covers a pixel the other does not`))
+        picture(stale ? `Yours (last that drew: ${fmt(drawn.score)} / ${fmt(drawn.max)})` : 'Yours', drawn.image, `your picture of the scene "${live.name}"`),
+        picture('Reference', drawn.reference, `the reference picture of the scene "${live.name}" (the lab's shaders)`),
+        picture('Difference', differenceImage(drawn.image, drawn.reference, { tolerance: ex.tolerance }), `the difference map of the scene "${live.name}": black where right, red to yellow to white as the error grows, blue where one picture covers a pixel the other does not`))
       : null;
-    return el('article', { class: `scene ${(stale ? t.pass : live.pass) ? 'pass' : 'fail'}${stale ? ' stale' : ''}`, 'data-scene': k, 'data-pass': String(stale ? t.pass : live.pass), 'data-mistake': v.diagnosis?.id ?? null, 'aria-label': `scene ${t.name}` },
+    return el('article', { class: `scene ${live.pass ? 'pass' : 'fail'}${stale ? ' stale' : ''}`, 'data-scene': k, 'data-pass': String(live.pass), 'data-mistake': v.diagnosis?.id ?? null, 'aria-label': `scene ${live.name}` },
       head, why ? el('p', { class: 'why', text: why }) : null, pictures,
       el('div', { class: 'verdict' }, ...(stale ? [el('p', { class: 'message', text: 'Not drawn for the text now in the editor (see above).' })] : verdictBody(v))));
   });
   const legend = ex.kind === 'glsl' ? el('p', { class: 'legend', text: 'Difference map: black where right (grey: the surface, within tolerance), red → yellow → white as the error grows to 64/255, blue where only one picture covers the pixel.' }) : null;
-  section.replaceChildren(el('h2', { class: 'visually-hidden', text: 'Results' }), summary, ...cards, legend);
+  // replaceChildren writes a null as the text "null": only what there is.
+  section.replaceChildren(...[el('h2', { class: 'visually-hidden', text: 'Results' }), summary, ...cards, legend].filter(Boolean));
 }
 
 export function renderPending(section, text) {
