@@ -26,6 +26,8 @@ function startThread() {
     worker.once('exit', () => reject(new Error('the sandbox thread exited before it was ready')));
   });
   worker.ready.catch(() => {});
+  // A thread that ends while idle must not be handed the next run.
+  worker.once('exit', () => { const k = idle.indexOf(worker); if (k >= 0) idle.splice(k, 1); });
   return worker;
 }
 
