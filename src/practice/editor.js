@@ -43,9 +43,7 @@ function readable(color) {
 const highlightStyle = HighlightStyle.define(defaultHighlightStyle.specs.map((spec) => ({ ...spec, color: readable(spec.color) })));
 
 const theme = EditorView.theme({
-  // A scroller of its own: opening at the student's region moves the code, not the page.
-  '&': { fontSize: '13px', backgroundColor: '#fdfdfb', color: '#1a1a1a', border: '1px solid #556', borderRadius: '4px', maxHeight: '70vh' },
-  '.cm-scroller': { overflow: 'auto' },
+  '&': { fontSize: '13px', backgroundColor: '#fdfdfb', color: '#1a1a1a', border: '1px solid #556', borderRadius: '4px' },
   '&.cm-focused': { outline: '2px solid #6cf', outlineOffset: '1px' },
   '.cm-scroller': { fontFamily: 'ui-monospace, SFMono-Regular, Menlo, Consolas, monospace', lineHeight: '1.45' },
   '.cm-content': { caretColor: '#000' },
@@ -98,14 +96,14 @@ export function createEditor(parent, { text, language = 'glsl', label = 'code', 
       });
       view.dispatch(setDiagnostics(view.state, diagnostics));
     },
-    /** The cursor at the start of `line` (1-based), scrolled to near the editor's top (not the page's). */
+    /**
+     * The cursor at the start of `line` (1-based), scrolled into view. The editor is as tall as
+     * its text and the page scrolls it (the list and the verdicts beside it stay in place), only
+     * as far as it must.
+     */
     reveal(lineNumber) {
       const line = view.state.doc.line(Math.min(Math.max(lineNumber, 1), view.state.doc.lines));
-      view.dispatch({ selection: { anchor: line.from } });
-      view.requestMeasure({
-        read: () => view.lineBlockAt(line.from).top - 2 * view.defaultLineHeight,
-        write: (top) => { view.scrollDOM.scrollTop = Math.max(0, top); },
-      });
+      view.dispatch({ selection: { anchor: line.from }, effects: EditorView.scrollIntoView(line.from, { y: 'nearest', yMargin: 160 }) });
     },
     focus() { view.focus(); },
     destroy() { view.destroy(); },

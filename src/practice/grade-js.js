@@ -7,6 +7,8 @@
 import { JS_SIZE_LIMIT, labCase, concatOutcomes, invisibleCases, stoppedOutcome, notRun, stoppedIn, caseVerdicts } from '../grade/js.js';
 import { pointsEach } from '../grade/exercise.js';
 
+const STARTUP_MS = 15_000;
+
 /**
  * Run `modules` ({ file: text }) on `calls` in a fresh worker. Resolves { outcomes (per call,
  * undefined where it did not run), failure: null | { kind, message, call } }.
@@ -25,9 +27,13 @@ export function runInWorker(modules, calls, { limitMs = 2000 } = {}) {
       worker.terminate();
       resolve({ outcomes, failure });
     };
-    const timer = setTimeout(() => finish({ kind: 'timeout', message: `did not finish within ${limitMs / 1000} s and was stopped`, call: current }), limitMs);
+    const stop = () => finish({ kind: 'timeout', message: `did not finish within ${limitMs / 1000} s and was stopped`, call: current });
+    // The limit is the student's code's: it starts when the isolate is ready ({ load }), since
+    // compiling QuickJS in a fresh worker can take seconds on a loaded machine.
+    let timer = setTimeout(stop, limitMs + STARTUP_MS), started = false;
     worker.onmessage = ({ data }) => {
       if (!data || data.nonce !== nonce) return; // not the harness: the student's own postMessage
+      if (typeof data.load === 'string' && !started) { started = true; clearTimeout(timer); timer = setTimeout(stop, limitMs); }
       if (typeof data.call === 'number') current = data.call;
       else if (typeof data.result === 'number') { outcomes[data.result] = data.outcome; current = null; }
       else if (data.done) finish(null);

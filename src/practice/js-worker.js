@@ -5,6 +5,7 @@
 // counterpart of src/node/grade-js-child.js, with the same outcomes.
 //
 // In: { nonce, modules: { file: source }, calls: [{ file, name, args }], limitMs }. Out: { nonce,
+// load: file } before each module (the isolate is ready: the page's limit starts), { nonce,
 // call: k } before each call, { nonce, result: k, outcome } per call that ran, then { nonce,
 // done: true } or { nonce, failure: { kind, message, call, loading } } (a time or memory limit).
 // An outcome is { values } (NaN and the infinities as themselves), { type } or { error, ... }.
@@ -22,6 +23,7 @@ self.onmessage = async ({ data }) => {
   const { nonce, modules, calls, limitMs = 2000 } = data;
   const run = await runIsolated(await wasmModule, modules, calls, {
     timeoutMs: limitMs, memoryMb: MEMORY_MB,
+    onLoad: (file) => self.postMessage({ nonce, load: file }),
     onCall: (k) => self.postMessage({ nonce, call: k }),
   });
   run.outcomes.forEach((outcome, k) => { if (outcome) self.postMessage({ nonce, result: k, outcome }); });
