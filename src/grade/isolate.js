@@ -118,12 +118,13 @@ export async function runIsolated(wasmModule, modules, calls, { timeoutMs = 10_0
   });
   const ctx = runtime.newContext();
   let at = null, loading = null;
-  // A thrown value that is the run's end rather than the student's answer.
-  const stopped = (err, file) => {
-    if (late) return { kind: 'timeout', message: `did not finish within ${timeoutMs / 1000} s and was stopped` };
+  // A thrown value as { stop } (the run's end: a limit) or { thrown } (the student's answer).
+  const caught = (err, file) => {
+    if (late) return { stop: { kind: 'timeout', message: `did not finish within ${timeoutMs / 1000} s and was stopped` } };
     const d = describe(ctx, err, file);
-    if (d.name === 'InternalError' && /out of memory/.test(d.message)) return { kind: 'memory', message: `ran out of memory (its limit is ${memoryMb} MB) and was stopped` };
-    return null;
+    err.dispose();
+    if (d.name === 'InternalError' && /out of memory/.test(d.message)) return { stop: { kind: 'memory', message: `ran out of memory (its limit is ${memoryMb} MB) and was stopped` } };
+    return { thrown: d };
   };
   const body = () => {
     const h = ctx.evalCode(HARNESS, 'harness.js');
@@ -136,11 +137,9 @@ export async function runIsolated(wasmModule, modules, calls, { timeoutMs = 10_0
       refused = null;
       const r = ctx.evalCode(source, file, { type: 'module' });
       if (r.error) {
-        const stop = stopped(r.error, file);
-        if (stop) { r.error.dispose(); return { outcomes, failure: { ...stop, call: null, loading: file } }; }
-        const d = describe(ctx, r.error, file);
-        r.error.dispose();
-        loaded[file] = { failure: refused ? { error: d.message, code: 'ERR_ACCESS_DENIED' } : { error: d.error } };
+        const { stop, thrown } = caught(r.error, file);
+        if (stop) return { outcomes, failure: { ...stop, call: null, loading: file } };
+        loaded[file] = { failure: refused ? { error: thrown.message, code: 'ERR_ACCESS_DENIED' } : { error: thrown.error } };
       } else loaded[file] = { module: r.value };
     }
     loading = null;
@@ -159,11 +158,9 @@ export async function runIsolated(wasmModule, modules, calls, { timeoutMs = 10_0
         const r = ctx.callFunction(harness, ctx.undefined, fn, json);
         json.dispose();
         if (r.error) {
-          const stop = stopped(r.error, c.file);
-          if (stop) { r.error.dispose(); return { outcomes, failure: { ...stop, call: k, loading: null } }; }
-          const d = describe(ctx, r.error, c.file);
-          r.error.dispose();
-          outcomes[k] = { error: d.error };
+          const { stop, thrown } = caught(r.error, c.file);
+          if (stop) return { outcomes, failure: { ...stop, call: k, loading: null } };
+          outcomes[k] = { error: thrown.error };
           continue;
         }
         outcomes[k] = ctx.typeof(r.value) === 'string' ? { type: ctx.getString(r.value) } : { values: numbersOf(ctx, r.value) };
