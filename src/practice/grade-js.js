@@ -8,6 +8,8 @@ import { JS_SIZE_LIMIT } from '../grade/js.js';
 import { jsReferences, jsTests, jsCalls, perCase, runCalls, stoppedAt, failAll } from '../grade/core.js';
 import { gradedFiles } from '../grade/exercise.js';
 
+const STARTUP_MS = 15_000;
+
 /**
  * Run `modules` ({ file: text }) on `calls` in a fresh worker. Resolves { outcomes (per call,
  * undefined where it did not run), failure: null | { kind, message, call } }.
@@ -26,15 +28,20 @@ export function runInWorker(modules, calls, { limitMs = 2000 } = {}) {
       worker.terminate();
       resolve({ outcomes, failure });
     };
-    const timer = setTimeout(() => finish({ kind: 'timeout', message: `did not finish within ${limitMs / 1000} s and was stopped`, call: current }), limitMs);
+    const stop = () => finish({ kind: 'timeout', message: `did not finish within ${limitMs / 1000} s and was stopped`, call: current });
+    // The limit is the student's code's: it starts when the isolate is ready ({ load }), since
+    // compiling QuickJS in a fresh worker can take seconds on a loaded machine.
+    let timer = setTimeout(stop, limitMs + STARTUP_MS), started = false;
     worker.onmessage = ({ data }) => {
       if (!data || data.nonce !== nonce) return; // not the harness: the student's own postMessage
+      if (typeof data.load === 'string' && !started) { started = true; clearTimeout(timer); timer = setTimeout(stop, limitMs); }
       if (typeof data.call === 'number') current = data.call;
       else if (typeof data.result === 'number') { outcomes[data.result] = data.outcome; current = null; }
       else if (data.done) finish(null);
+      else if (data.failure) finish(data.failure); // the isolate's own time or memory limit
     };
     worker.onerror = (e) => { e.preventDefault?.(); finish({ kind: 'crash', message: `stopped before it finished (${e.message || 'an error outside any call'})`, call: current }); };
-    worker.postMessage({ nonce, modules, calls });
+    worker.postMessage({ nonce, modules, calls, limitMs });
   });
 }
 
@@ -68,11 +75,11 @@ export async function gradeJs(ex, refs, files, { limitMs = 2000 } = {}) {
   const tests = jsTests(ex, refs, (ci) => each[ci], { [file]: text });
   const outcomes = calls.map((c) => got.get(c));
   const first = outcomes.find((o) => o?.structural) ?? null;
-  // The editor marks each line an error names ("(at line N)": where it was thrown), once.
+  // The editor marks each place an error names ("(at line N, column C)": where it was thrown), once.
   const marks = new Map();
   for (const o of outcomes) {
-    const at = o?.error && /\(at line (\d+)\)/.exec(o.error);
-    if (at && !marks.has(at[1])) marks.set(at[1], { line: studentLine(Number(at[1])), severity: 'error', message: o.error.replace(/^not run: /, '') });
+    const at = o?.error && /\(at line (\d+)(?:, column (\d+))?\)/.exec(o.error);
+    if (at && !marks.has(at[1])) marks.set(at[1], { line: studentLine(Number(at[1])), column: at[2] ? Number(at[2]) : null, severity: 'error', message: o.error.replace(/^not run: /, '') });
   }
   if (first && !marks.size) marks.set('top', { line: null, severity: 'error', message: first.error });
   return {
