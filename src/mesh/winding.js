@@ -8,10 +8,11 @@
 // clockwise: a mesh whose V < 0 is inside-out. It does not depend on where the origin is (the
 // extra terms cancel over a closed surface); it is summed in float64 about the bounding box's
 // centre all the same, so that a model far from the origin loses no digits to cancellation.
-// Only a closed, consistently oriented mesh (isClosed) has an inside: an open one's V means
-// nothing, and neither does a V at the level of rounding (a closed sheet: two faces back to
-// back), so both are left alone.
+// Only a closed, consistently oriented surface has an inside: an open one's V means nothing,
+// and neither does a V at the level of rounding (a closed sheet: two faces back to back), so
+// both are left alone. Closed is judged on the surface, not the file's indices (closedSurface).
 import { isClosed } from './closed.js';
+import { weld } from './weld.js';
 import { boundingBox, boundingDiagonal } from './bounds.js';
 
 export const WINDINGS = Object.freeze(['auto', 'ccw', 'cw']);
@@ -41,6 +42,16 @@ export function flipCells(cells, out = new Uint32Array(cells.length)) {
 }
 
 /**
+ * Closed as a surface: isClosed once positions are welded (weld's default tolerance, so a pole
+ * written once per segment and a seam written twice, even sin(pi) apart, are one vertex) and
+ * the triangles that then repeat a vertex (zero area, as each pole quad's second half) are set
+ * aside. They add nothing to V; a real hole still leaves an edge without its twin.
+ */
+export function closedSurface({ positions, cells }) {
+  return isClosed(weld({ positions, cells }, { dropCollapsed: true }));
+}
+
+/**
  * The mesh turned counter-clockwise from outside, by `winding`:
  *   "auto" (default): a closed mesh with a negative signed volume is flipped, anything else
  *                     kept as it is;
@@ -48,12 +59,12 @@ export function flipCells(cells, out = new Uint32Array(cells.length)) {
  *   "cw":             the file is clockwise: every triangle flipped.
  * Returns { mesh, info }: mesh a new { ...mesh, cells } when flipped (positions shared; the
  * input is never changed), and info = { winding, closed, volume, flipped, warning } with
- * `volume` the signed volume as read (null when the mesh is open, so it has none) and
+ * `closed` closedSurface's answer, `volume` the signed volume as read (null when the mesh is open, so it has none) and
  * `warning` a { line: null, reason } for an inside-out mesh, or null.
  */
 export function orient(mesh, winding = 'auto') {
   if (!WINDINGS.includes(winding)) throw new RangeError(`orient: winding must be one of ${WINDINGS.join(', ')}, got ${winding}`);
-  const closed = isClosed(mesh);
+  const closed = closedSurface(mesh);
   let volume = null;
   let sign = 0; // -1 inside-out, +1 outward, 0 open or flat
   if (closed) {

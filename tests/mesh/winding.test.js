@@ -8,8 +8,14 @@ import { loadMesh } from '../../src/mesh/load.js';
 import { withNormals } from '../../src/mesh/prepare.js';
 import { formatOBJ } from '../../src/mesh/obj-write.js';
 import { readScene, SceneError } from '../../src/scene.js';
+import { createHeadlessContext, destroyHeadless } from '../../src/node/headless.js';
+import { renderScene } from '../../src/node/render.js';
+import { exportedSphere } from '../helpers/mesh.js';
+import { boundingDiagonal } from '../../src/mesh/bounds.js';
 
 const translated = ({ positions, cells }, t) => ({ positions: positions.map((x, i) => x + t[i % 3]), cells });
+// A tetrahedron's faces, counter-clockwise from outside for corners 0, x, y, z.
+const TETRA_CELLS = new Uint32Array([0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3]);
 const flipped = (m) => ({ ...m, cells: flipCells(m.cells) });
 
 // An OBJ text of `mesh` with every face written clockwise: (a, b, c) as (a, c, b).
@@ -77,6 +83,28 @@ describe('orient', () => {
     expect(orient(sheet).info).toMatchObject({ closed: true, volume: 0, flipped: false, warning: null });
   });
 
+  it('gives no sign to a closed flat mesh whose volume is rounding, either way round', () => {
+    // A tetrahedron squashed into a tilted plane far from the origin: closed and consistent,
+    // enclosing nothing, but its float32 corners are a little off the plane, so its volume is
+    // a few 1e-9, not zero; one of its two windings reads negative.
+    const u = [0.6, 0.8, 0], w = [-0.48, 0.36, 0.8], c = [3.3, -2.7, 1.9];
+    const flat = [[1, 0], [-0.5, 0.9], [-0.4, -0.8], [0.1, 0.05]];
+    const positions = new Float32Array(flat.flatMap(([a, b]) => [0, 1, 2].map((i) => c[i] + a * u[i] + b * w[i])));
+    const tetra = { positions, cells: TETRA_CELLS };
+    const d = boundingDiagonal(positions);
+    const volumes = [];
+    for (const m of [tetra, flipped(tetra)]) {
+      const { mesh, info } = orient(m);
+      volumes.push(info.volume);
+      // What this test is about: not zero, but far below any real enclosed volume (a billionth of d^3).
+      expect(info.volume).not.toBe(0);
+      expect(Math.abs(info.volume)).toBeLessThan(1e-9 * d * d * d);
+      expect(info).toMatchObject({ closed: true, flipped: false, warning: null });
+      expect(mesh).toBe(m);
+    }
+    expect(Math.min(...volumes)).toBeLessThan(0);
+  });
+
   it('refuses an unknown convention', () => {
     expect(WINDINGS).toEqual(['auto', 'ccw', 'cw']);
     expect(() => orient(cube(), 'left')).toThrow(/auto, ccw, cw/);
@@ -127,5 +155,66 @@ describe('mesh.winding on an OBJ file', () => {
     expect(cw.normalsSource).toBe('file');
     expect([...cw.cells]).toEqual([...ccw.cells]);
     expect(cw.normals).toEqual(ccw.normals);
+  });
+});
+
+// A UV sphere as exporters write it (each pole repeated per segment, the seam twice, a zero-area
+// triangle per pole quad; the south pole's copies a few 1e-17 apart, as sin(pi) leaves them):
+// closed once its positions are welded and its zero-area triangles set aside.
+describe('winding "auto" on a UV sphere with repeated pole vertices', () => {
+  const ccw = exportedSphere({ segments: 16, rings: 8 });
+  const cw = flipped(ccw);
+
+  it('is closed, kept counter-clockwise, and its clockwise twin is turned back with one warning', () => {
+    const a = orient(ccw), b = orient(cw);
+    expect(a.info).toMatchObject({ closed: true, flipped: false, warning: null });
+    expect(a.mesh).toBe(ccw);
+    expect(b.info).toMatchObject({ closed: true, flipped: true });
+    expect(b.info.volume).toBeCloseTo(-signedVolume(ccw), 12);
+    expect(b.info.warning.reason).toMatch(/^the mesh is closed and inside-out/);
+    expect([...b.mesh.cells]).toEqual([...ccw.cells]);
+  });
+
+  it('draws both windings byte for byte alike, headless, with one warning for the clockwise file', async () => {
+    const files = { 'ccw.obj': formatOBJ(ccw), 'cw.obj': formatOBJ(cw) };
+    const readText = async (p) => files[p];
+    const scene = (obj, shading) => readScene({
+      mesh: { obj }, camera: { eye: [0.8, 1.6, 2.6], at: [0, 0, 0], up: [0, 1, 0] },
+      lights: [{ type: 'point', position: [2, 3, 2] }], shading,
+    });
+    const SIZE = 64;
+    const gl = createHeadlessContext(SIZE, SIZE);
+    try {
+      for (const shading of ['flat', 'gouraud', 'phong']) {
+        const [A, B] = [scene('ccw.obj', shading), scene('cw.obj', shading)];
+        const meshA = withNormals(await loadMesh(A.mesh, { readText }), A.normals);
+        const meshB = withNormals(await loadMesh(B.mesh, { readText }), B.normals);
+        expect(meshA.warnings.filter((w) => /inside-out/.test(w.reason))).toEqual([]);
+        expect(meshB.warnings.filter((w) => /inside-out/.test(w.reason))).toHaveLength(1);
+        expect(meshB.winding).toMatchObject({ closed: true, flipped: true });
+        const imgA = await renderScene(A, { width: SIZE, height: SIZE, gl, mesh: meshA });
+        const imgB = await renderScene(B, { width: SIZE, height: SIZE, gl, mesh: meshB });
+        let lit = 0;
+        for (let i = 0; i < imgA.data.length; i += 4) if (imgA.data[i] > 40) lit++;
+        expect(lit, 'the sphere is drawn and lit').toBeGreaterThan(SIZE * SIZE * 0.1);
+        expect(Buffer.compare(Buffer.from(imgA.data), Buffer.from(imgB.data)), shading).toBe(0);
+      }
+    } finally {
+      destroyHeadless(gl);
+    }
+  });
+
+  it('never flips an open hemisphere, whichever way it is written, repeated poles and all', () => {
+    const north = exportedSphere({ segments: 16, rings: 8, bands: 4 });
+    for (const m of [north, flipped(north)]) {
+      for (const winding of ['auto', 'ccw']) {
+        const { mesh, info } = orient(m, winding);
+        expect(info).toMatchObject({ closed: false, volume: null, flipped: false, warning: null });
+        expect(mesh).toBe(m);
+      }
+    }
+    // Nor a closed sphere with one real triangle taken out.
+    const holed = { positions: cw.positions, cells: cw.cells.slice(3 * 40, cw.cells.length) };
+    expect(orient(holed).info).toMatchObject({ closed: false, flipped: false });
   });
 });
