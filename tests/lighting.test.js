@@ -3,6 +3,10 @@ import { describe, it, expect } from 'vitest';
 import { attenuation, halfway, phongReflection, pointLightReflection, lighting, incidence } from '../src/index.js';
 import { FLOAT64, POW_BY_SQUARING_MAX } from '../src/lighting.js';
 import { rng } from './helpers/rng.js';
+import { readScene } from '../src/scene.js';
+import { withNormals } from '../src/mesh/prepare.js';
+import { createRenderer } from '../src/renderer.js';
+import { createHeadlessContext, destroyHeadless, readImage } from '../src/node/headless.js';
 
 const m = { ka: [0.5, 0.5, 0.5], kd: [0.5, 0.5, 0.5], ks: [1, 1, 1], alpha: 10, specular: 'phong' };
 const NO_H = [0, 0, 1]; // h is read by Blinn-Phong only
@@ -114,6 +118,17 @@ describe('light types', () => {
     expect(lighting([], [{ ...L, exponent: 0 }], noSpec, p, n, v)[0]).toBeCloseTo((0.5 * costheta) / d2, 12);
   });
 
+  it('spot: a point exactly on the cutoff cone is inside it (cos theta_s >= cos cutoff)', () => {
+    // Straight below the spot, cos theta_s is exactly 1: a cutoff of 0 degrees (cos 1) still
+    // lights that one point, with the attenuation alone (cos^e = 1), from the angle or the uniform.
+    const L = { type: 'spot', position: [0, 0, 2], direction: [0, 0, -1], exponent: 5, cutoff: 0, Ia: I(0), Id: I(1), Is: I(0), attenuation: [0, 0, 1] };
+    expect(incidence(L, p)).toEqual({ i: [0, 0, 1], f: 0.25 });
+    expect(incidence({ ...L, cosCutoff: 1 }, p).f).toBe(0.25);
+    expect(lighting([], [L], noSpec, p, n, v)[0]).toBe(0.5 * 0.25);
+    // A hair off the axis is outside that cone.
+    expect(incidence(L, [1e-3, 0, 0]).f).toBe(0);
+  });
+
   it('point: the lecture\'s 1/d^2 on all three terms, and the lights sum', () => {
     const L = { type: 'point', position: [0, 0, 2], Ia: I(0.1), Id: I(0.8), Is: I(0.8), attenuation: [0, 0, 1] };
     const one = lighting([], [L], m, p, n, v)[0];
@@ -207,5 +222,46 @@ describe('pow of the float64 arithmetic (FLOAT64.pow)', () => {
     for (const [x, y] of [[0, 0], [NaN, 0], [0, 10], [1, 128], [-2, 3], [Infinity, 2], [2, 128]]) expect(FLOAT64.pow(x, y)).toBe(Math.pow(x, y));
     // Up to the limit it really squares: somewhere its last bits are not Math.pow's.
     expect(xs.some((x) => FLOAT64.pow(x, POW_BY_SQUARING_MAX) !== Math.pow(x, POW_BY_SQUARING_MAX))).toBe(true);
+  });
+});
+
+// The same cone edge in the shaders (lights.glsl and lights-generic.glsl), drawn by headless-gl:
+// Gouraud lights the vertex exactly on the spot's axis, where cos theta_s is exactly 1 in float32
+// too (camera and spot at the origin looking down -z, the vertex at (0, 0, -2): every product
+// and normalization exact), so a 0-degree cutoff still lights that vertex and the pixels near it.
+describe('the spot cutoff in the shaders', () => {
+  it('lights the vertex exactly on the cone (cutoff 0 degrees), in the generated and the generic program', () => {
+    const SIZE = 33;
+    const scene = readScene({
+      camera: { eye: [0, 0, 0], at: [0, 0, -1], up: [0, 1, 0] },
+      transform: { translate: [0, 0, 0] },
+      material: { ka: [0, 0, 0], kd: [1, 1, 1], ks: [0, 0, 0], alpha: 1 },
+      lights: [{ type: 'spot', position: [0, 0, 0], direction: [0, 0, -1], exponent: 1, cutoff: 0, Ia: [0, 0, 0], Id: [1, 1, 1], Is: [0, 0, 0], attenuation: [1, 0, 0] }],
+      background: [0, 0, 0],
+      shading: 'gouraud',
+    });
+    // A square at z = -2 fanned from its centre (vertex 4, on the axis), facing the camera.
+    const square = withNormals({
+      positions: new Float32Array([-1, -1, -2, 1, -1, -2, 1, 1, -2, -1, 1, -2, 0, 0, -2]),
+      cells: new Uint32Array([4, 0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0]),
+    }, scene.normals);
+    const gl = createHeadlessContext(SIZE, SIZE);
+    try {
+      const renderer = createRenderer(gl);
+      const gpu = renderer.upload(square);
+      for (const generic of [false, true]) {
+        renderer.draw(gpu, scene, { width: SIZE, height: SIZE, mode: 'gouraud', generic });
+        const { data } = readImage(gl, SIZE, SIZE);
+        const centre = ((SIZE - 1) / 2) * (SIZE + 1) * 4; // the middle pixel, at the vertex
+        expect(data[centre], `generic ${generic}`).toBeGreaterThan(200);
+        let lit = 0;
+        for (let k = 0; k < data.length; k += 4) if (data[k] > 0) lit++;
+        expect(lit, `generic ${generic}`).toBeGreaterThan(9);
+      }
+      renderer.release(gpu);
+      renderer.dispose();
+    } finally {
+      destroyHeadless(gl);
+    }
   });
 });
