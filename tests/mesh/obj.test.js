@@ -162,6 +162,17 @@ describe('parseOBJ: the format', () => {
     expect(parseOBJ(suzanne).warnings).toEqual([]);
   });
 
+  it('measures a vertex off the plane on either side: a hexagon with one corner pulled below warns, written either way', () => {
+    // A regular hexagon in z = 0 with its first corner at z = -1.5: that corner is 0.42 of the
+    // radius from the Newell plane, on the side opposite the normal when the hexagon is
+    // counter-clockwise from +z; the other corners are 0.28 of it off, on the normal's side.
+    const v = Array.from({ length: 6 }, (_, k) => `v ${Math.cos((Math.PI * k) / 3)} ${Math.sin((Math.PI * k) / 3)} ${k === 0 ? -1.5 : 0}`).join('\n');
+    for (const f of ['f 1 2 3 4 5 6', 'f 6 5 4 3 2 1']) {
+      const w = parseOBJ(`${v}\n${f}\n`).warnings;
+      expect(w, f).toEqual([{ line: 7, reason: expect.stringMatching(/^non-planar 6-gon \(a vertex is 0\.42 of its radius off its plane\)/) }]);
+    }
+  });
+
   it('counts the non-planar polygons in one warning, where the first is, naming the worst', () => {
     const q = [saddle(0.3, 1), saddle(1, 5), saddle(0.5, 9)]; // 0.39, 0.82, 0.58 of their radius
     const text = `${q.map((x) => x.v).join('\n')}\nthing\n${`${q.map((x) => x.f).join('\n')}\n`.repeat(40)}other\n`;
