@@ -119,6 +119,32 @@ describe('rasterization rules', () => {
     const farAlone = rasterize(lit, mesh(far, far), { width: W, height: H, mode: 'phong' });
     expect(farAlone.color[((H - 1 - 4) * W + 4) * 3]).toBeCloseTo(1 / 1.44, 12);
   });
+
+  it('keeps the first of two triangles at the same depth (GL\'s LESS: a tie does not overwrite)', () => {
+    // The same triangle twice, and two coplanar ones overlapping: every tied pixel keeps the
+    // face drawn first, as the GPU's depth test LESS does.
+    const t = [[1, 1, 0.25], [7, 1, 0.25], [4, 7, 0.25]], u = [[1, 7, 0.25], [4, 1, 0.25], [7, 7, 0.25]];
+    const mesh = (a, b) => ({ positions: new Float32Array([...a.flat(), ...b.flat()]), cells: new Uint32Array([0, 1, 2, 3, 4, 5]) });
+    const flat = (m) => rasterize(scene, m, { width: W, height: H, mode: 'flat' });
+    for (const [a, b] of [[t, t], [t, u], [u, t]]) {
+      const img = flat(mesh(a, b)), onlyA = flat(mesh(a, a)), onlyB = flat(mesh(b, b));
+      let tied = 0;
+      for (let j = 0; j < H; j++) {
+        for (let i = 0; i < W; i++) {
+          const f = img.fragmentAt(i, H - 1 - j);
+          if (covered(onlyA, i, j)) {
+            expect(f.face, `pixel (${i}, ${j})`).toBe(0);
+            if (covered(onlyB, i, j)) tied++;
+          } else if (covered(onlyB, i, j)) {
+            expect(f.face, `pixel (${i}, ${j})`).toBe(1);
+          } else {
+            expect(f).toBeNull();
+          }
+        }
+      }
+      expect(tied).toBeGreaterThan(5);
+    }
+  });
 });
 
 describe("a row's run of columns for one edge (lastIn, firstIn)", () => {
