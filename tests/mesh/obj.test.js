@@ -247,7 +247,6 @@ describe('parseOBJ: robustness (a taste of the fuzzing to come)', () => {
         const op = random();
         text = op < 0.33 ? text.slice(0, at) + text.slice(at + 1) : op < 0.66 ? text.slice(0, at) + ch + text.slice(at) : text.slice(0, at) + ch + text.slice(at + 1);
       }
-      const t0 = performance.now();
       try {
         const m = parseOBJ(text);
         const n = m.positions.length / 3;
@@ -259,10 +258,8 @@ describe('parseOBJ: robustness (a taste of the fuzzing to come)', () => {
         expect(typeof err.reason).toBe('string');
         rejected++;
       }
-      // A 1.3 KB text takes well under a millisecond; a second means a hang (on a loaded
-      // machine a GC pause can take a tenth of that, so no tighter).
-      expect(performance.now() - t0).toBeLessThan(1000);
     }
+    // A hang fails by the test's timeout; how long each takes is `npm run bench -- obj-hostile`.
     expect(read).toBeGreaterThan(0);
     expect(rejected).toBeGreaterThan(0);
   });
@@ -274,10 +271,11 @@ describe('parseOBJ: robustness (a taste of the fuzzing to come)', () => {
     ['a million slashes', `v 0 0 0\nf 1${'/'.repeat(1e6)}\n`],
     ['a million comment characters', `#${'#'.repeat(1e6)}\nv 0 0 0\nf 1 1 1\n`],
     ['a million unknown statements', 'x\n'.repeat(5e5) + 'v 0 0 0\nf 1 1 1\n'],
-  ])('takes time linear in the text for %s', (_, text) => {
-    const t0 = performance.now();
-    try { parseOBJ(text); } catch (err) { if (!(err instanceof OBJError)) throw err; }
-    // Each is 1-3 MB; a linear pass takes tens of milliseconds. A quadratic one would take hours.
-    expect(performance.now() - t0).toBeLessThan(2000);
+  ])('reads or refuses with an OBJError %s', (_, text) => {
+    // Each is 1-3 MB: a linear pass takes tens of milliseconds, a quadratic one hours, so a
+    // quadratic one fails by the test's timeout. The time itself: `npm run bench -- obj-hostile`.
+    let m = null;
+    try { m = parseOBJ(text); } catch (err) { if (!(err instanceof OBJError)) throw err; expect(err.reason).toEqual(expect.any(String)); }
+    if (m) expect(m.positions.every(Number.isFinite)).toBe(true);
   });
 });
