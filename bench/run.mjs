@@ -3,7 +3,9 @@
 // Each runs in its own Node process (with ?raw imports registered, under xvfb-run -a when
 // there is no display, for the ones that render). Speed goals live here, never in tests:
 // timings on a shared machine are noisy, so each bench measures the things it compares side
-// by side in one run and reports ratios with the peer's version.
+// by side in one run and reports ratios with the peer's version. The timings the tests used to
+// assert live here: `practice` (the Practice page's keystroke -> verdict latency, in Chromium)
+// and `obj-hostile` (parseOBJ on pathological text).
 import { spawnSync } from 'node:child_process';
 import { readdirSync } from 'node:fs';
 import path from 'node:path';
