@@ -2,8 +2,8 @@
 // npm test: everything the tests need, then every test.
 //  1. The Debian packages: headless-gl's build needs libxi-dev libxext-dev libx11-dev pkg-config
 //     (and a C++ toolchain with python3), its run needs an X server (xvfb), the browser tests
-//     need chromium. Installed with apt-get when run as root; otherwise the exact command is
-//     printed and we stop.
+//     need chromium and firefox-esr (the Firefox smoke runs it headful on that X server).
+//     Installed with apt-get when run as root; otherwise the exact command is printed and we stop.
 //  2. node_modules (npm ci) and a working headless-gl build (gl is an optional dependency, so
 //     an install without the X headers skipped it: build it now that they are there).
 //  3. vitest, under xvfb-run -a when there is no display: the suite, then the browser tests one
@@ -15,7 +15,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
-const APT_PACKAGES = ['libxi-dev', 'libxext-dev', 'libx11-dev', 'pkg-config', 'build-essential', 'python3', 'xvfb', 'xauth', 'chromium', 'glslang-tools'];
+const APT_PACKAGES = ['libxi-dev', 'libxext-dev', 'libx11-dev', 'pkg-config', 'build-essential', 'python3', 'xvfb', 'xauth', 'chromium', 'firefox-esr', 'glslang-tools'];
 
 const say = (msg) => process.stdout.write(`[test] ${msg}\n`);
 const run = (cmd, args, opts = {}) => spawnSync(cmd, args, { stdio: 'inherit', cwd: root, ...opts });
@@ -114,9 +114,9 @@ function vitestRun(extra) {
 }
 
 // The whole suite runs in two phases: everything but the browser tests, in parallel; then the
-// browser tests (tests/e2e), one file at a time, so that what they time on the page (a frame,
-// a long task, a verdict within a second) is not measured beside another file's GPU work on
-// this 2-core machine. With arguments, one run of exactly what they name.
+// browser tests (tests/e2e, Chromium and the Firefox smoke), one file at a time, so that two
+// browsers' software GPUs do not share this 2-core machine's cores. With arguments, one run of
+// exactly what they name.
 function runVitest() {
   if (!process.env.DISPLAY) say('no DISPLAY: running under xvfb-run -a');
   const given = process.argv.slice(2);

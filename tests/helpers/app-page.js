@@ -1,6 +1,6 @@
 // The app for the end-to-end tests: the Vite dev server (without HMR: a file edited while a
-// test runs must not reload the page) and a Chromium page on it that records every console
-// error and page error in `problems`.
+// test runs must not reload the page) and a browser page on it (Chromium, or Firefox with
+// browser: 'firefox') that records every console error and page error in `problems`.
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createServer } from 'vite';
@@ -8,10 +8,17 @@ import { launchBrowser } from './browser.js';
 
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 
-export async function startApp({ width = 900, height = 650, deviceScaleFactor = 1 } = {}) {
+export async function startApp({ width = 900, height = 650, deviceScaleFactor = 1, browser: which = 'chrome' } = {}) {
   const server = await createServer({ root: ROOT, configFile: path.join(ROOT, 'vite.config.js'), logLevel: 'error', server: { port: 0, strictPort: false, host: '127.0.0.1', hmr: false } });
   await server.listen();
-  const { browser, close: closeBrowser } = await launchBrowser();
+  let launched;
+  try {
+    launched = await launchBrowser({ browser: which });
+  } catch (err) {
+    await server.close();
+    throw err;
+  }
+  const { browser, close: closeBrowser } = launched;
   const page = await browser.newPage();
   await page.setViewport({ width, height, deviceScaleFactor });
   const problems = [];
