@@ -1,10 +1,11 @@
 // End to end: the real page on the Vite dev server, in Debian's Chromium (SwiftShader WebGL),
 // driven by puppeteer-core. Its Phong image is held against headless-gl's for the same scene.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+// Each test starts from the app freshly loaded (beforeEach), so one failure never fails the next.
+import { describe, it, expect, beforeAll, afterAll, beforeEach, afterEach } from 'vitest';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { startApp, openApp, ROOT } from '../helpers/app-page.js';
+import { startApp, ROOT } from '../helpers/app-page.js';
 import { createHeadlessContext, destroyHeadless } from '../../src/node/headless.js';
 import { renderScene } from '../../src/node/render.js';
 import { readScene } from '../../src/scene.js';
@@ -19,7 +20,18 @@ beforeAll(async () => {
   page = app.page;
   page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
   page.on('framenavigated', (f) => { if (f === page.mainFrame()) navigations.push(f.url()); });
-  await openApp(page, app.url);
+});
+
+beforeEach(async () => {
+  await app.reset();
+  navigations.length = 0;
+});
+
+// The app never leaves its page: pushState (the scene in the URL) counts as a navigation too,
+// so only the path may not change.
+afterEach(() => {
+  const path = new URL(app.url).pathname;
+  expect(navigations.map((u) => new URL(u).pathname).filter((p) => p !== path)).toEqual([]);
 });
 
 afterAll(async () => {
@@ -329,6 +341,11 @@ describe('the app in Chromium', () => {
   });
 
   it('chooses the cheapest mode and tessellation within the error budget, and says why', async () => {
+    await page.evaluate(async () => {
+      window.lab.commit({ view: { markers: false } });
+      await window.lab.loadScene({ mesh: { shape: 'sphere', segments: 16, rings: 8 }, material: { ka: [0.3, 0.3, 0.3], kd: [0.5, 0.5, 0.5], ks: [0.8, 0.8, 0.8], alpha: 32 }, lights: [{ type: 'point', position: [1, 1, 2], Ia: [0.1, 0.1, 0.1], Id: [0.8, 0.8, 0.8], Is: [0.8, 0.8, 0.8], attenuation: [1, 0, 0] }] });
+      window.lab.setSize(200, 200);
+    });
     await openFolder('Auto');
     const budget = await control('error budget (/255, p99)', 'input');
     await budget.click({ count: 3 });
@@ -348,9 +365,7 @@ describe('the app in Chromium', () => {
     expect(await page.$eval('#auto-text', (el) => el.textContent)).toMatch(/the cheapest of \d+ that meet the budget/);
   });
 
-  it('logged no console error in the whole run, and never reloaded', () => {
+  it('logged no console error and no failed request in the whole run', () => {
     expect([...problems, ...app.problems]).toEqual([]);
-    // pushState (the scene in the URL) counts as a navigation too: only the path may not change.
-    expect(new Set(navigations.map((u) => u.split('#')[0]))).toEqual(new Set([navigations[0].split('#')[0]]));
   });
 });

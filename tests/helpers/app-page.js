@@ -24,9 +24,26 @@ export async function startApp({ width = 900, height = 650, deviceScaleFactor = 
   const problems = [];
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console.error: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  const url = server.resolvedUrls.local[0];
   return {
-    server, browser, page, problems,
-    url: server.resolvedUrls.local[0],
+    server, browser, page, problems, url,
+    /**
+     * A known page state for each test (call it in beforeEach): the viewport startApp was given,
+     * nothing stored for the origin (the app keeps settings, the Practice page work, in
+     * storage), and `path` (default the app) loaded afresh; for the app, its first mesh drawn.
+     */
+    async reset(path = '') {
+      await page.goto('about:blank');
+      await page.setViewport({ width, height, deviceScaleFactor });
+      const cdp = await page.createCDPSession();
+      try {
+        await cdp.send('Storage.clearDataForOrigin', { origin: new URL(url).origin, storageTypes: 'all' });
+      } finally {
+        await cdp.detach();
+      }
+      if (path === '') await openApp(page, url);
+      else await page.goto(`${url}${path}`, { waitUntil: 'load' });
+    },
     async close() { await closeBrowser(); await server.close(); },
   };
 }
