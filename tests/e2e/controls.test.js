@@ -1,8 +1,9 @@
 // Every control in the panel, exercised once as a user would (select, click, type), and the
-// page left of the panel must change — or the test says why it should not.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+// page left of the panel must change — or the test says why it should not. The test starts from
+// a freshly loaded app (beforeEach).
+import { describe, it, expect, beforeAll, afterAll, beforeEach } from 'vitest';
 import { PNG } from 'pngjs';
-import { startApp, openApp } from '../helpers/app-page.js';
+import { startApp } from '../helpers/app-page.js';
 
 let app, page;
 
@@ -21,7 +22,11 @@ const NO_VISIBLE_CHANGE = {
 beforeAll(async () => {
   app = await startApp({ width: 900, height: 700 });
   page = app.page;
-  await openApp(page, app.url);
+});
+
+// Each test from the app freshly loaded (app.reset), then set up as below.
+beforeEach(async () => {
+  await app.reset();
   // Start from a sphere, so its segments and rings controls are shown; a spot light, so every
   // light control exists.
   await page.evaluate(() => window.lab.loadScene({

@@ -2,7 +2,7 @@
 // also when the tap opens the controls and the picture changes size (the probe stays on the
 // point, and the mark moves with it); on a phone its numbers are on screen and do not cover the
 // picture.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { describe, it, expect, beforeAll, afterAll, beforeEach } from 'vitest';
 import { startApp, openApp } from '../helpers/app-page.js';
 
 let app, page;
@@ -10,6 +10,12 @@ let app, page;
 beforeAll(async () => {
   app = await startApp({ width: 1280, height: 800 });
   page = app.page;
+});
+
+// Each test from the app freshly loaded at the viewport above, nothing stored (app.reset), so one
+// failure never fails the next.
+beforeEach(async () => {
+  await app.reset();
 });
 
 afterAll(async () => {
@@ -52,7 +58,6 @@ async function probeAt(x, y, { touch }) {
 
 describe('the probe reads the point that was tapped', () => {
   it('with the controls closed on a desktop: the click opens them and the probe stays on the clicked point', async () => {
-    await openApp(page, app.url);
     await page.evaluate(() => window.lab.commit({ view: { markers: false } }));
     await page.keyboard.press('c');
     await settled();
