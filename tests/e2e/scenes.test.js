@@ -2,7 +2,7 @@
 // camera, lights placed where they show and switched off, a black picture that says why, a
 // pitfall that changes nothing here and the preset where it does, zoom within its limits, and a
 // two-finger pinch on a touch screen.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { describe, it, expect, beforeAll, afterAll, beforeEach } from 'vitest';
 import { writeFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
@@ -14,7 +14,12 @@ let app, page;
 beforeAll(async () => {
   app = await startApp({ width: 1024, height: 700 });
   page = app.page;
-  await openApp(page, app.url);
+});
+
+// Each test from the app freshly loaded at the viewport above, nothing stored (app.reset), so one
+// failure never fails the next.
+beforeEach(async () => {
+  await app.reset();
 });
 
 afterAll(async () => {

@@ -1,8 +1,9 @@
 // One state, every view derived from it, in Chromium as a user would drive it: shortcuts that
 // work after any panel click, a link that reopens the same pixels (split layout, difference map,
 // pitfalls) and Back, captions that name what each pane draws, a probe that follows the state,
-// and a difference map computed off the main thread (long tasks observed).
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+// and a difference map computed off the main thread (in a worker, the page's frames running
+// meanwhile). Each test starts from the app freshly loaded (beforeEach).
+import { describe, it, expect, beforeAll, afterAll, beforeEach } from 'vitest';
 import { startApp, openApp } from '../helpers/app-page.js';
 
 let app, page;
@@ -10,7 +11,12 @@ let app, page;
 beforeAll(async () => {
   app = await startApp({ width: 1024, height: 700 });
   page = app.page;
-  await openApp(page, app.url);
+});
+
+// Each test from the app freshly loaded at the viewport above, nothing stored (app.reset), so one
+// failure never fails the next.
+beforeEach(async () => {
+  await app.reset();
 });
 
 afterAll(async () => {
@@ -396,79 +402,30 @@ describe('one state in Chromium', () => {
     await page.evaluate(() => window.lab.setSize(null));
   });
 
-  it('computes the exact difference map in a worker: beside the same commits with the map off, it adds no task over 50 ms; progress shown, stale results dropped', async () => {
-    // The torus's exact reference is a ray cast of its quartic, lit by four lights: heavy work
-    // beside a light draw (SwiftShader draws on the same two cores).
-    // Drawn in Gouraud: the page's own frame is then cheap (its colours interpolated), while the
-    // exact reference it is compared with still lights every pixel of the torus per light.
+  it('computes the exact difference map in a worker: the page runs frames until its answer comes; progress shown, stale results dropped', async () => {
+    // The torus's exact reference is a ray cast of its quartic, lit by four lights: heavy work,
+    // which must not run on the page's thread. Counted, not timed (no test asserts a time): the
+    // page's frames while the answer is on its way, and the worker that computes it.
     await page.evaluate(() => window.lab.loadPreset('several-lights'));
     await commit({ scene: { shading: 'gouraud' } });
     const [W, H] = [640, 480];
     await page.evaluate(([w, h]) => window.lab.setSize(w, h), [W, H]);
     await settled();
-    // The long tasks of the page while `run` makes its commits and the page settles.
-    const longTasksOf = async (run) => {
-      await page.evaluate(() => {
-        window.longTasks = [];
-        window.longTaskObserver = new PerformanceObserver((list) => { for (const e of list.getEntries()) window.longTasks.push(e.duration); });
-        window.longTaskObserver.observe({ type: 'longtask' });
-      });
-      await run();
-      await settled();
-      await new Promise((r) => setTimeout(r, 50)); // the observer hears of the last task
-      return page.evaluate(() => { window.longTaskObserver.disconnect(); return window.longTasks; });
-    };
-    // The CPU the map's worker takes, without the map: a worker of the page computes the exact
-    // reference of the state at the start and then of the newest one, as the map asks for
-    // them, and tells the app nothing.
-    const startLoad = () => page.evaluate(([width, height]) => {
-      const m = window.lab.mesh, size = { width, height };
-      const w = new Worker('/src/app/reference-worker.js', { type: 'module' });
-      w.postMessage({ type: 'mesh', id: 1, mesh: { positions: m.positions.slice(), cells: m.cells.slice(), normals: m.normals.slice(), closed: m.closed } });
-      const ask = (job) => w.postMessage({ type: 'difference', job, key: String(job), what: 'load', ...size, a: new ArrayBuffer(size.width * size.height * 4), b: null, reference: { scene: window.lab.scene, meshId: 1 } });
-      window.loadDone = new Promise((resolve) => {
-        w.onmessage = ({ data }) => {
-          if (data.type === 'progress') return;
-          if (data.job === 1) ask(2); else { w.terminate(); resolve(data.referenceMs); }
-        };
-      });
-      ask(1);
-    }, [W, H]);
-    // The machine is shared (CI runs the whole suite on two cores), so a task of the page's own
-    // frame can run long however little it does — a frame waits for SwiftShader, whose threads
-    // wait for the cores — and longer while a worker takes one of the two cores. So each round
-    // makes the same commits twice on this page: once with the map off and the same references
-    // computed by a worker beside it (the control), once with the exact map on. The controls'
-    // long tasks are what the machine does to these commits without the map; a task of the map's
-    // counts against it when it is over 50 ms and longer than every task the controls showed.
-    // Rounds alternate which runs first, and the map must add none in most of them (a map that
-    // blocks the main thread, as the reference on the page's own thread below does, adds two
-    // tasks a round, each as long as a reference: 2-4 times the controls' longest here).
-    const ROUNDS = 5;
-    const rounds = [];
-    for (let r = 0; r < ROUNDS; r++) {
-      const alphas = [32, 34, 36].map((a) => ({ scene: { material: { alpha: a + 6 * r } } }));
-      const control = () => longTasksOf(async () => {
-        await startLoad();
-        for (const c of [{ view: { difference: 'off' } }, ...alphas]) await commit(c);
-        await page.evaluate(() => window.loadDone);
-      });
-      const map = async () => {
-        const t = await longTasksOf(async () => { for (const c of [{ view: { difference: 'mode vs exact reference' } }, ...alphas]) await commit(c); });
-        await commit({ view: { difference: 'off' } });
-        await settled();
-        return t;
-      };
-      const round = {};
-      if (r % 2) { round.control = await control(); round.map = await map(); } else { round.map = await map(); round.control = await control(); }
-      rounds.push(round);
-    }
-    const allowed = Math.max(50, ...rounds.flatMap((r) => r.control));
-    for (const r of rounds) r.added = r.map.filter((d) => d > allowed);
-    const ms = (list) => (list.length ? list.map((d) => d.toFixed(0)).join(', ') : 'none');
-    for (const [k, r] of rounds.entries()) console.log(`round ${k + 1}: long tasks with the map off and a worker computing ${ms(r.control)} ms, with the exact map ${ms(r.map)} ms`);
-    console.log(`the controls' longest task: ${allowed.toFixed(0)} ms; map tasks longer: ${ms(rounds.flatMap((r) => r.added))}`);
-    expect(rounds.filter((r) => r.added.length === 0).length, 'rounds in which the map added no task over 50 ms beyond the controls').toBeGreaterThan(ROUNDS / 2);
+    const answered = await page.evaluate(() => window.lab.differenceAnswers);
+    // The map asked for inside a frame, and the frames counted until its answer is in: a map
+    // computed in the commit, on this thread, would be in before the next frame (0 frames).
+    const frames = await page.evaluate((before) => new Promise((resolve) => {
+      let n = 0;
+      const step = () => { if (window.lab.differenceAnswers > before) resolve(n); else { n++; requestAnimationFrame(step); } };
+      window.lab.commit({ view: { difference: 'mode vs exact reference' } });
+      requestAnimationFrame(step);
+    }), answered);
+    const workers = page.workers().map((w) => w.url());
+    console.log(`frames run while the exact map was computed: ${frames}; workers: ${workers.join(', ')}`);
+    expect(frames).toBeGreaterThanOrEqual(3);
+    expect(workers.some((u) => /reference-worker\.js/.test(u))).toBe(true);
+    await commit({ view: { difference: 'off' } });
+    await settled();
 
     // While it is computed the legend says so.
     await commit({ scene: { material: { alpha: 30 } } });
@@ -482,24 +439,6 @@ describe('one state in Chromium', () => {
     const heat = await page.evaluate(() => ({ what: window.lab.heat.what, max: window.lab.heat.max, mean: window.lab.heat.mean, workerMs: window.lab.heat.workerMs, referenceMs: window.lab.heat.referenceMs }));
     console.log(`exact difference map at ${W}×${H}: reference ${heat.referenceMs.toFixed(0)} ms and map ${heat.workerMs.toFixed(0)} ms in the worker`);
     expect(heat.what).toBe('|gouraud − exact|');
-    // The control: the same reference on the page's own thread is a long task the observer sees.
-    // (A string: vitest would rewrite an import() in a function's source.)
-    const onPage = await page.evaluate(`(async ([width, height]) => {
-      const { referenceImage } = await import('/src/reference/reference.js');
-      const seen = [];
-      const observer = new PerformanceObserver((list) => { for (const e of list.getEntries()) seen.push(e.duration); });
-      observer.observe({ type: 'longtask' });
-      const t0 = performance.now();
-      referenceImage(window.lab.scene, window.lab.mesh, { width, height });
-      const ms = performance.now() - t0;
-      await new Promise((r) => setTimeout(r, 100));
-      observer.disconnect();
-      return { ms, longest: Math.max(0, ...seen) };
-    })([${W}, ${H}])`);
-    console.log(`the same reference on the page's thread: ${onPage.ms.toFixed(0)} ms, a long task of ${onPage.longest.toFixed(0)} ms`);
-    expect(onPage.ms).toBeGreaterThan(50);
-    expect(onPage.longest).toBeGreaterThan(50);
-    console.log(`a reference on the page's thread (${onPage.longest.toFixed(0)} ms) is ${(onPage.longest / allowed).toFixed(1)} times the controls' longest task`);
     // What is shown is the answer for the last state: asking again for it gives the same map.
     await commit({ view: { difference: 'off' } });
     await settled();
