@@ -5,7 +5,7 @@
 // screenshots land in $SCREENSHOT_DIR (default: a temporary folder, printed); with
 // UPDATE_DOCS_IMAGES=1 the README's picture of the layout (docs/images/app-layout.png) is
 // rewritten from this run.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+import { describe, it, expect, beforeAll, afterAll, beforeEach } from 'vitest';
 import { readFileSync, mkdirSync, mkdtempSync, copyFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
@@ -19,8 +19,13 @@ beforeAll(async () => {
   app = await startApp({ width: 1280, height: 800 });
   page = app.page;
   await page.setBypassCSP(true); // axe-core's source is injected as an inline script
-  await openApp(page, app.url);
   console.log(`screenshots: ${SHOTS}`);
+});
+
+// Each test from the app freshly loaded at the viewport above, nothing stored (app.reset), so one
+// failure never fails the next.
+beforeEach(async () => {
+  await app.reset();
 });
 
 afterAll(async () => {
