@@ -1,6 +1,7 @@
 // Robust in a real browser: lost contexts, links that hold the view, Back and Forward, keyboard
-// shortcuts, the screenshot, a shader that stops compiling, and a browser without WebGL.
-import { describe, it, expect, beforeAll, afterAll } from 'vitest';
+// shortcuts, the screenshot, a shader that stops compiling, and a browser without WebGL. Each
+// test starts from the app freshly loaded (beforeEach).
+import { describe, it, expect, beforeAll, afterAll, beforeEach } from 'vitest';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import puppeteer from 'puppeteer-core';
@@ -14,7 +15,13 @@ let app, page, url;
 beforeAll(async () => {
   app = await startApp({ width: 800, height: 600 });
   ({ page, url } = app);
-  await open(url);
+});
+
+// Each test from the app freshly loaded (app.reset) with the markers off at 200 x 150, so one
+// failure never fails the next.
+beforeEach(async () => {
+  await app.reset();
+  await page.evaluate(() => { window.lab.commit({ view: { markers: false } }); window.lab.setSize(200, 150); });
 });
 
 afterAll(async () => {
@@ -191,7 +198,6 @@ describe('robustness in Chromium', () => {
   });
 
   it('opens an OBJ file from the picker, and from a drop: the mesh appears with its counts', async () => {
-    await open(url);
     const { writeFileSync } = await import('node:fs');
     const file = path.join(mkdtempSync(path.join(tmpdir(), 'shading-lab-obj-')), 'pyramid.obj');
     writeFileSync(file, 'v 0 1 0\nv -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nf 1 2 3\nf 1 3 4\nf 1 4 5\nf 1 5 2\nf 2 5 4 3\n');
@@ -214,6 +220,14 @@ describe('robustness in Chromium', () => {
   });
 
   it('says which line of a bad OBJ file is wrong, keeps the previous model, and refuses files over the limit', async () => {
+    // The previous model: a good file, dropped.
+    await page.evaluate(() => {
+      const dt = new DataTransfer();
+      dt.items.add(new File(['v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n'], 'tetra.obj'));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    });
+    await page.waitForFunction(() => window.lab.scene.mesh.obj === 'tetra.obj');
+    await frames();
     const before = await snapshot();
     await page.evaluate(() => {
       const dt = new DataTransfer();

@@ -117,7 +117,7 @@ describe('one state in Chromium', () => {
   });
 
   it('closes the help, the probe, an error and picture-only mode with Escape, one at a time', async () => {
-    await page.evaluate(() => document.activeElement?.blur()); // out of the α field the last test typed in
+    await page.evaluate(() => document.activeElement?.blur());
     await page.keyboard.press('?');
     expect(await page.$eval('#help', (el) => el.hidden)).toBe(false);
     await page.keyboard.press('Escape');
