@@ -40,17 +40,21 @@ beforeEach(async () => {
   }
 });
 
-// Firefox under llvmpipe is slow to settle the app (seconds, more on a loaded machine).
+// Firefox under llvmpipe is slow (a test takes tens of seconds on a loaded machine).
 const SLOW = 180_000;
 
-// The picture (at W x H when asked) once everything is drawn, as RGBA rows.
-async function picture(page, { resize = true } = {}) {
-  if (resize) await page.evaluate(([w, h]) => window.lab.setSize(w, h), [W, H]);
+// The picture at W x H once everything is drawn, as RGBA rows. Sent as base64: an array of
+// numbers takes Firefox's BiDi tens of seconds to serialize at this size.
+async function picture(page) {
+  await page.evaluate(([w, h]) => window.lab.setSize(w, h), [W, H]);
   await page.evaluate(() => window.lab.settled());
-  return page.evaluate(() => {
-    const { width, height, data } = window.lab.snapshot();
-    return { width, height, data: Array.from(data) };
+  const { width, height, b64 } = await page.evaluate(() => {
+    const s = window.lab.snapshot();
+    let bin = '';
+    for (let k = 0; k < s.data.length; k += 0x8000) bin += String.fromCharCode(...s.data.subarray(k, k + 0x8000));
+    return { width: s.width, height: s.height, b64: btoa(bin) };
   });
+  return { width, height, data: Buffer.from(b64, 'base64') };
 }
 
 describe('Firefox ESR', () => {
@@ -91,12 +95,12 @@ describe('Firefox ESR', () => {
     const { page } = firefox;
     await openApp(page, firefox.url);
     expect(await page.$eval('#mode-name', (el) => el.textContent)).toBe('Phong:');
-    const before = await picture(page, { resize: false });
+    const before = await picture(page);
     await page.click('#view');
     await page.keyboard.press('2');
     await page.waitForFunction(() => window.lab.scene.shading === 'gouraud', { timeout: 10_000 });
     expect(await page.$eval('#mode-name', (el) => el.textContent)).toBe('Gouraud:');
-    const gouraud = await picture(page, { resize: false });
+    const gouraud = await picture(page);
     let changed = 0;
     for (let i = 0; i < before.data.length; i += 4) if (Math.abs(before.data[i] - gouraud.data[i]) > 6) changed++;
     expect(changed, 'Gouraud draws another picture').toBeGreaterThan(100);
