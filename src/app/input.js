@@ -82,6 +82,10 @@ export function bindInput({ canvas, store, meshes, panesCount, onProbe, onLimit 
     }
   };
   canvas.addEventListener('pointerup', (e) => end(e, false));
+  // The picture reads touch as pointer events only. The click a browser sends after a tap is
+  // hit-tested once the tap's probe has opened the sheet, so it landed on whatever moved under
+  // the finger ("Hide controls" closed the sheet at once): a touch that ends here sends none.
+  canvas.addEventListener('touchend', (e) => { if (e.cancelable) e.preventDefault(); }, { passive: false });
   canvas.addEventListener('pointercancel', (e) => end(e, true));
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   let wheelGesture = 0, wheelAt = 0;

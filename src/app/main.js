@@ -21,7 +21,7 @@ import { createExplainer } from './explain.js';
 import { createActions } from './actions.js';
 import { bindInput } from './input.js';
 import { bindShortcuts } from './shortcuts.js';
-import { layoutView, fillHelp, probeOf, probeAnchor, probeText, programView, plotsView, announcement } from './views.js';
+import { layoutView, fillHelp, probeOf, probeAnchor, probeRayPoint, probeText, programView, plotsView, announcement } from './views.js';
 
 // OBJ files under models/ (and those the textbook presets name) are bundled as text (no
 // network request at run time).
@@ -91,9 +91,10 @@ function start() {
   function refreshText() { captions.update(store.state, { difference, frame: frameInfo, meshes, wireframeDrawn: picture.wireframeDrawn }); }
 
   let probeResult = null;
-  // The surface point the probe last read, and under what it was read: when only the canvas's
-  // size changed since (the tap opened the controls, the window was resized), the probe moves
-  // to where that point is now instead of reading whatever now lies under its old (u, v).
+  // The surface point the probe last read (beside the mesh, a point on its ray), and under what
+  // it was read: when only the canvas's size changed since (the tap opened the controls, the
+  // window was resized), the probe moves to where that point is now instead of reading
+  // whatever now lies under its old (u, v).
   let probeAnchorAt = null;
   const anchorKey = (st, size) => JSON.stringify([st.view.probe, st.view.layout, st.view.difference, st.scene.camera, size.width, size.height]);
   function keepProbeOnPoint(size) {
@@ -111,7 +112,7 @@ function start() {
       const size = picture.size;
       const p = probeOf(st, meshes.current, size);
       probeResult = p?.result ?? null;
-      probeAnchorAt = { key: anchorKey(st, size), size, point: probeResult?.point ?? null };
+      probeAnchorAt = { key: anchorKey(st, size), size, point: probeResult?.point ?? probeRayPoint(st, size) };
       $('probe-text').textContent = st.view.difference !== 'off' ? 'The probe reads the shaded picture: switch the difference map off to probe.' : probeText(st, p);
     } catch (err) {
       $('probe-text').textContent = `The probe failed here: ${err.message}`;

@@ -3,6 +3,7 @@
 // tells a screen reader what changed (a mode, a layout, a pitfall; never a frame).
 import { MODE_CAPTIONS, PITFALL_CAPTIONS, clampsVertexColor } from './captions.js';
 import { panes as panesOf, drawnScene, anyPitfall } from './state.js';
+import { mat4, vec4 } from 'gl-matrix';
 import { probePixel, projectionOf } from './engine.js';
 import { plotAttenuation, plotSpot, plotNote } from './plots.js';
 import { SHORTCUTS } from './shortcuts.js';
@@ -76,6 +77,22 @@ export function probeAnchor(state, size, k, point) {
   const u = (cx / cw) * 0.5 + 0.5, v = 0.5 - (cy / cw) * 0.5;
   if (!(u >= 0 && u < 1 && v >= 0 && v < 1)) return null;
   return { pane: k, u, v };
+}
+
+/**
+ * A point on the eye ray through the probe's (u, v), in eye space, or null: what the probe keeps
+ * when no surface is under it, so that a tap beside the mesh stays beside it when the canvas
+ * changes size (every point of the ray projects to the same pixel under any of the pane's
+ * projections, so probeAnchor finds the tapped place; its old (u, v) may lie on the mesh now).
+ */
+export function probeRayPoint(state, size) {
+  const pr = state.view.probe;
+  const pane = pr && panesOf(state, size)[pr.pane];
+  if (!pane) return null;
+  const P = mat4.invert(mat4.create(), projectionOf(pane.scene.camera.projection, pane.rect.width / size.height));
+  if (!P) return null;
+  const q = vec4.transformMat4(vec4.create(), [pr.u * 2 - 1, 1 - pr.v * 2, 0, 1], P);
+  return q[3] ? [q[0] / q[3], q[1] / q[3], q[2] / q[3]] : null;
 }
 
 export function probeText(state, probe) {
