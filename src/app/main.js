@@ -167,9 +167,22 @@ function start() {
   // The views that are cheap and follow every commit at once.
   let lastSaid = '';
   let lastMap = store.state.view.difference !== 'off' ? store.state.view.difference : 'Gouraud vs Phong'; // what d switches on
+  // The ? list takes the focus when it opens (its rows scroll with the keys) and gives it back
+  // where it was when it closes, unless the user has put it elsewhere meanwhile.
+  let focusBeforeHelp = null;
   store.subscribe((state, previous) => {
     if (state.view.difference !== 'off') lastMap = state.view.difference;
+    const helpHadFocus = $('help').contains(document.activeElement);
     layoutView(state);
+    if (previous && state.view.help !== previous.view.help) {
+      if (state.view.help) {
+        focusBeforeHelp = document.activeElement;
+        $('help').focus();
+      } else {
+        if (helpHadFocus || document.activeElement === document.body) (focusBeforeHelp?.isConnected ? focusBeforeHelp : canvas).focus();
+        focusBeforeHelp = null;
+      }
+    }
     plotsView(state);
     refreshText();
     $('probe').hidden = !state.view.probe; // its numbers follow with the next frame
