@@ -7,7 +7,8 @@ import { SHADING_MODES, LIGHT_TYPES, SPECULAR_MODELS, WEIGHTINGS } from '../scen
 import { MAX_LIGHTS, PITFALL_NAMES } from '../program-features.js';
 import { ELLIPSOID_RADII } from '../mesh/ellipsoid.js';
 import { VIEW_LAYOUTS, DIFFERENCES, DIFFERENCE_PAIRS, WIREFRAMES, NORMAL_LINES, modeChange, specularChange, layoutFixesMode, layoutFixesSpecular } from './state.js';
-import { PRESETS, PITFALL_EXPLANATIONS, PITFALL_LABELS, PITFALL_PRESETS, presetById } from './presets.js';
+import { PRESETS, PITFALL_EXPLANATIONS, PITFALL_LABELS } from './presets.js';
+import { pitfallNote } from './pitfall-notes.js';
 
 const isObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 
@@ -204,12 +205,14 @@ export function createPanel({ store, host, actions, meshChoices }) {
     offer.type = 'button';
     offer.className = 'offer';
     offer.hidden = true;
-    const preset = presetById(PITFALL_PRESETS[name]);
-    offer.textContent = `Open “${preset.name}”, where it shows`;
-    offer.addEventListener('click', () => actions.loadPreset(preset.id, { pitfalls: { [name]: true } }));
+    offer.addEventListener('click', () => {
+      const o = pitfallNote(name, store.state, pitfallNotes[name].effect).offer;
+      if (o.preset) actions.loadPreset(o.preset, { pitfalls: { [name]: true } }); else store.commit(o.change);
+    });
+    offer.textContent = pitfallNote(name, store.state).offer.label;
     note.append(text, none, offer);
     c.domElement.after(note);
-    pitfallNotes[name] = { note, none, offer };
+    pitfallNotes[name] = { note, none, offer, effect: undefined };
   }
   pit.close();
 
@@ -285,12 +288,13 @@ export function createPanel({ store, host, actions, meshChoices }) {
     setPitfallEffects(effects, size = null) {
       for (const name of PITFALL_NAMES) {
         const n = pitfallNotes[name];
-        const none = effects[name] === false;
-        n.none.hidden = !none;
-        n.offer.hidden = !none;
+        const said = pitfallNote(name, store.state, effects[name], size);
+        n.effect = effects[name];
+        n.none.hidden = !said.text;
+        n.offer.hidden = !said.text;
         n.note.dataset.effect = effects[name] === undefined ? '' : effects[name] ? 'changes' : 'none';
-        // What was measured: the picture as drawn, every pixel of it.
-        if (none) n.none.textContent = `In this scene it changes no pixel${size ? ` inside the surface as drawn (${size.width} × ${size.height}: none by more than the 1/255 of rounding; antialiased edges may move by a few 1/255)` : ''}.`;
+        if (said.text) n.none.textContent = said.text;
+        n.offer.textContent = said.offer.label;
       }
     },
     /** Open the folder titled `title` (a preset, a message pointing at it). */

@@ -126,13 +126,31 @@ export const PITFALL_PRESETS = Object.freeze({
   noSpecularGuard: 'light-behind',
 });
 
-// What each pitfall breaks, in one sentence, and where to look.
-export const PITFALL_EXPLANATIONS = Object.freeze({
-  noRenormalize: 'Phong only: the interpolated n (and v, i) is shorter than 1 between the vertices, so every dot product shrinks; look for dark patches in the middle of large triangles and a dimmer, smaller highlight.',
-  modelMatrixNormals: 'Normals moved by M instead of M^-T lean away from the surface under a non-uniform scale; look where a squashed shape\'s light and highlight sit (no change at all under a uniform scale).',
-  noMax: 'Without max(i·n, 0) the diffuse term goes negative where the surface faces away from the light; look at the unlit side, which turns darker than the ambient colour.',
-  noSpecularGuard: 'Without the i·n > 0 guard a highlight can appear on a surface lit from behind; look at the rim of the side facing away from the light.',
+// The shading modes in which each pitfall changes the picture: no renormalization exists only
+// where n, v and i are interpolated and then used (Phong, src/program-features.js); the others
+// are in the lighting every mode evaluates, at a face's centroid, a vertex or a pixel.
+export const PITFALL_MODES = Object.freeze({
+  noRenormalize: Object.freeze(['phong']),
+  modelMatrixNormals: Object.freeze(['flat', 'gouraud', 'phong']),
+  noMax: Object.freeze(['flat', 'gouraud', 'phong']),
+  noSpecularGuard: Object.freeze(['flat', 'gouraud', 'phong']),
 });
+const MODE_WORDS = { flat: 'flat', gouraud: 'Gouraud', phong: 'Phong' };
+/** 'Phong', 'flat and Gouraud', 'flat, Gouraud and Phong': modes in words. */
+export const modesInWords = (modes) => {
+  const w = modes.map((m) => MODE_WORDS[m]);
+  return w.length < 2 ? w.join('') : `${w.slice(0, -1).join(', ')} and ${w[w.length - 1]}`;
+};
+const modesLead = (name) => (PITFALL_MODES[name].length === 3 ? 'In every mode (flat, Gouraud and Phong)' : `${modesInWords(PITFALL_MODES[name])} only`);
+
+// What each pitfall breaks, in one sentence, and where to look; first, in which modes.
+const BREAKS = {
+  noRenormalize: 'the interpolated n (and v, i) is shorter than 1 between the vertices, so every dot product shrinks; look for dark patches in the middle of large triangles and a dimmer, smaller highlight.',
+  modelMatrixNormals: 'normals moved by M instead of M^-T lean away from the surface under a non-uniform scale; look where a squashed shape\'s light and highlight sit (no change at all under a uniform scale).',
+  noMax: 'without max(i·n, 0) the diffuse term goes negative where the surface faces away from the light; look at the unlit side, which turns darker than the ambient colour.',
+  noSpecularGuard: 'without the i·n > 0 guard a highlight can appear on a surface lit from behind; look at the rim of the side facing away from the light.',
+};
+export const PITFALL_EXPLANATIONS = Object.freeze(Object.fromEntries(Object.entries(BREAKS).map(([name, text]) => [name, `${modesLead(name)}: ${text}`])));
 
 export const PITFALL_LABELS = Object.freeze({
   noRenormalize: 'no renormalization (Phong)',
