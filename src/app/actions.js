@@ -10,6 +10,7 @@ import { stateFromHash } from './url-state.js';
 import { presetById } from './presets.js';
 import { frameCamera, worldBounds } from './navigate.js';
 import { chooseCheapest } from './auto.js';
+import { pngName } from './views.js';
 
 export const SCENE_FILE_LIMIT = 1048576; // bytes: a scene file is a few hundred
 
@@ -244,7 +245,8 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
     runAuto,
     screenshot() {
       picture.now();
-      glc.gl.canvas.toBlob((blob) => download(blob, `shading-lab-${store.state.scene.shading}.png`), 'image/png');
+      const name = pngName(store.state);
+      glc.gl.canvas.toBlob((blob) => download(blob, name), 'image/png');
     },
     /** Resolves when every mesh load asked for so far has finished. */
     settled: () => busy,

@@ -6,6 +6,7 @@ import { panes as panesOf, darkness, glare } from './state.js';
 import { vec3 } from 'gl-matrix';
 import { modelOf } from './engine.js';
 import { WIREFRAME_LIMIT } from './overlay2d.js';
+import { count } from './words.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -41,6 +42,7 @@ export function createCaptionsView({ store }) {
   // must not move the picture); the whole formula of every pane in the panel's "What each pane
   // draws", opened by a click on a caption or the Formulas button.
   const formulas = $('formulas-list');
+  const labels = $('pane-labels');
   function paneCaptions(state, difference) {
     const { view } = state;
     let list;
@@ -49,12 +51,13 @@ export function createCaptionsView({ store }) {
       const exact = view.difference === 'mode vs exact reference';
       list = [{
         name: 'Difference map:',
+        label: `Difference map: ${view.difference}`,
         short: `${what} per pixel, the largest of |ΔR|, |ΔG|, |ΔB|${exact ? ' (exact: the lecture\'s equation on the true surface)' : ''}`,
         formula: `${view.difference} — ${what} per pixel, the largest of |ΔR|, |ΔG|, |ΔB| in 1/255 steps (${view.layout === 'single' ? '' : `the ${view.layout} layout returns when the map is off; `}d switches it off)` +
           (exact ? `. ${EXACT}` : ''),
       }];
     } else {
-      list = panesOf(state).map((p) => ({ name: `${p.caption.name}:`, short: p.caption.short, formula: p.caption.formula }));
+      list = panesOf(state).map((p) => ({ name: `${p.caption.name}:`, label: p.caption.name, short: p.caption.short, formula: p.caption.formula }));
     }
     const key = JSON.stringify(list);
     if (key === shown) return;
@@ -75,6 +78,12 @@ export function createCaptionsView({ store }) {
     });
     box.replaceChildren(...nodes);
     box.dataset.panes = String(list.length);
+    // Picture only: the same names over the panes, for a projector (style.css shows them then).
+    labels.replaceChildren(...list.map((c) => {
+      const slot = el('div', 'pane-label-slot');
+      slot.append(el('span', 'pane-label', c.label));
+      return slot;
+    }));
     formulas.replaceChildren(...list.map((c) => {
       const p = el('p', 'formula-entry');
       p.append(el('strong', '', c.name), ' ', el('span', 'pane-formula', c.formula));
@@ -91,7 +100,7 @@ export function createCaptionsView({ store }) {
     const text = $('heat-text');
     if (difference.error) text.textContent = difference.error;
     else if (!heat) text.textContent = 'Computing the difference map…';
-    else text.textContent = `${heat.what}: max ${heat.max}/255, mean ${heat.mean.toFixed(2)}/255, ${heat.differing} pixels differ${difference.pending ? ' (updating…)' : ''}`;
+    else text.textContent = `${heat.what}: max ${heat.max}/255, mean ${heat.mean.toFixed(2)}/255, ${count(heat.differing, 'pixel differs', 'pixels differ')}${difference.pending ? ' (updating…)' : ''}`;
     const s = heat?.scale ?? 1;
     const ticks = $('heat-ticks');
     const values = [0, s / 3, (2 * s) / 3, s].map((v) => `${Number(v.toFixed(v < 10 ? 1 : 0))}`);
@@ -114,7 +123,7 @@ export function createCaptionsView({ store }) {
       $('darkness').textContent = dark ?? '';
       if (mesh) {
         const wf = state.view.wireframe !== 'off' && !wireframeDrawn && state.view.difference === 'off' ? ` · wireframe not drawn: over ${WIREFRAME_LIMIT} triangles` : '';
-        const stats = `${mesh.triangleCount} triangles, ${mesh.vertexCount} vertices${mesh.notes.length ? ` (${mesh.notes.join('; ')})` : ''}${wf} · frame ${(frame?.ms ?? 0).toFixed(1)} ms`;
+        const stats = `${count(mesh.triangleCount, 'triangle')}, ${count(mesh.vertexCount, 'vertex', 'vertices')}${mesh.notes.length ? ` (${mesh.notes.join('; ')})` : ''}${wf} · frame ${(frame?.ms ?? 0).toFixed(1)} ms`;
         $('stats').textContent = stats;
         $('stats').title = stats;
       }

@@ -124,7 +124,7 @@ export function markerLights(scene, view) {
 export function darkness(scene, view) {
   const on = drawnScene(scene, view).lights;
   if (scene.lights.length === 0) return 'No lights: the surface reflects nothing, so only the background is drawn. Add one under Lights (or choose a scene).';
-  if (on.length === 0) return `All ${scene.lights.length} lights are switched off: only the background is drawn. Switch one on under Lights.`;
+  if (on.length === 0) return `${scene.lights.length === 1 ? 'The only light is' : `All ${scene.lights.length} lights are`} switched off: only the background is drawn. Switch ${scene.lights.length === 1 ? 'it' : 'one'} on under Lights.`;
   if (on.every((L) => L.type === 'ambient')) return 'Ambient light only: every point gets the same ka·Ia, so the surface is one flat colour with no shading. Add a point, spot or directional light.';
   return null;
 }

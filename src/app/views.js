@@ -7,6 +7,7 @@ import { mat4, vec4 } from 'gl-matrix';
 import { probePixel, projectionOf } from './engine.js';
 import { plotAttenuation, plotSpot, plotNote } from './plots.js';
 import { SHORTCUTS } from './shortcuts.js';
+import { count } from './words.js';
 import { PITFALL_NAMES } from '../program-features.js';
 
 const $ = (id) => document.getElementById(id);
@@ -132,6 +133,31 @@ export function probeText(state, probe) {
   return lines.join('\n');
 }
 
+// The name of each pane's picture in a PNG's file name, by the kind of pane (state.js).
+const PANE_FILE_NAMES = {
+  'phong-specular': (mode) => `${mode}-phong-specular`,
+  'blinn-specular': (mode) => `${mode}-blinn-phong-specular-4a`,
+  correct: (mode) => `${mode}-correct`,
+};
+
+/**
+ * The PNG's file name for what the canvas shows: its panes' modes in order
+ * (shading-lab-gouraud-phong.png for Gouraud | Phong), or the difference map's two sides.
+ */
+export function pngName(state) {
+  const { view, scene } = state;
+  const d = view.difference;
+  let what;
+  if (d === 'mode vs exact reference') what = `difference-${scene.shading}-vs-exact`;
+  else if (d === 'with pitfalls vs without') what = `difference-${scene.shading}-with-vs-without-pitfalls`;
+  else if (d !== 'off') what = `difference-${d.toLowerCase().replaceAll(' ', '-')}`;
+  else {
+    what = panesOf(state).map((p) => PANE_FILE_NAMES[p.kind]?.(p.mode)
+      ?? (p.kind === 'scene' && view.layout === 'correct | with pitfalls' ? `${p.mode}-with-pitfalls` : p.mode)).join('-');
+  }
+  return `shading-lab-${what}.png`;
+}
+
 export function programView(state, renderer) {
   $('program').hidden = !state.view.glsl;
   if (!state.view.glsl) return;
@@ -189,8 +215,8 @@ export function announcement(state, previous) {
   if (v.markers !== q.markers) said.push(`light markers ${v.markers ? 'on' : 'off'}`);
   if (v.chrome !== q.chrome) said.push(v.chrome ? 'controls shown' : 'picture only; press F or Escape for the controls');
   if (v.panelOpen !== q.panelOpen) said.push(`controls ${v.panelOpen ? 'open' : 'closed'}`);
-  if (s.lights.length !== p.lights.length) said.push(`${s.lights.length} light${s.lights.length === 1 ? '' : 's'}`);
-  if (v.lightsOff.length !== q.lightsOff.length) said.push(`${s.lights.length - v.lightsOff.length} of ${s.lights.length} lights on`);
+  if (s.lights.length !== p.lights.length) said.push(count(s.lights.length, 'light'));
+  if (v.lightsOff.length !== q.lightsOff.length) said.push(`${s.lights.length - v.lightsOff.length} of ${count(s.lights.length, 'light')} on`);
   if (JSON.stringify(s.mesh) !== JSON.stringify(p.mesh)) said.push(`mesh: ${s.mesh.obj ?? s.mesh.shape}`);
   return said.length ? `${said.join(', ')}.` : null;
 }

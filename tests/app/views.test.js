@@ -17,7 +17,7 @@ describe('announcement', () => {
     expect(announcement(state({ material: { specular: 'blinn-phong' } }), a)).toBe('Blinn-Phong specular.');
     expect(announcement(state({}, { layout: 'Gouraud | Phong', pitfalls: { noMax: true } }), a)).toMatch(/^views: Gouraud \| Phong, .*max.* on\.$/);
     const off = announcement(state({}, { lightsOff: [0] }), a);
-    expect(off).toMatch(/0 of 1 lights on/);
+    expect(off).toMatch(/0 of 1 light on/); // the count agrees with its number
   });
 
   it('says nothing for what moves every frame or only shows more: the camera, α, the probe, the selected light', () => {
