@@ -123,9 +123,11 @@ export function createCaptionsView({ store }) {
       $('darkness').textContent = dark ?? '';
       if (mesh) {
         const wf = state.view.wireframe !== 'off' && !wireframeDrawn && state.view.difference === 'off' ? ` · wireframe not drawn: over ${WIREFRAME_LIMIT} triangles` : '';
-        const stats = `${count(mesh.triangleCount, 'triangle')}, ${count(mesh.vertexCount, 'vertex', 'vertices')}${mesh.notes.length ? ` (${mesh.notes.join('; ')})` : ''}${wf} · frame ${(frame?.ms ?? 0).toFixed(1)} ms`;
-        $('stats').textContent = stats;
-        $('stats').title = stats;
+        const counts = `${count(mesh.triangleCount, 'triangle')}, ${count(mesh.vertexCount, 'vertex', 'vertices')}${mesh.notes.length ? ` (${mesh.notes.join('; ')})` : ''}${wf}`;
+        const ms = `frame ${(frame?.ms ?? 0).toFixed(1)} ms`;
+        if ($('stats-mesh').textContent !== counts) $('stats-mesh').textContent = counts;
+        $('stats-frame').textContent = ms;
+        $('stats').title = `${counts} · ${ms}`;
       }
     },
   };
