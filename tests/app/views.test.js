@@ -2,7 +2,7 @@
 // probe (probeOf, probeText), run in Node on a real CPU mesh. layoutView, fillHelp, programView
 // and plotsView write into the page's elements and are left to tests/e2e.
 import { describe, it, expect } from 'vitest';
-import { announcement, probeOf, probeText } from '../../src/app/views.js';
+import { announcement, probeOf, probeText, probeAnchor, probeRayPoint, pngName } from '../../src/app/views.js';
 import { VIEW_DEFAULTS, NO_PITFALL_SET } from '../../src/app/state.js';
 import { createMeshes } from '../../src/app/meshes.js';
 import { readScene } from '../../src/scene.js';
@@ -76,5 +76,35 @@ describe('the probe', () => {
     expect(probeText(s, probeOf(s, mesh, size))).toMatch(/\nwith no max\(…, 0\) on the diffuse term\n/);
     const c = { ...s, view: { ...s.view, probe: { pane: 0, u: 0.5, v: 0.5 } } };
     expect(probeText(c, probeOf(c, mesh, size))).not.toMatch(/\nwith /);
+  });
+});
+
+describe('a probe beside the mesh keeps its place when the picture changes size', () => {
+  it('its ray point goes back to the same (u, v) at the size it was read at, and to the same ray at another', () => {
+    for (const projection of [{ type: 'perspective', fovy: 45, near: 0.1, far: 100 }, { type: 'orthographic', left: -2, right: 2, bottom: -1.5, top: 1.5, near: 0.1, far: 100 }]) {
+      const s = state({ camera: { eye: [0, 0, 4], at: [0, 0, 0], up: [0, 1, 0], projection } }, { probe: { pane: 0, u: 0.5, v: 0.35 } });
+      const tall = { width: 390, height: 766 }, short = { width: 390, height: 359 };
+      const p = probeRayPoint(s, tall);
+      const back = probeAnchor(s, tall, 0, p);
+      expect(back.u).toBeCloseTo(0.5, 6);
+      expect(back.v).toBeCloseTo(0.35, 6);
+      // In the shorter picture the same ray lies farther from the middle (the scene is shown larger there).
+      const moved = probeAnchor(s, short, 0, p);
+      expect(moved.u).toBeCloseTo(0.5, 6);
+      expect(moved.v, projection.type).toBeLessThan(0.3);
+      // Any point of that ray reads the same there.
+      const far = p.map((x) => 3 * x);
+      expect(projection.type === 'perspective' ? probeAnchor(s, short, 0, far).v : moved.v).toBeCloseTo(moved.v, 6);
+    }
+  });
+});
+
+describe('the PNG\'s name', () => {
+  it('names each pane of a split, and a map by its two sides', () => {
+    expect(pngName(state({ shading: 'gouraud' }))).toBe('shading-lab-gouraud.png');
+    expect(pngName(state({}, { layout: 'Gouraud | Phong' }))).toBe('shading-lab-gouraud-phong.png');
+    expect(pngName(state({}, { layout: 'correct | with pitfalls' }))).toBe('shading-lab-phong-correct-phong-with-pitfalls.png');
+    expect(pngName(state({ shading: 'flat' }, { difference: 'with pitfalls vs without' }))).toBe('shading-lab-difference-flat-with-vs-without-pitfalls.png');
+    expect(pngName(state({}, { layout: 'Gouraud | Phong', difference: 'flat vs Gouraud' }))).toBe('shading-lab-difference-flat-vs-gouraud.png');
   });
 });
