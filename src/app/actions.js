@@ -11,7 +11,7 @@ import { stateFromHash } from './url-state.js';
 import { presetById } from './presets.js';
 import { frameCamera, worldBounds } from './navigate.js';
 import { chooseCheapest } from './auto.js';
-import { probeOf } from './views.js';
+import { probeOf, pngName } from './views.js';
 
 // Bytes: a scene file is a few hundred, or, carrying an OBJ (mesh.text, at most OBJ_SIZE_LIMIT),
 // about as large as the OBJ; JSON's escapes (\n for each line) add less than the OBJ's size again.
@@ -300,7 +300,8 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
     runAuto,
     screenshot() {
       picture.now();
-      glc.gl.canvas.toBlob((blob) => download(blob, `shading-lab-${store.state.scene.shading}.png`), 'image/png');
+      const name = pngName(store.state);
+      glc.gl.canvas.toBlob((blob) => download(blob, name), 'image/png');
     },
     /** Resolves when every mesh load asked for so far has finished. */
     settled: () => busy,
