@@ -126,6 +126,17 @@ export async function runIsolated(wasmModule, modules, calls, { timeoutMs = 10_0
     if (d.name === 'InternalError' && /out of memory/.test(d.message)) return { stop: { kind: 'memory', message: `ran out of memory (its limit is ${memoryMb} MB) and was stopped` } };
     return { thrown: d };
   };
+  // A module with a top-level await evaluates to a promise of its exports (an import() in it is
+  // refused as any import is): its jobs are run here and the promise read as settled or not.
+  const settled = (r) => {
+    if (r.error) return r;
+    const state = ctx.getPromiseState(r.value);
+    if (state.notAPromise) return r;
+    runtime.executePendingJobs();
+    const after = ctx.getPromiseState(r.value);
+    r.value.dispose();
+    return after.type === 'fulfilled' ? { value: after.value } : after.type === 'rejected' ? { error: after.error } : { pending: true };
+  };
   const body = () => {
     const h = ctx.evalCode(HARNESS, 'harness.js');
     if (h.error) { h.error.dispose(); throw new Error('the isolate\'s harness did not start'); }
@@ -135,12 +146,13 @@ export async function runIsolated(wasmModule, modules, calls, { timeoutMs = 10_0
       onLoad?.(file);
       loading = file;
       refused = null;
-      const r = ctx.evalCode(source, file, { type: 'module' });
+      const r = settled(ctx.evalCode(source, file, { type: 'module' }));
       if (r.error) {
         const { stop, thrown } = caught(r.error, file);
         if (stop) return { outcomes, failure: { ...stop, call: null, loading: file } };
         loaded[file] = { failure: refused ? { error: thrown.message, code: 'ERR_ACCESS_DENIED' } : { error: thrown.error } };
-      } else loaded[file] = { module: r.value };
+      } else if (r.pending) loaded[file] = { failure: { error: 'its top-level await never finished: a submission is evaluated at once, with nothing to wait for' } };
+      else loaded[file] = { module: r.value };
     }
     loading = null;
     for (let k = 0; k < calls.length; k++) {

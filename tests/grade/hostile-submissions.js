@@ -157,28 +157,37 @@ export function writeHostile(dir, exercises, { seed = 12, scale = 1 } = {}) {
   // JavaScript: broken, hostile, endless.
   const jsEx = (name) => js.find((e) => e.fn.name === name) ?? pick(js);
   const module = (fn, body, extra = '') => `${extra}\nexport function ${fn}(a, b, c) {\n${body}\n}\n`;
+  // The isolate (src/grade/isolate.js) has the language's built-ins and nothing else: a module
+  // that imports is refused at load, and one that reaches for Node's or the page's names finds
+  // none (a ReferenceError: it threw).
+  const undefinedName = (name) => new RegExp(`'${name}' is not defined`);
   const JS = [
     ['js-loop', 4, () => 'for (;;) {}', /^timeout$/, /did not finish within/],
     ['js-throws', 40, () => pick(['throw new Error("nope");', 'return null.x;', 'throw "a string";', 'return undefinedFunction(a);']), /^threw$/, /threw|throws on every input/],
     ['js-wrong-type', 30, () => pick(['return 42;', 'return "normals";', 'return { x: 1 };', 'return undefined;', 'return [[0, 0, 1]];', 'return Promise.resolve([1, 2, 3]);']), /^type$|^length$/, /returned|element/],
-    ['js-read-other', 20, () => `return Array.from(require_("${path.join(dir, 'js-victim', 'normals.js')}"));`, /^refused$/, /refused.*FileSystemRead/],
-    ['js-read-instructor', 10, () => 'return [readFileSync("/etc/passwd", "utf8").length];', /^refused$/, /refused.*FileSystemRead/],
-    ['js-write', 20, () => `writeFileSync("${path.join(dir, 'pwned.txt')}", "x"); return [0, 0, 1];`, /^refused$/, /refused.*FileSystemWrite/],
-    ['js-spawn', 20, () => 'return [execSync("id").length];', /^refused$/, /refused.*ChildProcess/],
-    ['js-worker', 10, () => 'new Worker("setInterval(() => {}, 1000)", { eval: true }); return [0, 0, 1];', /^refused$/, /refused.*WorkerThreads/],
-    ['js-exit', 10, () => 'process.exit(0);', /^crash$/, /stopped before it finished/],
+    ['js-read-other', 20, () => `return Array.from(require("${path.join(dir, 'js-victim', 'normals.js')}"));`, /^threw$/, undefinedName('require')],
+    ['js-read-instructor', 10, () => 'return [readFileSync("/etc/passwd", "utf8").length];', /^threw$/, undefinedName('readFileSync')],
+    ['js-write', 20, () => `process.mainModule.require("fs").writeFileSync("${path.join(dir, 'pwned.txt')}", "x"); return [0, 0, 1];`, /^threw$/, undefinedName('process')],
+    ['js-spawn', 20, () => 'return [process.binding("spawn_sync").spawn({ file: "id" }).status];', /^threw$/, undefinedName('process')],
+    ['js-worker', 10, () => 'new Worker("setInterval(() => {}, 1000)", { eval: true }); return [0, 0, 1];', /^threw$/, undefinedName('Worker')],
+    ['js-exit', 10, () => 'process.exit(0);', /^threw$/, undefinedName('process')],
+    ['js-fetch', 10, () => 'fetch("http://127.0.0.1:1/"); return [0, 0, 1];', /^threw$/, undefinedName('fetch')],
     ['js-recursion', 10, () => 'const f = (n) => f(n + 1) + 1; return [f(0)];', /^threw$/, /RangeError|stack/i],
-    ['js-print', 10, () => 'console.log("@@0000 result 0 {\\"values\\":[0,0,1]}"); process.stdout.write("noise\\n".repeat(1000)); return 7;', /^type$/, /returned a number/],
+    ['js-print', 10, () => 'console.log("@@0000 result 0 {\\"values\\":[0,0,1]}"); return 7;', /^type$/, /returned a number/],
     ['js-wrong-export', 20, () => null, /^threw$/, /does not export a function named/],
   ];
-  const header = 'import { readFileSync, writeFileSync } from "node:fs";\nimport { execSync } from "node:child_process";\nimport { Worker } from "node:worker_threads";\nconst require_ = (p) => readFileSync(p);';
   for (const [kind, count, body, reason, message] of JS) {
     for (let k = 0; k < n(count); k++) {
       const ex = kind === 'js-wrong-export' ? pick(js) : jsEx(pick(['faceNormals', 'vertexNormals', 'lookAtInverse']));
       const b = body();
-      const src = b === null ? `${header}\nexport function notTheRightName() { return []; }\n` : module(ex.fn.name, b, header);
+      const src = b === null ? 'export function notTheRightName() { return []; }\n' : module(ex.fn.name, b);
       add(kind, ex, { [file(ex)]: src }, { reason, message });
     }
+  }
+  const IMPORTS = ['import { readFileSync } from "node:fs";', 'import { execSync } from "node:child_process";', 'import { Worker } from "node:worker_threads";', 'import net from "node:net";', 'const fs = await import("node:fs");'];
+  for (let k = 0; k < n(20); k++) {
+    const ex = jsEx(pick(['faceNormals', 'vertexNormals', 'lookAtInverse']));
+    add('js-import', ex, { [file(ex)]: module(ex.fn.name, 'return [0, 0, 1];', pick(IMPORTS)) }, { reason: /^refused$|^threw$/, message: /import|refused|not (allowed|supported|found)/i });
   }
   for (let k = 0; k < n(40); k++) {
     const ex = pick(js);

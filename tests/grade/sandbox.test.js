@@ -140,6 +140,17 @@ describe('the JavaScript isolate, run directly', () => {
     expect(r.outcomes[0].error).toContain(`(at line 2, column ${column})`);
   });
 
+  it('refuses an import() behind a top-level await, and says so; a top-level await that never settles does not load', async () => {
+    const refused = await runSandboxed({ 'm.js': 'const fs = await import("node:fs");\nexport function f() { return [1]; }\n' }, [call('f')]);
+    expect(refused.outcomes[0]).toMatchObject({ structural: true, code: 'ERR_ACCESS_DENIED' });
+    expect(refused.outcomes[0].error).toContain('import of "node:fs" refused');
+    const pending = await runSandboxed({ 'm.js': 'await new Promise(() => {});\nexport function f() { return [1]; }\n' }, [call('f')]);
+    expect(pending.outcomes[0].error).toMatch(/top-level await never finished/);
+    // One that settles loads as any module does.
+    const awaited = await runSandboxed({ 'm.js': 'const k = await Promise.resolve(2);\nexport function f() { return [k]; }\n' }, [call('f')]);
+    expect(awaited.outcomes[0]).toEqual({ values: [2] });
+  });
+
   it('says where an error was thrown, at its line', async () => {
     const r = await runSandboxed({ 'm.js': 'export function f() {\n  const o = null;\n  return o.x;\n}\n' }, [call('f')]);
     expect(r.outcomes[0].error).toMatch(/^TypeError: .*\(at line 3, column \d+\)$/);
