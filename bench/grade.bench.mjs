@@ -1,7 +1,7 @@
 // npm run bench -- grade: a class's batch, 200 submissions x every exercise, graded end to end
 // as `npm run grade -- --exercise all` does it (references drawn once per exercise scene, GLSL
-// drawn by the worker pool, JS run one sandboxed child per submission, results.json,
-// grades.csv and report.html written). Goal: at most 60 s on the 2-core development machine.
+// drawn by the worker pool, JS run in the QuickJS isolate, one run per submission, results.json,
+// grades.csv and report.html written). Goal: at most 20 s of wall time on 2 cores at load <= 2.
 //
 // The submissions are all different programs, as a class's are: each exercise's region is the
 // solution or one of its mistakes (seeded), and every shader file carries a constant of its own
@@ -36,7 +36,7 @@ function rng(seed) {
 const SALTED = {
   'phong-reflection.glsl': ['  return Ra + Rd + Rs;', (f) => `  return (Ra + Rd + Rs) * ${f};`],
   'lights.glsl': ['  return R;', (f) => `  return R * ${f};`],
-  'gouraud.vert': ['  v_color = clamp(lighting(p.xyz, n, v), 0.0, 1.0);', (f) => `  v_color = clamp(lighting(p.xyz, n, v) * ${f}, 0.0, 1.0);`],
+  'gouraud.vert': ['  gl_Position = u_projection * p;', (f) => `  gl_Position = u_projection * (p * ${f});`],
   'phong.frag': ['  vec3 R = lighting(v_position, n, v);', (f) => `  vec3 R = lighting(v_position, n, v) * ${f};`],
   'phong.vert': ['  gl_Position = u_projection * p;', (f) => `  gl_Position = u_projection * (p * ${f});`],
 };
@@ -121,7 +121,7 @@ process.stdout.write(`\nThe batch (softpipe, the default), end to end:\n${table(
   { stage: 'on 2 idle cores (CPU time / 2)', s: (main.cpu / 2).toFixed(1) },
 ], ['stage', 's'])}
 Load average while it ran: ${readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(', ')} (2 cores).\nInside the GLSL workers: ${(main.stats.workerMs / main.stats.glslJobs).toFixed(0)} ms a job (the first scene, with the compile, ${(main.stats.firstSceneMs / main.stats.glslJobs).toFixed(0)} ms; each further scene ${(main.stats.otherScenesMs / main.stats.glslJobs).toFixed(0)} ms); a JS child ${(main.stats.sandboxMs / Math.max(1, main.stats.jsChildren)).toFixed(0)} ms.
-${main.full} of ${N} submissions at full marks. Goal: at most 60 s: ${main.total <= 60 ? 'met' : 'not met'} in wall time as measured here, ${main.cpu / 2 <= 60 ? 'met' : 'not met'} on two idle cores.\n`);
+${main.full} of ${N} submissions at full marks. Goal: at most 20 s: ${main.total <= 20 ? 'met' : 'not met'} in wall time as measured here, ${main.cpu / 2 <= 20 ? 'met' : 'not met'} on two idle cores.\n`);
 
 // The driver, side by side on the same first submissions (fresh salt: no cache between them).
 const few = writeClass(mkdtempSync(path.join(tmpdir(), 'shading-lab-grade-bench-drivers-')), exercises, COMPARE, salt + 7919);
