@@ -118,9 +118,12 @@ describe('every control in the panel', () => {
     // The mesh and scene selectors last: they hide the sphere's controls. Removing lights last: it rebuilds the folders.
     // Shown only for the patch teapot: exercised after choosing it, below.
     const later = all.filter((c) => c.name === 'patch tessellation');
-    const last = new Set(['mesh', 'scene', 'remove this light', 'patch tessellation']);
+    const last = new Set(['mesh', 'scene', 'remove this light', 'patch tessellation', 'aim at']);
     const order = [
       ...all.filter((c) => !last.has(c.name)),
+      // A spot's aim after its axis sliders and colours: aimed, then turned by hand, its cone can
+      // leave the sphere, and its Ia and Is would change no pixel.
+      ...all.filter((c) => c.name === 'aim at'),
       ...all.filter((c) => c.name === 'remove this light').slice(0, 1),
       ...all.filter((c) => c.name === 'scene'),
       ...all.filter((c) => c.name === 'mesh'),
@@ -131,9 +134,9 @@ describe('every control in the panel', () => {
       // The pitfalls and the lights' highlights show best in Phong shading (no renormalization
       // is Phong's own): look at them there.
       if (c.id.includes('/ Pitfalls /') || c.id.includes('/ Lights /')) await page.evaluate(() => { window.lab.commit({ scene: { shading: 'phong' } }); window.lab.renderNow(); });
-      // A light is removed last, after the switches and the View folder may have turned it, the
-      // markers and the plots off (then its removal shows nothing): it is removed while it shines.
-      if (c.name === 'remove this light') await page.evaluate(() => window.lab.commit({ view: { lightsOff: [] } }));
+      // A light is aimed and removed last, after the switches and the View folder may have turned
+      // it, the markers and the plots off (then nothing shows): it is aimed and removed while it shines.
+      if (c.name === 'remove this light' || c.name === 'aim at') await page.evaluate(() => window.lab.commit({ view: { lightsOff: [] } }));
       await settle();
       const before = await view();
       await act(c.id, c.type);

@@ -118,7 +118,7 @@ describe('Firefox ESR', () => {
     const starter = await summary();
     expect(starter.max).toBe(10);
     expect(starter.score).toBeLessThan(10);
-    const solution = readFileSync(path.join(ROOT, 'exercises', 'diffuse', 'solution', 'phong-reflection.glsl'), 'utf8');
+    const solution = readFileSync(path.join(ROOT, 'shaders', 'phong-reflection.glsl'), 'utf8'); // the lab's file is the solution
     const n = await page.evaluate(() => window.practice.verdicts);
     // One transaction, as a paste makes.
     await page.evaluate((t) => { const v = window.practice.editors[0].view; v.dispatch({ changes: { from: 0, to: v.state.doc.length, insert: t } }); }, solution);

@@ -11,11 +11,14 @@ import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { startApp, ROOT } from '../helpers/app-page.js';
 import { findRegions, replaceRegion, regionBody } from '../../src/grade/regions.js';
+import { loadExercises } from '../../src/node/grade-exercises.js';
 
 const SHOTS = process.env.SCREENSHOT_DIR ?? mkdtempSync(path.join(tmpdir(), 'shading-lab-practice-isolate-shots-'));
 mkdirSync(SHOTS, { recursive: true });
 const read = (rel) => readFileSync(path.join(ROOT, rel), 'utf8');
-const FACE_SOLUTION = read('exercises/face-normals/solution/normals.js');
+// The solutions are the lab's own files; the starters are made from them (src/grade/exercise.js).
+const FACE_SOLUTION = read('src/normals.js');
+const EXERCISES = await loadExercises();
 
 let app, page;
 beforeAll(async () => {
@@ -59,7 +62,7 @@ async function grade(text, timeout) {
 describe('the Practice page, JavaScript in the isolate', () => {
   it("the student's module finds no worker globals (self, postMessage, fetch, importScripts): the lab's answer behind that check scores full", async () => {
     await openPractice('face-normals');
-    const guarded = FACE_SOLUTION.replace(/(export function faceNormals\([^)]*\) \{)/, "$1\n  if (typeof self !== 'undefined' || typeof postMessage !== 'undefined' || typeof fetch !== 'undefined' || typeof importScripts !== 'undefined' || typeof WebAssembly !== 'undefined') return [];");
+    const guarded = FACE_SOLUTION.replace(/(\/\/ ---- YOUR CODE \(face-normals\)[^\n]*)/, "$1\n  if (typeof self !== 'undefined' || typeof postMessage !== 'undefined' || typeof fetch !== 'undefined' || typeof importScripts !== 'undefined' || typeof WebAssembly !== 'undefined') return [];");
     expect(guarded).not.toBe(FACE_SOLUTION);
     const s = await grade(guarded);
     expect(s).toMatchObject({ score: s.max, reason: 'pass' });
@@ -93,6 +96,8 @@ describe('the Practice page, JavaScript in the isolate', () => {
     const s = await grade(lines.join('\n'));
     expect(s.score).toBe(0);
     expect(s.text).toContain(`(at line ${k + 1}, column ${column})`);
+    // CodeMirror draws only the lines in view: bring the marked one there.
+    await page.evaluate((line) => { const v = window.practice.editors[0].view; v.dispatch({ selection: { anchor: v.state.doc.line(line).from }, scrollIntoView: true }); }, k + 1);
     await page.waitForSelector('.cm-lintRange-error');
     const marked = await page.evaluate(() => {
       const v = window.practice.editors[0].view;
@@ -107,7 +112,7 @@ describe('the Practice page, JavaScript in the isolate', () => {
 describe('the Practice page, what a verdict shows', () => {
   it('after a compile error, the summary and every scene card give the current version (0), the pictures the last that drew', async () => {
     await openPractice('diffuse');
-    const solution = read('exercises/diffuse/solution/phong-reflection.glsl');
+    const solution = read('shaders/phong-reflection.glsl');
     const full = await grade(solution);
     expect(full).toMatchObject({ score: full.max, reason: 'pass' });
     const body = regionBody(solution, 'diffuse');
@@ -125,8 +130,8 @@ describe('the Practice page, what a verdict shows', () => {
 
   it("opens the editor at the student's region: the cursor on its first line, in view", async () => {
     await openPractice('specular');
-    const ex = JSON.parse(read('exercises/specular/exercise.json'));
-    const starter = read(`exercises/specular/${ex.files[0]}`);
+    const ex = EXERCISES.find((e) => e.id === 'specular');
+    const starter = ex.starter[ex.files[0]];
     const first = findRegions(starter).find((r) => r.id === 'specular').begin + 2;
     const at = await page.evaluate(() => {
       const v = window.practice.editors[0].view;
