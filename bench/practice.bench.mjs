@@ -6,22 +6,21 @@
 // 0 and 5 (a wrong answer, then the right one again), each waited for until its verdict is on
 // screen. The page measures each (window.practice.lastLatencyMs: from the text's change to the
 // verdict drawn), so the figure leaves out the DevTools round trips.
-// The page waits DEBOUNCE_MS = 300 ms after the last change before it grades (src/practice/main.js),
-// so the total cannot be under 300 ms; the goal is on what follows the debounce: grading and
-// drawing the verdict in at most 300 ms (total <= 600 ms), by the median over the edits.
+// Goal: at most 300 ms from the keystroke to the verdict on screen, by the median over the edits;
+// that includes the page's wait for a pause in the typing (window.practice.debounceMs, owned by
+// src/practice/main.js), shown apart.
 import os from 'node:os';
 import path from 'node:path';
 import { readFileSync } from 'node:fs';
 import { startApp, ROOT } from '../tests/helpers/app-page.js';
 import { writeResult, table } from './lib.mjs';
 
-const DEBOUNCE_MS = 300; // src/practice/main.js
-const GOAL_MS = 300; // after the debounce
+const GOAL_MS = 300; // keystroke -> verdict, the debounce included
 const arg = process.argv.find((a) => a.startsWith('--edits='));
 const EDITS = arg ? Number(arg.slice(8)) : process.argv.includes('--quick') ? 5 : 21;
 if (!(Number.isInteger(EDITS) && EDITS >= 1)) throw new Error(`--edits must be a positive integer, got ${arg}`);
 const out = (s) => process.stdout.write(`${s}\n`);
-const SOLUTION = readFileSync(path.join(ROOT, 'exercises', 'diffuse', 'solution', 'phong-reflection.glsl'), 'utf8');
+const SOLUTION = readFileSync(path.join(ROOT, 'shaders', 'phong-reflection.glsl'), 'utf8'); // the lab's file is the solution
 const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2; };
 
 const app = await startApp({ width: 1280, height: 800 });
@@ -30,6 +29,7 @@ try {
   await page.goto(`${app.url}practice.html#diffuse`, { waitUntil: 'load' });
   await page.waitForFunction(() => Boolean(window.practice?.ready), { timeout: 60_000 });
   const version = await app.browser.version();
+  const DEBOUNCE_MS = await page.evaluate(() => window.practice.debounceMs);
   const verdicts = () => page.evaluate(() => window.practice.verdicts);
   const next = (n) => page.waitForFunction((k) => window.practice.verdicts > k && window.practice.settled(), { timeout: 60_000 }, n);
   const summary = () => page.evaluate(() => document.getElementById('summary').dataset.reason);
@@ -53,17 +53,18 @@ try {
   }
   const m = median(latencies);
   const after = m - DEBOUNCE_MS;
+  const met = m <= GOAL_MS;
   rows.push({
     exercise: 'diffuse (GLSL)', edits: EDITS,
     'median ms': m.toFixed(0), 'min ms': Math.min(...latencies).toFixed(0), 'max ms': Math.max(...latencies).toFixed(0),
-    'after the debounce (median)': `${after.toFixed(0)} ms`, goal: `<= ${GOAL_MS} ms after the ${DEBOUNCE_MS} ms debounce`, met: after <= GOAL_MS ? 'yes' : 'NO',
+    [`after the ${DEBOUNCE_MS} ms debounce (median)`]: `${after.toFixed(0)} ms`, goal: `<= ${GOAL_MS} ms in all`, met: met ? 'yes' : 'NO',
   });
   out(`${version}; machine: ${os.cpus().length} cores, load average ${os.loadavg().map((x) => x.toFixed(2)).join(' ')}`);
   out(`keystroke -> verdict, each: ${latencies.map((x) => x.toFixed(0)).join(', ')} ms`);
   out(`\n${table(rows, Object.keys(rows[0]))}`);
-  const file = writeResult('practice', { browser: version, loadAverage: os.loadavg(), debounceMs: DEBOUNCE_MS, goalAfterDebounceMs: GOAL_MS, latencies, medianMs: m });
+  const file = writeResult('practice', { browser: version, loadAverage: os.loadavg(), debounceMs: DEBOUNCE_MS, goalMs: GOAL_MS, latencies, medianMs: m });
   out(`results: ${path.relative(ROOT, file)}`);
-  process.exitCode = after <= GOAL_MS ? 0 : 1;
+  process.exitCode = met ? 0 : 1;
 } finally {
   await app.close();
 }

@@ -13,7 +13,7 @@ import { loadWork, saveWork, clearWork } from './storage.js';
 import { submissionJson, download } from './submission.js';
 import { renderList, markCurrent, renderText, renderResults, renderPending, el } from './views.js';
 
-const DEBOUNCE_MS = 300;
+const DEBOUNCE_MS = 150; // a pause in the typing: the verdict follows within the 300 ms goal (npm run bench -- practice)
 const STUDENT_LIMIT_MS = 2000; // a 64x64 scene draws in a few ms: 2 s is a loop gone wrong
 
 const $ = (id) => document.getElementById(id);
@@ -24,7 +24,7 @@ const results = $('results');
 const status = $('status');
 const saved = $('saved');
 
-const lab = { ready: false, verdicts: 0, lastLatencyMs: null, latencies: [], current: null, editors: [], restarts: 0 };
+const lab = { ready: false, verdicts: 0, lastLatencyMs: null, latencies: [], current: null, editors: [], restarts: 0, debounceMs: DEBOUNCE_MS };
 window.practice = lab; // for the end-to-end tests: read only
 
 let exercises;

@@ -152,7 +152,7 @@ describe('Practice page', () => {
     await pasteSolution();
     await typeNoMax();
     const latency = await page.evaluate(() => window.practice.lastLatencyMs);
-    console.log(`keystroke to verdict (mistake): ${latency.toFixed(0)} ms (300 ms of it the debounce; timed by npm run bench -- practice)`);
+    console.log(`keystroke to verdict (mistake): ${latency.toFixed(0)} ms (the page's debounce included; timed by npm run bench -- practice)`);
     const bad = await summary();
     expect(bad.reason).toBe('mistake');
     expect(bad.score).toBeLessThan(10);
