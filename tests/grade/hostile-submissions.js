@@ -151,7 +151,8 @@ export function writeHostile(dir, exercises, { seed = 12, scale = 1 } = {}) {
   }
   for (let k = 0; k < n(4); k++) {
     const ex = pick(frag);
-    add('loop', ex, { [file(ex)]: lastColour(ex, 'vec4(vec3(1.0), 1.0); for (int q = 0; q < 10000000; q++) { gl_FragColor.x += sin(float(q) + gl_FragColor.y) * 1e-9; }') }, { reason: /^timeout$/, message: /longer than/ });
+    // Each its own bound, so each is its own job (the grader answers a text it has drawn from its cache).
+    add('loop', ex, { [file(ex)]: lastColour(ex, `vec4(vec3(1.0), 1.0); for (int q = 0; q < ${10000000 + k}; q++) { gl_FragColor.x += sin(float(q) + gl_FragColor.y) * 1e-9; }`) }, { reason: /^timeout$/, message: /longer than/ });
   }
 
   // JavaScript: broken, hostile, endless.
