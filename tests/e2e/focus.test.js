@@ -4,7 +4,7 @@
 // takes the focus and Escape gives it back where it was. Each test loads the page afresh.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { PNG } from 'pngjs';
-import { startApp, openApp } from '../helpers/app-page.js';
+import { startApp } from '../helpers/app-page.js';
 
 let app, page;
 
@@ -18,9 +18,10 @@ afterAll(async () => {
 });
 
 const settled = () => page.evaluate(() => window.lab.settled());
+// The known page state (app.reset: the viewport startApp was given, storage cleared, the app
+// loaded afresh), drawn.
 async function fresh() {
-  await page.setViewport({ width: 1280, height: 800 });
-  await openApp(page, app.url);
+  await app.reset();
   await settled();
 }
 

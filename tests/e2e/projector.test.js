@@ -17,9 +17,10 @@ afterAll(async () => {
 });
 
 const settled = () => page.evaluate(() => window.lab.settled());
+// The known page state (app.reset: the viewport startApp was given, storage cleared, the app
+// loaded afresh), drawn.
 async function fresh() {
-  await page.setViewport({ width: 1280, height: 800 });
-  await openApp(page, app.url);
+  await app.reset();
   await settled();
 }
 const commit = async (change) => { await page.evaluate((c) => window.lab.commit(c), change); await settled(); };
