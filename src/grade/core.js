@@ -46,7 +46,8 @@ export function failAll(ex, reason, message) {
 
 // The hint a failing verdict gets: a hint linked to an unwritten region or a blank answer when
 // the answer is one, else to the mistake the answer is nearest, else to where it is wrong; else
-// the first hint linked to nothing. ex.hintFor[k] is hint k's links ({ mistakes, where,
+// the first hint linked to nothing. An answer that still draws the starter's picture has no
+// mistake or place of its own (what it is nearest is the starter's), so it gets neither kind. ex.hintFor[k] is hint k's links ({ mistakes, where,
 // unwritten, blank }; see exercise.js).
 export function hintOf(ex, verdict) {
   if (verdict.pass || verdict.diagnosis || !ex.hints?.length) return null;
@@ -56,8 +57,8 @@ export function hintOf(ex, verdict) {
   const near = verdict.nearest?.id;
   return pick(verdict.asStarter, (l) => l.unwritten)
     ?? pick(verdict.asBlank, (l) => l.blank)
-    ?? pick(near && !verdict.asBlank, (l) => l.mistakes?.includes(near))
-    ?? pick(verdict.where?.region, (l) => l.where?.includes(verdict.where.region))
+    ?? pick(near && !verdict.asBlank && !verdict.asStarter, (l) => l.mistakes?.includes(near))
+    ?? pick(verdict.where?.region && !verdict.asStarter, (l) => l.where?.includes(verdict.where.region))
     ?? pick(true, (l) => !l.mistakes && !l.where && !l.unwritten && !l.blank);
 }
 

@@ -110,6 +110,9 @@ describe('every exercise', () => {
         expect(t.verdict.diagnosis).toBeNull();
         expect(t.verdict.message).toMatch(new RegExp(`^Not written yet: the region "${ex.id}" is still the starter's`));
         expect(t.verdict.message).not.toMatch(/known mistake/);
+        // Nor does its hint point at a mistake or a place: nothing is written there yet.
+        const linked = ex.hints.filter((_, k) => ex.hintFor?.[k]?.mistakes || ex.hintFor?.[k]?.where);
+        expect(linked, `${t.name}: ${t.verdict.hint}`).not.toContain(t.verdict.hint);
         if (ex.kind === 'glsl') expect(t.image, t.verdict.message).toBeTruthy();
       }
     });
