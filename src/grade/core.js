@@ -135,7 +135,7 @@ export async function glslReferences(ex, draw) {
  * Per scene, whether the starter passes it (`starterPasses`), the mistakes that do not show
  * (`invisible`) and those that draw a blank answer's picture (`likeStarter`).
  */
-export function glslIndexes(ex, images, starter, blank, mistakes) {
+function glslIndexes(ex, images, starter, blank, mistakes) {
   const m = ex.tolerance.match ?? {};
   const asMatch = { pixel: m.pixel ?? 4, interior: m.fraction ?? 0.01, silhouette: m.fraction ?? 0.01 };
   const like = (img, other) => gradeImages(img, other, [], { tolerance: asMatch }).pass;
@@ -236,7 +236,7 @@ export async function jsReferences(ex, runJs) {
 }
 
 /** Per case, whether the starter passes, the mistakes that do not show there and those that answer as the starter does. */
-export function jsIndexes(ex, cases, starter, mistakes) {
+function jsIndexes(ex, cases, starter, mistakes) {
   const same = (a, b) => (a.error !== undefined && b.error !== undefined) || sameValues(a, b, ex.tolerance);
   const passes = (o, c) => (c.expect === 'throws' ? o.error !== undefined : sameValues(o, c.reference, ex.tolerance));
   return { starterPasses: cases.map((c, ci) => passes(starter[ci], c)), invisible: invisibleCases(ex, cases, mistakes), likeStarter: cases.map((_, ci) => mistakes.filter((m) => same(m.outcomes[ci], starter[ci])).map((m) => m.id)) };

@@ -272,7 +272,7 @@ export function prepareFiles(files, lab, lines = {}) {
 }
 
 /** The stage of a shader file by its name: *.vert vertex, *.frag fragment, else null. */
-export function stageOf(name) {
+function stageOf(name) {
   return name.endsWith('.vert') ? 'vertex' : name.endsWith('.frag') ? 'fragment' : null;
 }
 

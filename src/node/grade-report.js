@@ -56,7 +56,7 @@ const BINS = 10;
  * points below full, then full), the submissions each listed mistake was named for (and the
  * first scene it was named on), and the submissions stopped for each reason (any scene).
  */
-export function classSummary(graded, ex) {
+function classSummary(graded, ex) {
   const mine = graded.map((s) => s.exercises.find((e) => e.id === ex.id)).filter(Boolean);
   const bins = Array(BINS + 2).fill(0);
   for (const e of mine) bins[e.score <= 0 ? 0 : e.score >= e.max ? BINS + 1 : 1 + Math.min(BINS - 1, Math.floor((e.score / e.max) * BINS))]++;
