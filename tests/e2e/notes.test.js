@@ -35,8 +35,8 @@ describe('the pitfalls\' notes', () => {
       await page.evaluate(() => document.querySelectorAll('.lil-gui.lil-closed > .lil-title').forEach((t) => t.click()));
       await page.evaluate(() => [...document.querySelectorAll('.lil-controller')].find((el) => el.querySelector('.lil-name')?.textContent === 'no renormalization (Phong)').querySelector('input').click());
       await settled();
-      // Said once the picture is idle and measured.
-      await page.waitForFunction((sel) => document.querySelector(sel).dataset.effect !== '', { timeout: 30000 }, NOTE);
+      // Said once the picture is idle and measured: data-effect is absent or '' until then.
+      await page.waitForFunction((sel) => ['changes', 'none'].includes(document.querySelector(sel).dataset.effect), { timeout: 30000 }, NOTE);
       const n = await note();
       console.log(`noRenormalize in mode ${key}: "${n.none}" [${n.offer}]`);
       const mode = key === '2' ? 'Gouraud' : 'flat';
