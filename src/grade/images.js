@@ -142,6 +142,23 @@ function compare(student, reference, studentCoverage, pixelTolerance, edge, radi
   return { delta, interior, silhouette, wrong, uncovered, extra };
 }
 
+// The reference's silhouette and depth, the same for every answer: kept with its coverage.
+const referenceMasks = new WeakMap();
+function masksOf(reference) {
+  let m = referenceMasks.get(reference.coverage);
+  if (!m) {
+    const { width, height, coverage } = reference;
+    m = { edge: silhouetteMask(coverage, width, height), depth: null };
+    referenceMasks.set(coverage, m);
+  }
+  return m;
+}
+const depthOf = (reference) => {
+  const m = masksOf(reference);
+  m.depth ??= depthInside(reference.coverage, reference.width, reference.height);
+  return m.depth;
+};
+
 // The starter's wrong pixels on a scene, the same for every answer: kept with the starter's picture.
 const starterMasks = new WeakMap();
 function starterWrongMask(starter, reference, t, edge) {
@@ -211,8 +228,7 @@ export function gradeImages(student, reference, mistakes = [], { tolerance, part
       message: `the picture is ${student.width}x${student.height}, the reference ${reference.width}x${reference.height}`,
     };
   }
-  const { width, height } = reference;
-  const edge = silhouetteMask(reference.coverage, width, height);
+  const { edge } = masksOf(reference);
   const sc = coverageOf(student, reference);
   const c = compare(student, reference, sc, t.pixel, edge, t.neighbourhood);
   const interior = summarize(c.delta, c.interior, c.wrong);
@@ -274,7 +290,7 @@ export function gradeImages(student, reference, mistakes = [], { tolerance, part
   }
   matches.sort((a, b) => a.fraction - b.fraction || a.mean - b.mean);
 
-  const where = describeWhere(c, student, reference, depthInside(reference.coverage, width, height));
+  const where = describeWhere(c, student, reference, depthOf(reference));
   const covered = reference.coverage.reduce((a, b) => a + b, 0);
   const coverageNote = c.uncovered > 0.5 * covered
     ? ` Your shader leaves ${pct(c.uncovered / Math.max(1, covered))} of the surface undrawn (a discard, or a gl_Position off the screen).`

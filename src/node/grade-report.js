@@ -19,8 +19,9 @@ const slug = (s) => String(s).toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(
 function png({ width, height, data }) {
   const p = new PNG({ width, height });
   p.data = Buffer.from(data.buffer, data.byteOffset, data.byteLength);
-  // Level 1: the pictures are small and many; the time goes to deflate at higher levels.
-  return PNG.sync.write(p, { deflateLevel: 1 });
+  // The pictures are small and many: deflate level 1 and one filter (Sub, good on smooth
+  // shading), not pngjs's default of trying all five on every row.
+  return PNG.sync.write(p, { deflateLevel: 1, filterType: 1 });
 }
 
 /**
@@ -31,14 +32,21 @@ function png({ width, height, data }) {
 export async function writeOutputs(out, graded, exercises, { executionTime, report = true, references = null } = {}) {
   await mkdir(out, { recursive: true });
   const written = [];
-  const put = async (name, data) => { const f = path.join(out, name); await mkdir(path.dirname(f), { recursive: true }); await writeFile(f, data); written.push(f); };
+  // The files are written side by side, not one after another: thousands of small ones.
+  const writes = [];
+  const put = (name, data) => {
+    const f = path.join(out, name);
+    written.push(f);
+    writes.push(mkdir(path.dirname(f), { recursive: true }).then(() => writeFile(f, data)));
+  };
   const slugs = uniqueNames(graded.map((s) => slug(s.name)));
-  await put('results.json', `${JSON.stringify(gradescopeResults(graded, exercises, { executionTime }), null, 2)}\n`);
+  put('results.json', `${JSON.stringify(gradescopeResults(graded, exercises, { executionTime }), null, 2)}\n`);
   if (graded.length > 1) {
-    for (const [k, sub] of graded.entries()) await put(path.join('submissions', slugs[k], 'results.json'), `${JSON.stringify(submissionResults(sub, exercises), null, 2)}\n`);
+    for (const [k, sub] of graded.entries()) put(path.join('submissions', slugs[k], 'results.json'), `${JSON.stringify(submissionResults(sub, exercises), null, 2)}\n`);
   }
-  await put('grades.csv', gradesCsv(graded, exercises));
-  if (report) await put('report.html', await reportHtml(out, graded, exercises, slugs, references));
+  put('grades.csv', gradesCsv(graded, exercises));
+  if (report) put('report.html', await reportHtml(out, graded, exercises, slugs, references));
+  await Promise.all(writes);
   return written;
 }
 
@@ -80,7 +88,7 @@ function classSummary(graded, ex) {
 
 const round2 = (x) => Math.round(x * 100) / 100;
 
-async function summaryHtml(graded, exercises, references, image) {
+function summaryHtml(graded, exercises, references, image) {
   const parts = ['<h2 id="class">The class</h2>'];
   for (const [xi, ex] of exercises.entries()) {
     const c = classSummary(graded, ex);
@@ -101,7 +109,7 @@ async function summaryHtml(graded, exercises, references, image) {
       // Where it was named; for a mistake nobody made, the first scene it shows on.
       const shows = ex.kind === 'glsl' ? ex.scenes.findIndex((_, j) => !(ref?.invisible?.[j] ?? []).includes(m.id)) : -1;
       const k = m.scene ?? Math.max(0, shows);
-      const pic = images?.[k] ? `<img alt="${esc(m.name)}" src="${await image(`mistake-${xi + 1}-${mi + 1}.png`, images[k])}"><br><span class="small">${esc(ex.scenes[k].name)}</span>` : '';
+      const pic = images?.[k] ? `<img alt="${esc(m.name)}" src="${image(`mistake-${xi + 1}-${mi + 1}.png`, images[k])}"><br><span class="small">${esc(ex.scenes[k].name)}</span>` : '';
       rows.push(`<tr data-mistake="${esc(m.id)}" data-count="${m.count}"><td>${esc(m.name)}</td><td>${m.count}</td>${ex.kind === 'glsl' ? `<td>${pic}</td>` : ''}</tr>`);
     }
     if (rows.length) parts.push(`<table class="mistakes"><tr><th>named mistake</th><th>submissions</th>${ex.kind === 'glsl' ? '<th>its picture</th>' : ''}</tr>${rows.join('')}</table>`);
@@ -115,7 +123,8 @@ async function reportHtml(out, graded, exercises, slugs, references) {
   await rm(dir, { recursive: true, force: true });
   await mkdir(dir, { recursive: true });
   const refNames = new Map();
-  const image = async (name, img) => { await writeFile(path.join(dir, name), png(img)); return `images/${name}`; };
+  const pictures = [];
+  const image = (name, img) => { pictures.push(writeFile(path.join(dir, name), png(img))); return `images/${name}`; };
   const byId = new Map(exercises.map((e) => [e.id, e]));
   const exSlugs = new Map(uniqueNames(exercises.map((e) => slug(e.id))).map((x, k) => [exercises[k].id, x]));
   const parts = [];
@@ -127,7 +136,7 @@ img{width:128px;height:128px;image-rendering:pixelated;background:#000}.pass{col
 .histogram td,.histogram th{border:0;text-align:center;vertical-align:bottom;font-size:12px;min-width:2.5em}.bar{background:#4a6fa5;width:1.6em;margin:0 auto 2px}
 .mistakes img{width:64px;height:64px}.stopped{margin-top:0}</style></head><body>
 <h1>Shading lab: grades</h1><p>${graded.length} submission${graded.length === 1 ? '' : 's'}, ${exercises.length} exercise${exercises.length === 1 ? '' : 's'}. Difference maps: black is within tolerance (the surface a faint grey), red to yellow to white is how far off a pixel is (white at 64/255), blue a pixel one picture covers and the other does not.</p>`);
-  parts.push(await summaryHtml(graded, exercises, references, image));
+  parts.push(summaryHtml(graded, exercises, references, image));
   parts.push(`<h2>Submissions</h2><table class="scores"><tr><th>submission</th>${exercises.map((e) => `<th>${esc(e.id)}</th>`).join('')}<th>total</th></tr>
 ${graded.map((s, i) => `<tr><td><a href="#${esc(slugs[i])}">${esc(s.name)}</a></td>${exercises.map((x) => s.exercises.find((e) => e.id === x.id)).map((e) => (e ? `<td class="${e.score >= e.max ? 'pass' : 'fail'}">${e.score}/${e.max}</td>` : '<td></td>')).join('')}<td>${round2(s.exercises.reduce((a, e) => a + e.score, 0))}</td></tr>`).join('\n')}</table>`);
   for (const [i, s] of graded.entries()) {
@@ -139,13 +148,13 @@ ${graded.map((s, i) => `<tr><td><a href="#${esc(slugs[i])}">${esc(s.name)}</a></
         let cells = '';
         if (ex.kind === 'glsl') {
           const rk = `${e.id}/${k}`;
-          if (t.reference && !refNames.has(rk)) refNames.set(rk, await image(`ref-${exSlugs.get(e.id)}-${k + 1}.png`, t.reference));
+          if (t.reference && !refNames.has(rk)) refNames.set(rk, image(`ref-${exSlugs.get(e.id)}-${k + 1}.png`, t.reference));
           const ref = refNames.get(rk);
           let mine = '', diff = '';
           if (t.image && !t.pass) {
             const base = `${slugs[i]}-${exSlugs.get(e.id)}-${k + 1}`;
-            mine = `<img alt="submission" src="${await image(`${base}.png`, t.image)}">`;
-            diff = `<img alt="difference" src="${await image(`${base}-diff.png`, differenceImage(t.image, t.reference, { tolerance: ex.tolerance }))}">`;
+            mine = `<img alt="submission" src="${image(`${base}.png`, t.image)}">`;
+            diff = `<img alt="difference" src="${image(`${base}-diff.png`, differenceImage(t.image, t.reference, { tolerance: ex.tolerance }))}">`;
           } else if (t.pass) {
             mine = '<span class="small">(as the reference)</span>';
           }
@@ -157,5 +166,6 @@ ${graded.map((s, i) => `<tr><td><a href="#${esc(slugs[i])}">${esc(s.name)}</a></
     }
   }
   parts.push('</body></html>\n');
+  await Promise.all(pictures);
   return parts.join('\n');
 }
