@@ -54,11 +54,16 @@ function referencesOf(ex) {
   return r;
 }
 
-// The first line the student writes: the one after the exercise's "YOUR CODE" marker (or the
-// top, in a file whose markers the student has taken out or broken).
-function regionStart(fileText, id) {
+// The first line the student writes: the one after the "YOUR CODE" marker of the exercise's
+// first block with a TODO in the starter (specular's first block is the lab's generic program,
+// never graded), or the top, in a file whose markers the student has taken out or broken.
+function regionStart(fileText, starterText, id) {
   try {
-    const region = findRegions(fileText).find((r) => r.id === id);
+    const blocks = (text) => findRegions(text).filter((r) => r.id === id);
+    const starterLines = starterText.split('\n');
+    const todo = blocks(starterText).findIndex((r) => starterLines.slice(r.begin + 1, r.end).some((l) => l.includes('TODO')));
+    const mine = blocks(fileText);
+    const region = mine[Math.max(0, todo)] ?? mine[0];
     return region ? region.begin + 2 : 1;
   } catch {
     return 1;
@@ -99,7 +104,7 @@ function open(id) {
       onChange: () => changed(c),
     });
     c.editors.push({ file, editor });
-    editor.reveal(regionStart(editor.text, ex.id));
+    editor.reveal(regionStart(editor.text, ex.starter[file], ex.id));
   }
   lab.editors = c.editors.map((x) => x.editor);
   showSaved(null);

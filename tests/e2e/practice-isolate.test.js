@@ -128,11 +128,14 @@ describe('the Practice page, what a verdict shows', () => {
     await page.screenshot({ path: path.join(SHOTS, 'practice-isolate-compile-error.png') });
   });
 
-  it("opens the editor at the student's region: the cursor on its first line, in view", async () => {
+  it("opens the editor at the student's region: the cursor on its first TODO line, in view", async () => {
     await openPractice('specular');
     const ex = EXERCISES.find((e) => e.id === 'specular');
     const starter = ex.starter[ex.files[0]];
-    const first = findRegions(starter).find((r) => r.id === 'specular').begin + 2;
+    // Specular's first block is the lab's generic program (never graded): the editor opens at
+    // the one the student writes first, the reflection's TODO.
+    const first = starter.split('\n').findIndex((l) => l.includes('TODO: r, the reflection of i about n')) + 1;
+    expect(first).toBeGreaterThan(findRegions(starter).find((r) => r.id === 'specular').begin + 2);
     const at = await page.evaluate(() => {
       const v = window.practice.editors[0].view;
       const head = v.state.selection.main.head;
