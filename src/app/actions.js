@@ -93,6 +93,23 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
     return m ? worldBounds(m.bounds, scene.transform) : { center: scene.camera.at, radius: 1 };
   };
 
+  // The text of the user's file `name` (undefined: none): a file opened again under the same
+  // name, or a scene file's own copy, replaces the mesh read from the old text.
+  function keepFile(name, text) {
+    if (userFiles.get(name) === text) return;
+    if (text === undefined) userFiles.delete(name); else userFiles.set(name, text);
+    meshes.forget(name);
+  }
+  // The new text did not load: the old one back, and the mesh on screen read from it again.
+  async function restoreFile(name, had) {
+    keepFile(name, had);
+    const spec = store.state.scene.mesh;
+    if (spec.obj === name && had !== undefined) {
+      await meshes.load(spec);
+      picture.request();
+    }
+  }
+
   /** Load a mesh entry, then commit it (framing the camera to it when `frame`). */
   function changeMesh(spec, { frame = true } = {}) {
     return track((async () => {
@@ -124,11 +141,11 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
     scene.mesh = mesh;
     return track((async () => {
       const had = userFiles.get(mesh.obj);
-      if (text !== undefined) userFiles.set(mesh.obj, text);
+      if (text !== undefined) keepFile(mesh.obj, text);
       try {
         await meshes.load(scene.mesh);
       } catch (err) {
-        if (text !== undefined) { if (had === undefined) userFiles.delete(mesh.obj); else userFiles.set(mesh.obj, had); }
+        if (text !== undefined) await restoreFile(mesh.obj, had);
         showMessage(`Cannot load ${scene.mesh.obj ?? scene.mesh.shape}`, err, 'mesh');
         return false;
       }
@@ -196,10 +213,10 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
       return;
     }
     const had = userFiles.get(file.name);
-    userFiles.set(file.name, await file.text());
+    keepFile(file.name, await file.text());
     const before = store.state.scene.mesh;
     await changeMesh({ obj: file.name, fit: true }, { frame: true });
-    if (store.state.scene.mesh === before) { if (had === undefined) userFiles.delete(file.name); else userFiles.set(file.name, had); }
+    if (store.state.scene.mesh === before) await restoreFile(file.name, had);
   }
 
   function download(blob, name) {

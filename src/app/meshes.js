@@ -77,11 +77,16 @@ export function createMeshes({ readText }) {
       return raw;
     },
     has(spec) { return raws.has(key(spec)); },
+    /** The file `name` has new text (opened again, or a scene file's): its meshes are read anew. */
+    forget(name) {
+      for (const k of raws.keys()) if (JSON.parse(k).obj === name) raws.delete(k);
+    },
     /** The prepared mesh for a scene (its mesh must have been loaded); the same object while nothing changed. */
     prepared(scene) {
       const k = `${key(scene.mesh)}|${key(scene.normals)}`;
-      if (current?.key === k) return current.mesh;
       const raw = raws.get(key(scene.mesh));
+      // The same entry read from a file's new text is a new raw mesh: prepared again.
+      if (current?.key === k && (current.raw === raw || !raw)) return current.mesh;
       if (!raw) return current?.mesh ?? null;
       const m = withNormals(raw, scene.normals);
       const mesh = {
@@ -96,7 +101,7 @@ export function createMeshes({ readText }) {
         notes: notesOf(m, scene.mesh, scene.normals),
         spec: scene.mesh,
       };
-      current = { key: k, mesh };
+      current = { key: k, raw, mesh };
       return mesh;
     },
     get current() { return current?.mesh ?? null; },

@@ -125,7 +125,7 @@ async function setup(scene = defaultScene(), view = {}) {
   const metas = [];
   store.subscribe((s, p, m) => metas.push(m));
   const actions = createActions({
-    store, meshes, glc: null, picture: null, userFiles, files: null,
+    store, meshes, glc: null, picture: { request() {} }, userFiles, files: null,
     showMessage: (title, err) => messages.push({ title, message: err?.message }),
     hideMessage: () => {},
     getPanel: () => panel,
@@ -342,6 +342,20 @@ describe('files and meshes', () => {
     store.commit({ scene: { camera: { eye: [5, 5, 5] } } });
     actions.resetCamera();
     expect(store.state.scene.camera).toEqual(before.scene.camera);
+    // The same name again, another mesh in it: the new one; then a broken one of that name: the
+    // error, and the mesh as it was, read again from the text kept.
+    const square = 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n';
+    await actions.openFile(file('tetra.obj', square));
+    expect(messages.map((m) => m.title)).toEqual(['Cannot load broken.obj']);
+    expect(meshes.prepared(store.state.scene).triangleCount).toBe(2);
+    await actions.openFile(file('tetra.obj', 'v 0 0 0\nf 1 2 3\n'));
+    expect(messages.map((m) => m.title)).toEqual(['Cannot load broken.obj', 'Cannot load tetra.obj']);
+    expect(userFiles.get('tetra.obj')).toBe(square);
+    expect(meshes.prepared(store.state.scene).triangleCount).toBe(2);
+    store.commit({ scene: { normals: { weighting: 'angle' } } });
+    expect(meshes.prepared(store.state.scene).triangleCount).toBe(2);
+    await actions.openFile(file('tetra.obj', tetra));
+    expect(meshes.prepared(store.state.scene).triangleCount).toBe(4);
   });
 });
 

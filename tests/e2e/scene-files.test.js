@@ -134,6 +134,41 @@ describe('a scene file saved from the panel', () => {
     expect(differing(before, await snapshot())).toBe(0);
   }, 120_000);
 
+  it('opens a second OBJ of the same name as the new mesh, and a scene whose OBJ has that name too', async () => {
+    await fresh();
+    const octahedron = 'v 1 0 0\nv -1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\nf 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n';
+    const tetrahedron = 'v 1 1 1\nv -1 -1 1\nv -1 1 -1\nv 1 -1 -1\nf 1 2 4\nf 1 3 2\nf 1 4 3\nf 2 3 4\n';
+    // Two folders, one file name: the student edits model.obj and opens it again.
+    const first = path.join(mkdtempSync(path.join(DIR, 'a-')), 'model.obj');
+    const second = path.join(mkdtempSync(path.join(DIR, 'b-')), 'model.obj');
+    writeFileSync(first, octahedron);
+    writeFileSync(second, tetrahedron);
+    await openFromPanel('#file', first);
+    await page.waitForFunction(() => window.lab.scene.mesh.obj === 'model.obj');
+    await settled();
+    expect(await page.evaluate(() => window.lab.mesh.triangleCount)).toBe(8);
+    await openFromPanel('#file', second);
+    await settled();
+    expect(await page.evaluate(() => window.lab.mesh.triangleCount)).toBe(4);
+    // A scene file carrying its own model.obj (the octahedron again) replaces the one open.
+    const sceneFile = path.join(DIR, 'model-scene.json');
+    writeFileSync(sceneFile, JSON.stringify({ mesh: { obj: 'model.obj', fit: true, text: octahedron } }));
+    await openFromPanel('#scene-file', sceneFile);
+    await settled();
+    expect(await page.$eval('#message', (el) => el.hidden || el.textContent)).toBe(true);
+    expect(await page.evaluate(() => window.lab.mesh.triangleCount)).toBe(8);
+    // A broken model.obj after it: its error shown, the octahedron kept and still drawn.
+    const before = await snapshot();
+    expect(lit(before)).toBeGreaterThan(1000);
+    const broken = path.join(mkdtempSync(path.join(DIR, 'c-')), 'model.obj');
+    writeFileSync(broken, 'v 1 0 0\nv 0 1 0\nf 1 2 7\n');
+    await openFromPanel('#file', broken);
+    await settled();
+    expect(await page.$eval('#message', (el) => !el.hidden && el.textContent)).toMatch(/model\.obj/);
+    expect(await page.evaluate(() => window.lab.mesh.triangleCount)).toBe(8);
+    expect(differing(before, await snapshot())).toBe(0);
+  }, 120_000);
+
   it('drops the preset\'s note when the scene stops being that preset, and keeps it while orbiting', async () => {
     await fresh();
     await select('scene', 'lost highlight (16 × 8 sphere)');
