@@ -53,8 +53,10 @@ if (args['print-glsl']) {
   const { readSceneFile } = await import('../src/node/render.js');
   const { programSource } = await import('../src/shaders.js');
   const { sceneDefines } = await import('../src/program-features.js');
+  const { litScene } = await import('../src/scene.js');
   try {
-    const scene = await readSceneFile(args.scene);
+    // As drawn: without the lights the scene's view switches off.
+    const scene = litScene(await readSceneFile(args.scene));
     const mode = args.mode ?? scene.shading;
     const src = programSource(mode, sceneDefines(scene, mode, false, withPitfalls(scene)));
     process.stdout.write(`// ======== ${mode}: vertex shader (${src.vertexFile})\n${src.vertex}\n// ======== ${mode}: fragment shader (${src.fragmentFile})\n${src.fragment}`);

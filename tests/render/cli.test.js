@@ -73,6 +73,15 @@ describe('npm run render -- --print-glsl', () => {
     expect(r.stdout).toMatch(/uniform DirectionalLight u_directionalLights\[NUM_DIRECTIONAL_LIGHTS\];/);
     expect(r.stdout).not.toMatch(/PointLight|SpotLight/);
   });
+
+  it('prints the program the picture is drawn with: a light the scene\'s view switches off is not in it', () => {
+    const scene = path.join(tmp, 'off.json');
+    writeFileSync(scene, JSON.stringify({ lights: [{ type: 'directional', direction: [0, -1, 0] }, { type: 'spot', position: [0, 2, 2], direction: [0, -1, -1] }], view: { lightsOff: [1] } }));
+    const r = spawnSync(process.execPath, [path.join(root, 'scripts', 'render.mjs'), '--scene', scene, '--print-glsl', '--mode', 'phong'], { cwd: root, encoding: 'utf8', env: { ...process.env, DISPLAY: '' } });
+    expect(r.status, r.stderr).toBe(0);
+    expect(r.stdout).toMatch(/#define NUM_DIRECTIONAL_LIGHTS 1/);
+    expect(r.stdout).toMatch(/#define NUM_SPOT_LIGHTS 0/);
+  });
 });
 
 describe('npm run render --pitfall', () => {
