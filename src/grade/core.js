@@ -14,7 +14,7 @@ import { labCase, concatOutcomes, invisibleCases, stoppedOutcome, notRun, stoppe
 import { explainLog, formatMessages } from './glsl.js';
 import { pointsEach, gradedFiles } from './exercise.js';
 import { nameMistakes } from './diagnosis.js';
-import { regionBody, replaceRegion } from './regions.js';
+import { findRegions, regionBody, replaceRegion } from './regions.js';
 
 const round2 = (x) => Math.round(x * 100) / 100;
 const countOf = (ex) => (ex.kind === 'glsl' ? ex.scenes.length : ex.cases.length);
@@ -79,6 +79,30 @@ function finish(ex, v, unchanged) {
 }
 
 const sameFiles = (a, b) => Object.keys(b).every((f) => a[f] === b[f]);
+
+// The earlier exercises' regions (ex.given) that cannot be put back from the lab because the
+// student's file lacks some of their marker lines: [{ file, id }]. Their own code there is drawn.
+function lostRegions(ex, files) {
+  const lost = [];
+  for (const f of ex.files) {
+    if (typeof files[f] !== 'string' || typeof ex.solution?.[f] !== 'string') continue;
+    let mine;
+    try { mine = findRegions(files[f]); } catch { mine = []; }
+    const theirs = findRegions(ex.solution[f]);
+    for (const id of ex.given ?? []) {
+      const n = theirs.filter((r) => r.id === id).length;
+      if (n && mine.filter((r) => r.id === id).length !== n) lost.push({ file: f, id });
+    }
+  }
+  return lost;
+}
+
+// A failing test's message, with what lostRegions found.
+function withLost(entries, lost) {
+  if (!lost.length) return entries;
+  const note = lost.map(({ file, id }) => `Note: the markers of region "${id}" in ${file} are not all there, so your own code there is drawn with this exercise, as you wrote it (with them, the lab's is). Put back its "---- YOUR CODE (${id})" and "---- END OF YOUR CODE (${id})" lines.`).join('\n');
+  return entries.map((e) => (e.pass ? e : { ...e, verdict: { ...e.verdict, message: `${e.verdict.message}\n${note}` } }));
+}
 
 // Files as they are graded: the regions of the exercises before this one in the same file put
 // back from the lab (exercise.js gradedFiles), so a starter is drawn as a student's answer is.
@@ -157,7 +181,7 @@ export function glslTests(ex, refs, drawn, files = {}) {
   const verdicts = ex.scenes.map((s, k) => gradeImages(drawn.images[k], refs.images[k], refs.mistakes.map((m) => ({ ...m, image: m.images[k] })), {
     tolerance: ex.tolerance, partialCredit: ex.partialCredit, starter: refs.starter[k], blank: refs.blank?.[k] ?? null,
   }));
-  return nameMistakesOf(ex, verdicts, refs, unchanged).map((v, k) => entryOf(ex, ex.scenes[k].name, v, { image: drawn.images[k], reference: refs.images[k] }));
+  return withLost(nameMistakesOf(ex, verdicts, refs, unchanged).map((v, k) => entryOf(ex, ex.scenes[k].name, v, { image: drawn.images[k], reference: refs.images[k] })), lostRegions(ex, files));
 }
 
 // The mistakes named across scenes, and each verdict finished. A scene the starter already
@@ -245,7 +269,7 @@ function jsIndexes(ex, cases, starter, mistakes) {
 /** The tests of a JS answer: `studentOf(ci)` its outcome on case ci; `files` the student's. */
 export function jsTests(ex, refs, studentOf, files = {}) {
   const unchanged = sameFiles(files, ex.starter);
-  return nameMistakesOf(ex, caseVerdicts(ex, refs, studentOf), refs, unchanged).map((v, ci) => entryOf(ex, refs.cases[ci].spec.name, v));
+  return withLost(nameMistakesOf(ex, caseVerdicts(ex, refs, studentOf), refs, unchanged).map((v, ci) => entryOf(ex, refs.cases[ci].spec.name, v)), lostRegions(ex, files));
 }
 
 /** How a stopped run names the call it stopped in. */

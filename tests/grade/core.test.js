@@ -9,7 +9,7 @@ import { tagFiles, untag, explainLog, prepareShaderFile } from '../../src/grade/
 import { readExercise } from '../../src/grade/exercise.js';
 import { caseCalls, seeded } from '../../src/grade/cases.js';
 import { gradesCsv, gradescopeResults } from '../../src/grade/gradescope.js';
-import { entryOf, totalOf, hintOf, blankFiles } from '../../src/grade/core.js';
+import { entryOf, totalOf, hintOf, blankFiles, glslTests } from '../../src/grade/core.js';
 
 const W = 32, H = 32;
 const BG = [20, 30, 60];
@@ -306,5 +306,30 @@ describe('a blank answer', () => {
     const starter = 'float a = 1.5;\n// ---- YOUR CODE (x): f ----\n    float f = 1.0;  // TODO: 2.5 here\n    vec3 c = vec3(0.25, .5, 3.) * f + v2.x + float(k1);\n// ---- END OF YOUR CODE (x) ----\n';
     const out = blankFiles({ id: 'x', starter: { 'a.glsl': starter } })['a.glsl'];
     expect(out).toBe('float a = 1.5;\n// ---- YOUR CODE (x): f ----\n    float f = 0.0;  // TODO: 2.5 here\n    vec3 c = vec3(0.0, 0.0, 0.0) * f + v2.x + float(k1);\n// ---- END OF YOUR CODE (x) ----\n');
+  });
+});
+
+describe('an earlier exercise\'s region whose markers the student removed', () => {
+  // Exercise "b" of f.glsl comes after "a": graded, a's region is put back from the lab, unless
+  // its markers are gone, and then the student's own code there is drawn. A failing verdict says so.
+  const region = (id, body) => `// ---- YOUR CODE (${id}): x ----\n${body}\n// ---- END OF YOUR CODE (${id}) ----`;
+  const solution = `${region('a', 'float a = 1.0;')}\n${region('b', 'float b = 1.0;')}\n`;
+  const ex = {
+    id: 'b', title: 'b', kind: 'glsl', files: ['f.glsl'], given: ['a'], points: 10, hints: [], mistakes: [],
+    solution: { 'f.glsl': solution }, starter: { 'f.glsl': `${region('a', 'float a = 0.0;')}\n${region('b', 'float b = 0.0;')}\n` },
+    scenes: [{ name: 'one' }],
+  };
+  const ref = disc(shade);
+  const refs = { images: [ref], starter: [plain(disc(() => 0))], blank: null, mistakes: [], starterPasses: [false] };
+  const wrong = { images: [plain(disc((x) => shade(x) / 2))] };
+
+  it('names the region and the file in a failing verdict, and says nothing while its markers are there', () => {
+    const kept = glslTests(ex, refs, wrong, { 'f.glsl': `${region('a', 'float a = 0.0;')}\n${region('b', 'float b = 0.5;')}\n` });
+    expect(kept[0].verdict.message).not.toMatch(/markers/);
+    const gone = glslTests(ex, refs, wrong, { 'f.glsl': `float a = 0.0;\n${region('b', 'float b = 0.5;')}\n` });
+    expect(gone[0].pass).toBe(false);
+    expect(gone[0].verdict.message).toMatch(/the markers of region "a" in f\.glsl are not all there, so your own code there is drawn with this exercise/);
+    // A passing answer needs no such note.
+    expect(glslTests(ex, refs, { images: [plain(ref)] }, { 'f.glsl': `float a = 1.0;\n${region('b', 'float b = 1.0;')}\n` })[0].verdict.message).not.toMatch(/markers/);
   });
 });
