@@ -67,7 +67,9 @@ export function createEditor(parent, { text, language = 'glsl', label = 'code', 
         keymap.of([...defaultKeymap, ...historyKeymap, ...lintKeymap]),
         theme,
         EditorView.lineWrapping,
-        EditorView.contentAttributes.of({ 'aria-label': label }),
+        // tabindex: the text is a Tab stop of its own, and the scroller around it (the editor is
+        // a window's height at most) has a focusable child, as axe's scrollable-region rule asks.
+        EditorView.contentAttributes.of({ 'aria-label': label, tabindex: '0' }),
         EditorView.updateListener.of((u) => { if (u.docChanged && !silent) onChange?.(u.state.doc.toString()); }),
       ],
     }),
@@ -97,13 +99,14 @@ export function createEditor(parent, { text, language = 'glsl', label = 'code', 
       view.dispatch(setDiagnostics(view.state, diagnostics));
     },
     /**
-     * The cursor at the start of `line` (1-based), scrolled into view. The editor is as tall as
-     * its text and the page scrolls it (the list and the verdicts beside it stay in place), only
-     * as far as it must.
+     * The cursor at the start of `line` (1-based), near the top of the editor's own scroller
+     * (a few lines of context above it), so the page above the editor stays where it is.
      */
     reveal(lineNumber) {
       const line = view.state.doc.line(Math.min(Math.max(lineNumber, 1), view.state.doc.lines));
-      view.dispatch({ selection: { anchor: line.from }, effects: EditorView.scrollIntoView(line.from, { y: 'nearest', yMargin: 160 }) });
+      view.dispatch({ selection: { anchor: line.from } });
+      // The editor's own scroller only: scrollIntoView would scroll the page as well.
+      view.requestMeasure({ read: () => view.lineBlockAt(line.from).top, write: (top) => { view.scrollDOM.scrollTop = Math.max(0, top - 60); } });
     },
     focus() { view.focus(); },
     destroy() { view.destroy(); },

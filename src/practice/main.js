@@ -92,6 +92,7 @@ function open(id) {
   lab.ready = false; // until this exercise's first verdict is on screen
   markCurrent(nav, ex.id);
   renderText(text, ex);
+  window.scrollTo(0, 0); // the new exercise's task first; its editor opens at the region below it
   editors.replaceChildren();
   for (const file of ex.files) {
     const label = el('h3', { class: 'file-name', id: `file-${file.replace(/[^A-Za-z0-9]/g, '-')}`, text: file });

@@ -144,6 +144,8 @@ describe('the Practice page, what a verdict shows', () => {
       return { line: v.state.doc.lineAt(head).number, visible: Boolean(box) && box.top >= scroller.top && box.bottom <= scroller.bottom && box.top >= 0 && box.bottom <= innerHeight };
     });
     expect(at).toEqual({ line: first, visible: true });
+    // The editor scrolled to it inside itself: the page did not move, the task is above it in view.
+    expect(await page.evaluate(() => ({ y: scrollY, title: document.querySelector('#exercise-text h2').getBoundingClientRect().top >= 0 }))).toEqual({ y: 0, title: true });
     await page.screenshot({ path: path.join(SHOTS, 'practice-isolate-region.png') });
   });
 });

@@ -68,7 +68,7 @@ const editorText = () => page.evaluate(() => window.practice.editors[0].view.sta
 
 // Replace the editor's text as a paste does (select all, then a paste event with the text).
 async function paste(text) {
-  await page.click('.cm-content');
+  await page.click('.cm-scroller'); // the middle of the editor's visible part
   await page.keyboard.down('Control');
   await page.keyboard.press('KeyA');
   await page.keyboard.up('Control');
@@ -398,6 +398,9 @@ describe('Practice page', () => {
     });
     expect(box.scroll).toBeLessThanOrEqual(box.vw);
     expect(box.results.top).toBeGreaterThanOrEqual(box.editor.bottom);
+    // The editor scrolls inside itself: the verdict starts less than a screen below its top
+    // (once it was 1,600 px below the line being written).
+    expect(box.results.top - box.editor.top).toBeLessThan(844);
     expect(box.nav.bottom).toBeLessThanOrEqual(box.editor.top);
     await page.screenshot({ path: path.join(SHOTS, 'practice-390-top.png') });
     await page.evaluate(() => document.getElementById('results').scrollIntoView());
