@@ -75,9 +75,36 @@ export function explainLog(log, source, names, lineOffset = 0) {
     else if ((m = LOG_LINE_MESA.exec(text))) { severity = m[3]; line = Number(m[2]); message = m[4]; }
     else { out.push({ severity: 'error', file: null, line: null, message: untag(text) }); continue; }
     const at = line - lineOffset > 0 && source ? locate(source, line - lineOffset, names) : null;
-    out.push({ severity, file: at?.file ?? null, line: at?.line ?? null, message: untag(message) });
+    const said = { severity, file: at?.file ?? null, line: at?.line ?? null, message: untag(message) };
+    out.push(at ? explained(said, source.split('\n'), line - lineOffset, names) : said);
   }
   return out;
+}
+
+// What a beginner's two commonest compile errors mean, added to the compiler's words.
+const SYNTAX_AT = /^'([^']+)' : syntax error/;
+const NO_OVERLOAD = /no matching overloaded function found|wrong operand types|cannot convert/;
+const INT_LITERAL = /(?<![\w.[])\d+(?![\w.\]])/; // 0 in max(c, 0); not 1.0, u[1], x2 or 1e3
+const STATEMENT_END = /[;{}(,]$|^#/;
+
+function explained(m, lines, line, names) {
+  const code = (k) => untag(lines[k - 1] ?? '').trim();
+  // A missing ';' is reported at the next token, often lines later (the preprocessor's #if
+  // blocks between are blank): the line before that token, if it does not end a statement.
+  const token = SYNTAX_AT.exec(m.message)?.[1];
+  if (token && code(line).startsWith(token)) {
+    let k = line - 1;
+    while (k > 0 && code(k) === '') k--;
+    const before = k > 0 ? locate(lines.join('\n'), k, names) : null;
+    if (before?.file === m.file && !STATEMENT_END.test(code(k))) {
+      return { ...m, file: before.file, line: before.line, message: `${m.message}, at line ${m.line}: is a ';' missing at the end of line ${before.line}? The compiler names the token after it.` };
+    }
+  }
+  if (NO_OVERLOAD.test(m.message)) {
+    const n = INT_LITERAL.exec(code(line))?.[0];
+    if (n) return { ...m, message: `${m.message}. GLSL ES 1.00 turns no int into a float: write ${n}.0, not ${n}.` };
+  }
+  return m;
 }
 
 /** One line per message: "phong-reflection.glsl:12: error: 'x' : undeclared identifier". */

@@ -160,6 +160,25 @@ describe('GLSL before and after the compiler', () => {
     expect(m).toEqual({ severity: 'error', file: 'main.frag', line: 3, message: "'oops' : undeclared identifier" });
     expect(untag(pasted)).not.toMatch(/@@/);
   });
+  it("says where a missing ';' is, when the compiler names the next token on a later line", () => {
+    const { files, names } = tagFiles({ 'a.glsl': 'vec3 f(vec3 x) {\n  vec3 Rd = x\n#if A\n  Rd = 2.0 * x;\n#endif\n\n  return Rd;\n}' });
+    // The preprocessor has taken the #if block out, its lines kept: the next token is line 7's.
+    const source = files['a.glsl'].split('\n').map((l, k) => (k >= 2 && k <= 4 ? '' : l)).join('\n');
+    const [m] = explainLog("ERROR: 0:7: 'return' : syntax error", source, names);
+    expect(m).toMatchObject({ file: 'a.glsl', line: 2 });
+    expect(m.message).toBe("'return' : syntax error, at line 7: is a ';' missing at the end of line 2? The compiler names the token after it.");
+    // A line that ends as a statement does: the message as the compiler gave it.
+    const fine = tagFiles({ 'a.glsl': 'vec3 f(vec3 x) {\n  vec3 Rd = x;\n  retrun Rd;\n}' });
+    expect(explainLog("ERROR: 0:3: 'Rd' : syntax error", fine.files['a.glsl'], fine.names)[0]).toEqual({ severity: 'error', file: 'a.glsl', line: 3, message: "'Rd' : syntax error" });
+  });
+  it('says that GLSL ES turns no int into a float, where a call or an operator refuses one', () => {
+    const { files, names } = tagFiles({ 'a.glsl': 'float f(float c, float u[2]) {\n  float x = max(c, 0) * u[1];\n  return x;\n}' });
+    const [m] = explainLog("ERROR: 0:2: 'max' : no matching overloaded function found", files['a.glsl'], names);
+    expect(m).toMatchObject({ file: 'a.glsl', line: 2 });
+    expect(m.message).toBe("'max' : no matching overloaded function found. GLSL ES 1.00 turns no int into a float: write 0.0, not 0.");
+    const ok = tagFiles({ 'a.glsl': 'float f(float u[2]) {\n  return max(u[1], 1.0, 2.0);\n}' });
+    expect(explainLog("ERROR: 0:2: 'max' : no matching overloaded function found", ok.files['a.glsl'], ok.names)[0].message).toBe("'max' : no matching overloaded function found");
+  });
   it('refuses what needs no compiler to refuse', () => {
     expect(prepareShaderFile('a.frag', 'x'.repeat(70_000))?.reason).toMatch(/70,000 bytes; a shader file may have at most 65,536/);
     expect(prepareShaderFile('a.glsl', 'ok\n#extension GL_OES_standard_derivatives : enable\n')).toMatchObject({ line: 2 });
