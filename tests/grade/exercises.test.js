@@ -113,6 +113,8 @@ describe('every exercise', () => {
         // Nor does its hint point at a mistake or a place: nothing is written there yet.
         const linked = ex.hints.filter((_, k) => ex.hintFor?.[k]?.mistakes || ex.hintFor?.[k]?.where);
         expect(linked, `${t.name}: ${t.verdict.hint}`).not.toContain(t.verdict.hint);
+        // It is the exercise's hint for a region not written yet: where to start.
+        expect(t.verdict.hint, t.name).toBe(ex.hints.find((_, k) => ex.hintFor?.[k]?.unwritten));
         if (ex.kind === 'glsl') expect(t.image, t.verdict.message).toBeTruthy();
       }
     });
