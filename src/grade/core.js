@@ -68,11 +68,11 @@ function finish(ex, v, unchanged) {
   let out = v;
   if (!v.pass && v.asStarter) {
     const what = unchanged
-      ? `Not written yet: the region "${ex.id}" is still the starter's, so this ${ex.kind === 'glsl' ? 'scene' : 'case'} scores 0.`
-      : `This is what the untouched starter gives: what you wrote in the region "${ex.id}" does not change it yet, so it scores 0.`;
+      ? `Not written yet: the region "${ex.region ?? ex.id}" is still the starter's, so this ${ex.kind === 'glsl' ? 'scene' : 'case'} scores 0.`
+      : `This is what the untouched starter gives: what you wrote in the region "${ex.region ?? ex.id}" does not change it yet, so it scores 0.`;
     out = { ...v, score: 0, reason: unchanged ? 'unwritten' : 'as-starter', diagnosis: null, matches: [], message: `${what} ${v.what}` };
   } else if (!v.pass && v.asBlank) {
-    out = { ...v, message: `What you wrote gives nothing here: this is the picture of the region "${ex.id}" with its value 0 everywhere (a condition that is never true, or a direction the wrong way round, does this). ${v.what}` };
+    out = { ...v, message: `What you wrote gives nothing here: this is the picture of the region "${ex.region ?? ex.id}" with its value 0 everywhere (a condition that is never true, or a direction the wrong way round, does this). ${v.what}` };
   }
   const hint = hintOf(ex, out);
   return hint ? { ...out, hint, message: `${out.message}\nHint: ${hint}` } : out;

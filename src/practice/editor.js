@@ -4,16 +4,17 @@
 // pasted program back to the file's). No autocompletion (Enter must always mean a new line) and
 // Tab left to move the focus (keyboard users can leave the editor).
 //
-//   const ed = createEditor(parent, { text, language: 'glsl' | 'js', label, onChange });
+//   const ed = createEditor(parent, { text, language: 'glsl' | 'js', label, region, noteOf, onChange });
 //   ed.text; ed.setText(t); ed.setMessages([{ line, column?, severity, message }]); ed.reveal(line);
 //   ed.destroy();
-import { EditorView, keymap, lineNumbers, highlightActiveLineGutter, highlightSpecialChars, drawSelection, highlightActiveLine } from '@codemirror/view';
-import { EditorState } from '@codemirror/state';
+import { EditorView, Decoration, WidgetType, keymap, lineNumbers, highlightActiveLineGutter, highlightSpecialChars, drawSelection, highlightActiveLine } from '@codemirror/view';
+import { EditorState, StateField, RangeSetBuilder } from '@codemirror/state';
 import { StreamLanguage, HighlightStyle, syntaxHighlighting, defaultHighlightStyle, bracketMatching, indentOnInput } from '@codemirror/language';
 import { history, defaultKeymap, historyKeymap } from '@codemirror/commands';
 import { lintGutter, setDiagnostics, lintKeymap } from '@codemirror/lint';
 import { shader } from '@codemirror/legacy-modes/mode/clike';
 import { javascript } from '@codemirror/lang-javascript';
+import { findRegions } from '../grade/regions.js';
 
 const glsl = StreamLanguage.define(shader);
 
@@ -51,9 +52,42 @@ const theme = EditorView.theme({
   '.cm-activeLine': { backgroundColor: '#f1f4fa' }, // ACTIVE_LINE
   '.cm-activeLineGutter': { backgroundColor: '#dde4f0' },
   '.cm-diagnostic': { whiteSpace: 'pre-wrap' },
+  '.cm-other-region': { boxShadow: 'inset 4px 0 #9aa0ad' },
+  '.cm-other-note': { display: 'inline-block', marginLeft: '1em', padding: '0 6px', borderRadius: '3px', backgroundColor: '#e4e6ec', color: '#333', fontFamily: 'system-ui, sans-serif', fontSize: '12px' },
 });
 
-export function createEditor(parent, { text, language = 'glsl', label = 'code', onChange }) {
+class Note extends WidgetType {
+  constructor(text) { super(); this.text = text; }
+  eq(other) { return other.text === this.text; }
+  toDOM() {
+    const span = document.createElement('span');
+    span.className = 'cm-other-note';
+    span.textContent = this.text;
+    return span;
+  }
+}
+
+// Other exercises' regions in the file (their stubs hold TODOs too): a bar beside their lines
+// and, on each one's first marker, `noteOf(id)`, what it is here. Read again as the text changes.
+function otherRegions(own, noteOf) {
+  const build = (state) => {
+    let regions;
+    try { regions = findRegions(state.doc.toString()); } catch { return Decoration.none; }
+    const b = new RangeSetBuilder();
+    for (const r of regions) {
+      if (r.id === own) continue;
+      for (let k = r.begin; k <= r.end; k++) {
+        const line = state.doc.line(k + 1);
+        b.add(line.from, line.from, Decoration.line({ class: 'cm-other-region' }));
+        if (k === r.begin) b.add(line.to, line.to, Decoration.widget({ widget: new Note(noteOf(r.id)), side: 1 }));
+      }
+    }
+    return b.finish();
+  };
+  return StateField.define({ create: build, update: (deco, tr) => (tr.docChanged ? build(tr.state) : deco), provide: (f) => EditorView.decorations.from(f) });
+}
+
+export function createEditor(parent, { text, language = 'glsl', label = 'code', region = null, noteOf = null, onChange }) {
   let silent = false;
   const view = new EditorView({
     parent,
@@ -67,6 +101,7 @@ export function createEditor(parent, { text, language = 'glsl', label = 'code', 
         keymap.of([...defaultKeymap, ...historyKeymap, ...lintKeymap]),
         theme,
         EditorView.lineWrapping,
+        region && noteOf ? otherRegions(region, noteOf) : [],
         // tabindex: the text is a Tab stop of its own, and the scroller around it (the editor is
         // a window's height at most) has a focusable child, as axe's scrollable-region rule asks.
         EditorView.contentAttributes.of({ 'aria-label': label, tabindex: '0' }),

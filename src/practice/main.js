@@ -70,6 +70,13 @@ function regionStart(fileText, starterText, id) {
   }
 }
 
+// What another exercise's region in the file is here: graded with its own exercise only (an
+// earlier one's is drawn as the lab has it, a later one's is not run by these scenes).
+function otherRegionNote(id) {
+  const k = exercises.findIndex((e) => e.region === id);
+  return k < 0 ? 'another exercise\'s: not graded here' : `exercise ${k + 1}'s: not graded here`;
+}
+
 const filesOf = (c) => Object.fromEntries(c.editors.map(({ file, editor }) => [file, editor.text]));
 
 function showSaved(problem) {
@@ -102,10 +109,12 @@ function open(id) {
       text: work[file] ?? ex.starter[file],
       language: ex.kind === 'js' ? 'js' : 'glsl',
       label: `${file}, the file you write (${ex.kind === 'js' ? 'JavaScript' : 'GLSL'})`,
+      region: ex.region,
+      noteOf: otherRegionNote,
       onChange: () => changed(c),
     });
     c.editors.push({ file, editor });
-    editor.reveal(regionStart(editor.text, ex.starter[file], ex.id));
+    editor.reveal(regionStart(editor.text, ex.starter[file], ex.region));
   }
   lab.editors = c.editors.map((x) => x.editor);
   showSaved(null);

@@ -144,6 +144,13 @@ describe('the Practice page, what a verdict shows', () => {
       return { line: v.state.doc.lineAt(head).number, visible: Boolean(box) && box.top >= scroller.top && box.bottom <= scroller.bottom && box.top >= 0 && box.bottom <= innerHeight };
     });
     expect(at).toEqual({ line: first, visible: true });
+    // The other exercises' regions in the file are marked as not graded here; the student's is not.
+    const marked = await page.evaluate(() => ({
+      notes: [...document.querySelectorAll('.cm-other-note')].map((n) => n.textContent),
+      mine: document.querySelector('.cm-activeLine').classList.contains('cm-other-region'),
+      diffuse: [...document.querySelectorAll('.cm-line')].find((l) => l.textContent.includes('YOUR CODE (diffuse)'))?.classList.contains('cm-other-region'),
+    }));
+    expect(marked).toEqual({ notes: ["exercise 1's: not graded here", "exercise 7's: not graded here"], mine: false, diffuse: true });
     // The editor scrolled to it inside itself: the page did not move, the task is above it in view.
     expect(await page.evaluate(() => ({ y: scrollY, title: document.querySelector('#exercise-text h2').getBoundingClientRect().top >= 0 }))).toEqual({ y: 0, title: true });
     await page.screenshot({ path: path.join(SHOTS, 'practice-isolate-region.png') });
