@@ -9,9 +9,9 @@ import { prepareReferences, gradeGlsl, totalOf } from './grade-glsl.js';
 import { prepareJsReferences, gradeJs } from './grade-js.js';
 import { createEditor } from './editor.js';
 import { findRegions } from '../grade/regions.js';
-import { loadWork, saveWork, clearWork } from './storage.js';
+import { loadWork, saveWork, clearWork, loadScore, saveScore } from './storage.js';
 import { submissionJson, download } from './submission.js';
-import { renderList, markCurrent, renderText, renderResults, renderPending, el } from './views.js';
+import { renderList, markCurrent, markScore, renderText, renderResults, renderPending, el } from './views.js';
 
 const DEBOUNCE_MS = 150; // a pause in the typing: the verdict follows within the 300 ms goal (npm run bench -- practice)
 const STUDENT_LIMIT_MS = 2000; // a 64x64 scene draws in a few ms: 2 s is a loop gone wrong
@@ -157,6 +157,9 @@ async function grade(c) {
   c.graded = graded;
   const pass = graded.tests.every((t) => t.pass);
   status.textContent = `${pass ? 'Pass' : graded.drawn ? 'Not yet' : 'Not graded'}: ${graded.total.score} of ${graded.total.max} points.${graded.drawn ? '' : ` ${graded.message.split('\n')[0]}`}`;
+  // The list shows each exercise's last score, kept with the work (a student's progress).
+  saveScore(c.ex.id, graded.total);
+  markScore(nav, c.ex.id, graded.total);
   lab.verdicts++;
   lab.gradedFiles = JSON.stringify(files);
   if (changedAt !== null) {
@@ -172,6 +175,7 @@ renderList(nav, exercises, (id, event) => {
   open(id);
   lab.lastPick = { id, waitedMs: t0 - event.timeStamp, tookMs: performance.now() - t0 };
 });
+for (const ex of exercises) markScore(nav, ex.id, loadScore(ex.id));
 window.addEventListener('hashchange', () => open(location.hash.slice(1)));
 
 $('reset').addEventListener('click', () => {

@@ -3,8 +3,10 @@
 // mode, full quota) loses nothing on screen: the page says so and goes on.
 //
 //   shading-lab.practice.<exercise id> -> { "files": { "<name>": "<text>" }, "saved": <ms since 1970> }
+//   shading-lab.practice-score.<exercise id> -> { "score": <points>, "max": <points> }, the last verdict's
 
 const PREFIX = 'shading-lab.practice.';
+const SCORE_PREFIX = 'shading-lab.practice-score.';
 
 function store() {
   try { return globalThis.localStorage ?? null; } catch { return null; }
@@ -35,7 +37,19 @@ export function saveWork(id, files) {
   }
 }
 
-/** Forget exercise `id`'s saved work (reset to the starter). */
+/** Forget exercise `id`'s saved work and score (reset to the starter). */
 export function clearWork(id) {
-  try { store()?.removeItem(PREFIX + id); } catch { /* nothing saved, nothing to forget */ }
+  try { store()?.removeItem(PREFIX + id); store()?.removeItem(SCORE_PREFIX + id); } catch { /* nothing saved, nothing to forget */ }
+}
+
+/** The last verdict's { score, max } of exercise `id`, or null. */
+export function loadScore(id) {
+  let doc;
+  try { doc = JSON.parse(store()?.getItem(SCORE_PREFIX + id) ?? 'null'); } catch { return null; }
+  return Number.isFinite(doc?.score) && Number.isFinite(doc?.max) && doc.max > 0 ? { score: doc.score, max: doc.max } : null;
+}
+
+/** Keep the last verdict's score of exercise `id` (the list shows it); a refusal loses nothing shown. */
+export function saveScore(id, { score, max }) {
+  try { store()?.setItem(SCORE_PREFIX + id, JSON.stringify({ score, max })); } catch { /* the list shows it until the tab closes */ }
 }

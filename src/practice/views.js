@@ -2,6 +2,7 @@
 // text is the lab's, but a verdict quotes the student's compiler log and their JS errors).
 //
 //   renderList(nav, exercises, onPick)         the exercises in lecture order
+//   markScore(nav, id, { score, max } | null)  an exercise's last score in the list
 //   renderText(section, ex)                    title, lecture section, task, hints
 //   renderResults(section, ex, graded, shown)  the score, and per scene its pictures and verdict
 import { differenceImage } from '../grade/images.js';
@@ -24,7 +25,7 @@ export function renderList(nav, exercises, onPick) {
   exercises.forEach((ex, k) => {
     const a = el('a', { href: `#${ex.id}`, 'data-id': ex.id, class: 'exercise-link' },
       el('span', { class: 'n', text: `${k + 1}.` }), ' ', el('span', { class: 'title', text: ex.title }),
-      el('span', { class: 'kind', text: ex.kind === 'js' ? ' JS' : ' GLSL' }));
+      el('span', { class: 'kind', text: ex.kind === 'js' ? ' JS' : ' GLSL' }), el('span', { class: 'progress' }));
     a.addEventListener('click', (e) => {
       if (e.button !== 0 || e.metaKey || e.ctrlKey || e.shiftKey) return;
       e.preventDefault();
@@ -33,6 +34,14 @@ export function renderList(nav, exercises, onPick) {
     list.append(el('li', {}, a));
   });
   nav.replaceChildren(el('h2', { class: 'visually-hidden', text: 'Exercises' }), list);
+}
+
+export function markScore(nav, id, result) {
+  const span = nav.querySelector(`a.exercise-link[data-id="${CSS.escape(id)}"] .progress`);
+  if (!span) return;
+  const full = result && result.score >= result.max;
+  span.textContent = result ? ` ${full ? '✓ ' : ''}${result.score}/${result.max}` : '';
+  span.classList.toggle('full', Boolean(full));
 }
 
 export function markCurrent(nav, id) {

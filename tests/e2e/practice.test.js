@@ -250,13 +250,18 @@ describe('Practice page', () => {
   });
 
   it('keeps the work through a reload, and resets to the starter only when asked twice', async () => {
+    const progress = () => page.$eval('#exercise-nav a[data-id="diffuse"] .progress', (s) => s.textContent);
     await pasteSolution();
+    expect(await progress()).toBe(' ✓ 10/10');
     await typeNoMax();
     const typed = await editorText();
     expect(typed).not.toBe(DIFFUSE_SOLUTION);
+    const score = (await summary()).score;
     await page.reload({ waitUntil: 'load' });
     await page.waitForFunction(() => Boolean(window.practice?.ready), { timeout: 60_000 });
     expect(await editorText()).toBe(typed);
+    // The list shows each exercise's last score, kept through the reload.
+    expect(await progress()).toBe(` ${score}/10`);
     expect((await scenes()).every((x) => x.mistake === 'noMax')).toBe(true);
     // Reset asks first: "Keep my work" keeps it.
     await page.click('#reset');
