@@ -46,7 +46,13 @@ export function markScore(nav, id, result) {
 
 export function markCurrent(nav, id) {
   for (const a of nav.querySelectorAll('a.exercise-link')) {
-    if (a.dataset.id === id) a.setAttribute('aria-current', 'page'); else a.removeAttribute('aria-current');
+    if (a.dataset.id !== id) { a.removeAttribute('aria-current'); continue; }
+    a.setAttribute('aria-current', 'page');
+    // On a phone the list is a strip that scrolls sideways: the current exercise in it, in view
+    // (scrollLeft, not scrollIntoView, which would scroll the page too).
+    const list = a.closest('.exercise-list');
+    const li = a.parentElement;
+    if (list && list.scrollWidth > list.clientWidth) list.scrollLeft = Math.max(0, li.offsetLeft - list.offsetLeft - 24);
   }
 }
 

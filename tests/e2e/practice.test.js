@@ -413,5 +413,13 @@ describe('Practice page', () => {
     // The list scrolls sideways; a tap picks an exercise.
     await page.tap('#exercise-nav a[data-id="gouraud"]');
     expect(await page.$eval('#exercise-title', (h) => h.textContent)).toBe(JSON.parse(read('exercises/gouraud/exercise.json')).title);
+    // Opened from a link, the strip shows the current exercise, wherever it is in the list.
+    await openPractice('spot');
+    const strip = await page.evaluate(() => {
+      const list = document.querySelector('.exercise-list').getBoundingClientRect();
+      const cur = document.querySelector('a[aria-current="page"]').getBoundingClientRect();
+      return { id: document.querySelector('a[aria-current="page"]').dataset.id, inside: cur.left >= list.left && cur.left < list.right - 40 };
+    });
+    expect(strip).toEqual({ id: 'spot', inside: true });
   });
 });
