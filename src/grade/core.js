@@ -14,7 +14,7 @@ import { labCase, concatOutcomes, invisibleCases, stoppedOutcome, notRun, stoppe
 import { explainLog, formatMessages } from './glsl.js';
 import { pointsEach, gradedFiles } from './exercise.js';
 import { nameMistakes } from './diagnosis.js';
-import { findRegions, regionBody, replaceRegion } from './regions.js';
+import { regionBody, replaceRegion } from './regions.js';
 
 const round2 = (x) => Math.round(x * 100) / 100;
 const countOf = (ex) => (ex.kind === 'glsl' ? ex.scenes.length : ex.cases.length);
@@ -47,8 +47,8 @@ export function failAll(ex, reason, message) {
 // The hint a failing verdict gets: a hint linked to an unwritten region or a blank answer when
 // the answer is one, else to the mistake the answer is nearest, else to where it is wrong; else
 // the first hint linked to nothing. An answer that still draws the starter's picture has no
-// mistake or place of its own (what it is nearest is the starter's), so it gets neither kind. ex.hintFor[k] is hint k's links ({ mistakes, where,
-// unwritten, blank }; see exercise.js).
+// mistake or place of its own (what it is nearest is the starter's), so it gets neither kind.
+// ex.hintFor[k] is hint k's links ({ mistakes, where, unwritten, blank }; see exercise.js).
 export function hintOf(ex, verdict) {
   if (verdict.pass || verdict.diagnosis || !ex.hints?.length) return null;
   if (!['differs', 'unwritten', 'as-starter'].includes(verdict.reason)) return null;
@@ -80,25 +80,10 @@ function finish(ex, v, unchanged) {
 
 const sameFiles = (a, b) => Object.keys(b).every((f) => a[f] === b[f]);
 
-// The earlier exercises' regions (ex.given) that cannot be put back from the lab because the
-// student's file lacks some of their marker lines: [{ file, id }]. Their own code there is drawn.
-function lostRegions(ex, files) {
-  const lost = [];
-  for (const f of ex.files) {
-    if (typeof files[f] !== 'string' || typeof ex.solution?.[f] !== 'string') continue;
-    let mine;
-    try { mine = findRegions(files[f]); } catch { mine = []; }
-    const theirs = findRegions(ex.solution[f]);
-    for (const id of ex.given ?? []) {
-      const n = theirs.filter((r) => r.id === id).length;
-      if (n && mine.filter((r) => r.id === id).length !== n) lost.push({ file: f, id });
-    }
-  }
-  return lost;
-}
-
-// A failing test's message, with what lostRegions found.
-function withLost(entries, lost) {
+// Failing tests' messages, with the earlier regions whose markers are gone (gradedFiles' lost):
+// the student's own code there was drawn or run.
+function withLost(entries, ex, files) {
+  const { lost } = gradedFiles(ex, files);
   if (!lost.length) return entries;
   const note = lost.map(({ file, id }) => `Note: the markers of region "${id}" in ${file} are not all there, so your own code there is drawn with this exercise, as you wrote it (with them, the lab's is). Put back its "---- YOUR CODE (${id})" and "---- END OF YOUR CODE (${id})" lines.`).join('\n');
   return entries.map((e) => (e.pass ? e : { ...e, verdict: { ...e.verdict, message: `${e.verdict.message}\n${note}` } }));
@@ -181,7 +166,7 @@ export function glslTests(ex, refs, drawn, files = {}) {
   const verdicts = ex.scenes.map((s, k) => gradeImages(drawn.images[k], refs.images[k], refs.mistakes.map((m) => ({ ...m, image: m.images[k] })), {
     tolerance: ex.tolerance, partialCredit: ex.partialCredit, starter: refs.starter[k], blank: refs.blank?.[k] ?? null,
   }));
-  return withLost(nameMistakesOf(ex, verdicts, refs, unchanged).map((v, k) => entryOf(ex, ex.scenes[k].name, v, { image: drawn.images[k], reference: refs.images[k] })), lostRegions(ex, files));
+  return withLost(nameMistakesOf(ex, verdicts, refs, unchanged).map((v, k) => entryOf(ex, ex.scenes[k].name, v, { image: drawn.images[k], reference: refs.images[k] })), ex, files);
 }
 
 // The mistakes named across scenes, and each verdict finished. A scene the starter already
@@ -269,7 +254,7 @@ function jsIndexes(ex, cases, starter, mistakes) {
 /** The tests of a JS answer: `studentOf(ci)` its outcome on case ci; `files` the student's. */
 export function jsTests(ex, refs, studentOf, files = {}) {
   const unchanged = sameFiles(files, ex.starter);
-  return withLost(nameMistakesOf(ex, caseVerdicts(ex, refs, studentOf), refs, unchanged).map((v, ci) => entryOf(ex, refs.cases[ci].spec.name, v)), lostRegions(ex, files));
+  return withLost(nameMistakesOf(ex, caseVerdicts(ex, refs, studentOf), refs, unchanged).map((v, ci) => entryOf(ex, refs.cases[ci].spec.name, v)), ex, files);
 }
 
 /** How a stopped run names the call it stopped in. */

@@ -283,18 +283,21 @@ export function exerciseTexts(parts, lab, { stubs: extra = {}, orders = {} } = {
  * exercises' scenes never run a later exercise's region (tests/grade/exercises.test.js: the
  * lab's answer written into the starter scores full). Apply it to every file drawn as the
  * student's, the starter's too; the solution and the mistakes' files come out unchanged.
- * Returns { files, lines }: lines[name][k] is the student's line (1-based) of line k + 1 of
+ * Returns { files, lines, lost }: lines[name][k] is the student's line (1-based) of line k + 1 of
  * files[name] (their region's marker line for a line put back from the lab): a compiler's or a
- * stack trace's line goes through it, e.g. as the line tagFiles writes into each line's tag.
+ * stack trace's line goes through it, e.g. as the line tagFiles writes into each line's tag;
+ * lost, [{ file, id }], the earlier regions left as the student wrote them for want of markers.
  */
 export function gradedFiles(ex, files) {
   const out = { ...files };
   const lines = {};
+  const lost = [];
   for (const f of ex.files) {
     if (typeof files[f] !== 'string' || typeof ex.solution?.[f] !== 'string') continue;
     const r = withLabRegions(files[f], ex.solution[f], ex.given ?? []);
     out[f] = r.text;
     lines[f] = r.lines;
+    for (const id of r.lost) lost.push({ file: f, id });
   }
-  return { files: out, lines };
+  return { files: out, lines, lost };
 }

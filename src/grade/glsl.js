@@ -47,11 +47,13 @@ export function untag(source) {
 
 /** { file, line } of line `line` (1-based) of a tagged program source, or null. */
 export function locate(source, line, names) {
-  const text = source.split('\n')[line - 1];
-  if (text === undefined) return null;
-  const m = TAG.exec(text);
-  if (!m) return null;
-  return { file: names[Number(m[1])] ?? null, line: Number(m[2]) };
+  return tagOf(source.split('\n')[line - 1], names);
+}
+
+// { file, line } a tagged line of the source carries, or null.
+function tagOf(text, names) {
+  const m = text === undefined ? null : TAG.exec(text);
+  return m ? { file: names[Number(m[1])] ?? null, line: Number(m[2]) } : null;
 }
 
 // The info log's lines: "ERROR: 0:57: 'x' : undeclared identifier" (ANGLE, Mesa: "0:57(3): error: ...").
@@ -66,6 +68,7 @@ const LOG_LINE_MESA = /^(\d+):(\d+)\(\d+\):\s*(error|warning):\s*(.*)$/;
  */
 export function explainLog(log, source, names, lineOffset = 0) {
   const out = [];
+  const lines = source ? source.split('\n') : [];
   for (const raw of String(log ?? '').split('\n')) {
     const text = raw.trim();
     if (!text) continue;
@@ -74,9 +77,9 @@ export function explainLog(log, source, names, lineOffset = 0) {
     if (m) { severity = m[1].toLowerCase(); line = Number(m[3]); message = m[4]; }
     else if ((m = LOG_LINE_MESA.exec(text))) { severity = m[3]; line = Number(m[2]); message = m[4]; }
     else { out.push({ severity: 'error', file: null, line: null, message: untag(text) }); continue; }
-    const at = line - lineOffset > 0 && source ? locate(source, line - lineOffset, names) : null;
+    const at = line - lineOffset > 0 ? tagOf(lines[line - lineOffset - 1], names) : null;
     const said = { severity, file: at?.file ?? null, line: at?.line ?? null, message: untag(message) };
-    out.push(at ? explained(said, source.split('\n'), line - lineOffset, names) : said);
+    out.push(at ? explained(said, lines, line - lineOffset, names) : said);
   }
   return out;
 }
@@ -95,7 +98,7 @@ function explained(m, lines, line, names) {
   if (token && code(line).startsWith(token)) {
     let k = line - 1;
     while (k > 0 && code(k) === '') k--;
-    const before = k > 0 ? locate(lines.join('\n'), k, names) : null;
+    const before = k > 0 ? tagOf(lines[k - 1], names) : null;
     if (before?.file === m.file && !STATEMENT_END.test(code(k))) {
       return { ...m, file: before.file, line: before.line, message: `${m.message}, at line ${m.line}: is a ';' missing at the end of line ${before.line}? The compiler names the token after it.` };
     }

@@ -81,25 +81,26 @@ export function replaceRegion(text, id, body, source) {
  * the lab's, where `text` has that region in as many blocks; the rest of the file stays as they
  * wrote it (their own region, helpers, their own lines around it).
  * A region the student's file lacks, or split differently, stays as the student wrote it; so does
- * the whole file when its markers do not read (an unclosed region). Returns { text, lines }:
+ * the whole file when its markers do not read (an unclosed region). Returns { text, lines, lost }:
  * lines[k] is the student's line (1-based) of line k + 1 of the result; a line put back from the
- * lab's is their marker line of that region (where a compiler's complaint about it belongs).
+ * lab's is their marker line of that region (where a compiler's complaint about it belongs);
+ * lost, the ids in `restore` the lab's file has that could not be put back for want of markers.
  */
 export function withLabRegions(text, lab, restore) {
   let mine;
-  try { mine = findRegions(text); } catch { mine = null; }
+  try { mine = findRegions(text); } catch { mine = []; }
   const src = text.split('\n');
-  const identity = () => ({ text, lines: src.map((_, k) => k + 1) });
-  if (!mine) return identity();
   const theirs = findRegions(lab, 'the lab\'s file');
   const labLines = lab.split('\n');
   const put = new Map(); // begin line of a student's block -> the lab's block
+  const lost = [];
   for (const id of new Set(theirs.map((r) => r.id))) {
     if (!restore.includes(id)) continue;
     const a = mine.filter((r) => r.id === id), b = theirs.filter((r) => r.id === id);
     if (a.length === b.length) a.forEach((r, k) => put.set(r.begin, { end: r.end, from: b[k] }));
+    else lost.push(id);
   }
-  if (!put.size) return identity();
+  if (!put.size) return { text, lines: src.map((_, k) => k + 1), lost };
   const out = [], lines = [];
   for (let k = 0; k < src.length; k++) {
     out.push(src[k]);
@@ -109,5 +110,5 @@ export function withLabRegions(text, lab, restore) {
     for (let j = p.from.begin + 1; j < p.from.end; j++) { out.push(labLines[j]); lines.push(k + 1); }
     k = p.end - 1; // the student's body is dropped; their END line comes next
   }
-  return { text: out.join('\n'), lines };
+  return { text: out.join('\n'), lines, lost };
 }

@@ -113,9 +113,12 @@ describe('the grader\'s splice (gradedFiles, withLabRegions)', () => {
   it('leaves a region the student split differently, or a file whose markers do not read, as the student wrote it', () => {
     const labText = '// ---- YOUR CODE (a) ----\nA\n// ---- END OF YOUR CODE (a) ----\n// ---- YOUR CODE (a) ----\nA2\n// ---- END OF YOUR CODE (a) ----\n';
     const oneBlock = '// ---- YOUR CODE (a) ----\nmine\n// ---- END OF YOUR CODE (a) ----\n';
-    expect(withLabRegions(oneBlock, labText, ['a']).text).toBe(oneBlock);
+    expect(withLabRegions(oneBlock, labText, ['a'])).toMatchObject({ text: oneBlock, lost: ['a'] });
     const unclosed = '// ---- YOUR CODE (a) ----\nmine\n';
-    expect(withLabRegions(unclosed, labText, ['a'])).toEqual({ text: unclosed, lines: [1, 2, 3] });
+    expect(withLabRegions(unclosed, labText, ['a'])).toEqual({ text: unclosed, lines: [1, 2, 3], lost: ['a'] });
+    // Both blocks there: put back, nothing lost.
+    const twoBlocks = '// ---- YOUR CODE (a) ----\nx\n// ---- END OF YOUR CODE (a) ----\n// ---- YOUR CODE (a) ----\ny\n// ---- END OF YOUR CODE (a) ----\n';
+    expect(withLabRegions(twoBlocks, labText, ['a'])).toMatchObject({ text: labText, lost: [] });
   });
 });
 
