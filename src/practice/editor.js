@@ -68,19 +68,21 @@ class Note extends WidgetType {
 }
 
 // Other exercises' regions in the file (their stubs hold TODOs too): a bar beside their lines
-// and, on each one's first marker, `noteOf(id)`, what it is here. Read again as the text changes.
+// and, on the first marker of each, `noteOf(id)`, what it is here. Read again as the text changes.
 function otherRegions(own, noteOf) {
   const build = (state) => {
     let regions;
     try { regions = findRegions(state.doc.toString()); } catch { return Decoration.none; }
     const b = new RangeSetBuilder();
+    const noted = new Set();
     for (const r of regions) {
       if (r.id === own) continue;
       for (let k = r.begin; k <= r.end; k++) {
         const line = state.doc.line(k + 1);
         b.add(line.from, line.from, Decoration.line({ class: 'cm-other-region' }));
-        if (k === r.begin) b.add(line.to, line.to, Decoration.widget({ widget: new Note(noteOf(r.id)), side: 1 }));
+        if (k === r.begin && !noted.has(r.id)) b.add(line.to, line.to, Decoration.widget({ widget: new Note(noteOf(r.id)), side: 1 }));
       }
+      noted.add(r.id);
     }
     return b.finish();
   };

@@ -157,9 +157,11 @@ async function grade(c) {
   c.graded = graded;
   const pass = graded.tests.every((t) => t.pass);
   status.textContent = `${pass ? 'Pass' : graded.drawn ? 'Not yet' : 'Not graded'}: ${graded.total.score} of ${graded.total.max} points.${graded.drawn ? '' : ` ${graded.message.split('\n')[0]}`}`;
-  // The list shows each exercise's last score, kept with the work (a student's progress).
-  saveScore(c.ex.id, graded.total);
-  markScore(nav, c.ex.id, graded.total);
+  // The list shows each exercise's last score, kept with the work (a student's progress); an
+  // exercise only opened, its starter untouched, has none.
+  const progress = graded.tests.every((t) => t.verdict?.reason === 'unwritten') ? null : graded.total;
+  saveScore(c.ex.id, progress);
+  markScore(nav, c.ex.id, progress);
   lab.verdicts++;
   lab.gradedFiles = JSON.stringify(files);
   if (changedAt !== null) {

@@ -49,7 +49,10 @@ export function loadScore(id) {
   return Number.isFinite(doc?.score) && Number.isFinite(doc?.max) && doc.max > 0 ? { score: doc.score, max: doc.max } : null;
 }
 
-/** Keep the last verdict's score of exercise `id` (the list shows it); a refusal loses nothing shown. */
-export function saveScore(id, { score, max }) {
-  try { store()?.setItem(SCORE_PREFIX + id, JSON.stringify({ score, max })); } catch { /* the list shows it until the tab closes */ }
+/** Keep the last verdict's score of exercise `id` (null: none to keep); a refusal loses nothing shown. */
+export function saveScore(id, result) {
+  try {
+    if (result) store()?.setItem(SCORE_PREFIX + id, JSON.stringify({ score: result.score, max: result.max }));
+    else store()?.removeItem(SCORE_PREFIX + id);
+  } catch { /* the list shows it until the tab closes */ }
 }

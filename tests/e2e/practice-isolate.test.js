@@ -151,6 +151,9 @@ describe('the Practice page, what a verdict shows', () => {
       diffuse: [...document.querySelectorAll('.cm-line')].find((l) => l.textContent.includes('YOUR CODE (diffuse)'))?.classList.contains('cm-other-region'),
     }));
     expect(marked).toEqual({ notes: ["exercise 1's: not graded here", "exercise 7's: not graded here"], mine: false, diffuse: true });
+    // In exercise 1's file view, specular's three blocks carry one note between them.
+    await openPractice('diffuse');
+    expect(await page.$$eval('.cm-other-note', (ns) => ns.map((n) => n.textContent))).toEqual(["exercise 2's: not graded here", "exercise 7's: not graded here"]);
     // The editor scrolled to it inside itself: the page did not move, the task is above it in view.
     expect(await page.evaluate(() => ({ y: scrollY, title: document.querySelector('#exercise-text h2').getBoundingClientRect().top >= 0 }))).toEqual({ y: 0, title: true });
     await page.screenshot({ path: path.join(SHOTS, 'practice-isolate-region.png') });

@@ -251,6 +251,8 @@ describe('Practice page', () => {
 
   it('keeps the work through a reload, and resets to the starter only when asked twice', async () => {
     const progress = () => page.$eval('#exercise-nav a[data-id="diffuse"] .progress', (s) => s.textContent);
+    // Opened, its starter untouched: no score in the list yet (not "0/10").
+    expect(await progress()).toBe('');
     await pasteSolution();
     expect(await progress()).toBe(' ✓ 10/10');
     await typeNoMax();
