@@ -45,12 +45,7 @@ export function untag(source) {
   return source.replace(TAGS, '');
 }
 
-/** { file, line } of line `line` (1-based) of a tagged program source, or null. */
-export function locate(source, line, names) {
-  return tagOf(source.split('\n')[line - 1], names);
-}
-
-// { file, line } a tagged line of the source carries, or null.
+// { file, line } a tagged line of the program source carries, or null.
 function tagOf(text, names) {
   const m = text === undefined ? null : TAG.exec(text);
   return m ? { file: names[Number(m[1])] ?? null, line: Number(m[2]) } : null;

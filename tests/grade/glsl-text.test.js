@@ -1,7 +1,7 @@
 // A student's shader text made plain and checked before the driver sees it (src/grade/glsl.js
 // prepareShaderFile, prepareFiles): what the GPU workers run on every job.
 import { describe, it, expect } from 'vitest';
-import { prepareShaderFile, prepareFiles, locate } from '../../src/grade/glsl.js';
+import { prepareShaderFile, prepareFiles, explainLog } from '../../src/grade/glsl.js';
 import { SHADER_FILES, preprocess } from '../../src/shaders.js';
 import { loadExercises } from '../../src/node/grade-exercises.js';
 
@@ -26,7 +26,8 @@ describe('the text the driver gets', () => {
   it("tags the plain text, so a line of the pasted program names the student's file and line", () => {
     const { files, names } = prepareFiles({ 'phong-reflection.glsl': '/* a\n b */ float x; // it\'s\nfloat y;\n' }, SHADER_FILES);
     const lines = files['phong-reflection.glsl'].split('\n');
-    expect(locate(files['phong-reflection.glsl'], 3, names)).toEqual({ file: 'phong-reflection.glsl', line: 3 });
+    // A compiler's message about line 3 of the text it got is at the student's line 3.
+    expect(explainLog("ERROR: 0:3: 'y' : redefinition", files['phong-reflection.glsl'], names)).toEqual([{ severity: 'error', file: 'phong-reflection.glsl', line: 3, message: "'y' : redefinition" }]);
     expect(lines[1]).toMatch(/^ float x; +\/\/@@\d+\.2$/);
   });
 
