@@ -15,12 +15,14 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { createHeadlessContext, resizeHeadless, destroyHeadless, readImage, encodePNG } from '../src/node/headless.js';
-import { createRenderer } from '../src/renderer.js';
+import { createHeadlessContext, resizeHeadless, destroyHeadless, readImage, encodePNG } from '../src/headless/headless-gl.js';
+import { createRenderer } from '../src/gpu/renderer.js';
 import { sphere } from '../src/mesh/sphere.js';
 import { loadMesh } from '../src/mesh/load.js';
-import { readScene, DEFAULT_SCENE } from '../src/scene.js';
-import { referenceImage, errorMeasures, heatMap, gouraudBoundScene, gouraudPeakBound } from '../src/reference/index.js';
+import { readScene, DEFAULT_SCENE } from '../src/scene/scene.js';
+import { referenceImage } from '../src/reference/reference.js';
+import { errorMeasures, heatMap } from '../src/reference/errors.js';
+import { gouraudBoundScene, gouraudPeakBound } from '../src/reference/gouraud-bound.js';
 import { ROOT, RESULTS, compareMs, versionOf, table } from './lib.mjs';
 
 const quick = process.argv.includes('--quick');

@@ -1,5 +1,5 @@
 // npm run bench -- glsl-text
-// The check every GLSL job runs in its worker (src/grade/glsl.js prepareShaderFile) on files of
+// The check every GLSL job runs in its worker (src/grade/core/glsl-text.js prepareShaderFile) on files of
 // 16, 32 and 64 KB: hostile shapes (an unclosed /*x/*x..., /**/ pairs, a file of line
 // comments, one of spaces) and an honest one (the diffuse solution repeated). Linear time
 // shows as about 2x per doubling. Beside it, for the unclosed comment, the regex the old
@@ -7,7 +7,7 @@
 // quadratic there. Medians of interleaved runs (compareMs).
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
-import { prepareShaderFile } from '../src/grade/glsl.js';
+import { prepareShaderFile } from '../src/grade/core/glsl-text.js';
 import { ROOT, compareMs } from './lib.mjs';
 
 const out = (s) => process.stdout.write(`${s}\n`);

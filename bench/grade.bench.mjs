@@ -17,10 +17,10 @@
 import { mkdtempSync, mkdirSync, writeFileSync, rmSync, readFileSync } from 'node:fs';
 import { tmpdir, cpus } from 'node:os';
 import path from 'node:path';
-import { loadExercises } from '../src/node/grade-exercises.js';
-import { createGrader } from '../src/node/grade.js';
-import { writeOutputs } from '../src/node/grade-report.js';
-import { replaceRegion } from '../src/grade/regions.js';
+import { loadExercises } from '../src/grade/batch/exercise-files.js';
+import { createGrader } from '../src/grade/batch/batch.js';
+import { writeOutputs } from '../src/grade/batch/report.js';
+import { replaceRegion } from '../src/grade/core/regions.js';
 import { writeResult, table } from './lib.mjs';
 
 const arg = (name, dflt) => { const a = process.argv.find((x) => x.startsWith(`--${name}=`)); return a ? Number(a.split('=')[1]) : dflt; };

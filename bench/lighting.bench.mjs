@@ -9,10 +9,10 @@
 //    not block in Chromium), and the two renderers alternate frame by frame.
 import { createServer } from 'vite';
 import path from 'node:path';
-import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../src/node/headless.js';
-import { createRenderer } from '../src/renderer.js';
+import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../src/headless/headless-gl.js';
+import { createRenderer } from '../src/gpu/renderer.js';
 import { sphere } from '../src/mesh/sphere.js';
-import { readScene } from '../src/scene.js';
+import { readScene } from '../src/scene/scene.js';
 import { ROOT, compareMs, versionOf, writeResult, table } from './lib.mjs';
 import { launchBrowser } from '../tests/helpers/browser.js';
 

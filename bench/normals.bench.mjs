@@ -17,7 +17,7 @@ import os from 'node:os';
 import { BufferGeometry, BufferAttribute } from 'three';
 import angleNormals from 'angle-normals';
 import { sphere } from '../src/mesh/sphere.js';
-import { vertexNormals } from '../src/normals.js';
+import { vertexNormals } from '../src/mesh/normals.js';
 import { normalError } from '../src/mesh/normal-error.js';
 import { sphereNormal } from '../src/mesh/analytic.js';
 import { ROOT, compareMs, medianMs, versionOf, writeResult, table } from './lib.mjs';

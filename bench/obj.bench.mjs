@@ -15,7 +15,7 @@ import os from 'node:os';
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { sphere } from '../src/mesh/sphere.js';
 import { parseOBJ } from '../src/mesh/obj.js';
-import { vertexNormals } from '../src/normals.js';
+import { vertexNormals } from '../src/mesh/normals.js';
 import { ROOT, compareMs, versionOf, writeResult, table } from './lib.mjs';
 
 const quick = process.argv.includes('--quick');

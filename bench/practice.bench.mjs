@@ -8,7 +8,7 @@
 // verdict drawn), so the figure leaves out the DevTools round trips.
 // Goal: at most 300 ms from the keystroke to the verdict on screen, by the median over the edits;
 // that includes the page's wait for a pause in the typing (window.practice.debounceMs, owned by
-// src/practice/main.js), shown apart.
+// src/practice/practice.js), shown apart.
 import os from 'node:os';
 import path from 'node:path';
 import { readFileSync } from 'node:fs';

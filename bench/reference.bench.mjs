@@ -44,15 +44,17 @@ function option(name, fallback) {
 
 // ---- the child: one version's reference, rendering on request --------------------------------
 async function worker(tree) {
-  const load = async (file, names) => {
-    const mod = await import(pathToFileURL(path.join(tree, file)).href);
+  // A file's path in this tree: the folders moved (src/scene.js became src/scene/scene.js).
+  const load = async (files, names) => {
+    const file = files.find((f) => existsSync(path.join(tree, f)));
+    const mod = await import(pathToFileURL(path.join(tree, file ?? files[0])).href);
     for (const n of names) if (typeof mod[n] !== 'function') throw new Error(`${path.join(tree, file)} has no export ${n}()`);
     return mod;
   };
-  const { defaultScene } = await load('src/scene.js', ['defaultScene']);
-  const { loadMesh } = await load('src/mesh/load.js', ['loadMesh']);
-  const { withNormals } = await load('src/mesh/prepare.js', ['withNormals']);
-  const { referenceImage } = await load('src/reference/reference.js', ['referenceImage']);
+  const { defaultScene } = await load(['src/scene/scene.js', 'src/scene.js'], ['defaultScene']);
+  const { loadMesh } = await load(['src/mesh/load.js'], ['loadMesh']);
+  const { withNormals } = await load(['src/mesh/prepare.js'], ['withNormals']);
+  const { referenceImage } = await load(['src/reference/reference.js'], ['referenceImage']);
   const first = defaultScene();
   const mesh = withNormals(await loadMesh(first.mesh), first.normals);
   let last = null;
@@ -157,7 +159,7 @@ async function inChromium(trees, runs) {
       // A string, so the page's own module loader does the imports.
       await page.evaluate(`(async () => {
         const { referenceImage } = await import('/src/reference/reference.js');
-        const { defaultScene } = await import('/src/scene.js');
+        const { defaultScene } = await import('/src/scene/scene.js').catch(() => import('/src/scene.js'));
         const { loadMesh } = await import('/src/mesh/load.js');
         const { withNormals } = await import('/src/mesh/prepare.js');
         const first = defaultScene();

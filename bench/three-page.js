@@ -1,9 +1,9 @@
 // The page behind `npm run bench -- lighting`, part 2: the same sphere and point light drawn by
 // the lab's renderer and by three.js MeshPhongMaterial, each on its own canvas of the same size.
 import * as THREE from 'three';
-import { createRenderer } from '../src/renderer.js';
+import { createRenderer } from '../src/gpu/renderer.js';
 import { sphere } from '../src/mesh/sphere.js';
-import { readScene } from '../src/scene.js';
+import { readScene } from '../src/scene/scene.js';
 
 const state = {};
 

@@ -49,7 +49,7 @@ if (workers !== undefined && !(Number.isInteger(workers) && workers >= 1 && work
 if (!['softpipe', 'llvmpipe'].includes(o.driver)) fail(`--driver must be softpipe or llvmpipe, got "${o.driver}"`);
 
 register('./raw-hooks.mjs', import.meta.url);
-const { loadExercises, EXERCISES_DIR } = await import('../src/node/grade-exercises.js');
+const { loadExercises, EXERCISES_DIR } = await import('../src/grade/batch/exercise-files.js');
 
 let exercises;
 try {
@@ -68,7 +68,7 @@ const chosen = o.exercise === 'all' || ((o.table || o['write-starters']) && !o.e
 if (!chosen.length) fail(`no exercise "${o.exercise}"; there are: ${exercises.map((e) => e.id).join(', ')} (or all)`);
 
 if (o['write-starters']) {
-  const { writeStarters } = await import('../src/node/grade-exercises.js');
+  const { writeStarters } = await import('../src/grade/batch/exercise-files.js');
   const dir = path.resolve(o['write-starters']);
   const written = await writeStarters(dir, chosen).catch((err) => fail(`cannot write the starters: ${err.message}`, 1));
   process.stdout.write(`grade: wrote ${written.length} starter file${written.length === 1 ? '' : 's'} of ${chosen.length} exercise${chosen.length === 1 ? '' : 's'} into ${path.relative(process.cwd(), dir).startsWith('..') ? dir : path.relative(process.cwd(), dir) || '.'}/<id>/\n`);
@@ -84,10 +84,10 @@ if (chosen.some((e) => e.kind === 'glsl') && !process.env.DISPLAY && !process.en
   process.exit(r.status ?? 1);
 }
 
-const { createGrader } = await import('../src/node/grade.js');
-const { submissionsFrom } = await import('../src/node/grade-submission.js');
-const { writeOutputs } = await import('../src/node/grade-report.js');
-const { totalOf, scoreTableMarkdown } = await import('../src/grade/core.js');
+const { createGrader } = await import('../src/grade/batch/batch.js');
+const { submissionsFrom } = await import('../src/grade/batch/read-submission.js');
+const { writeOutputs } = await import('../src/grade/batch/report.js');
+const { totalOf, scoreTableMarkdown } = await import('../src/grade/core/grade.js');
 const t0 = performance.now();
 let grader;
 try {

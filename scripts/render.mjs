@@ -7,7 +7,7 @@ import { spawnSync } from 'node:child_process';
 import { writeFile } from 'node:fs/promises';
 import path from 'node:path';
 import { parseArgs } from 'node:util';
-import { PITFALL_NAMES } from '../src/program-features.js';
+import { PITFALL_NAMES } from '../src/shading/program-features.js';
 
 const USAGE = 'usage: npm run render -- --scene FILE.json --out FILE.png [--mode flat|gouraud|phong] [--width W] [--height H] [--pitfall NAME]...\n' +
   '       npm run render -- --scene FILE.json --print-glsl [--mode flat|gouraud|phong] [--pitfall NAME]...\n' +
@@ -50,10 +50,10 @@ const withPitfalls = (scene) => ({ ...scene.pitfalls, ...Object.fromEntries(args
 if (args['print-glsl']) {
   // The generated program needs no GPU: print both stages and stop.
   register('./raw-hooks.mjs', import.meta.url);
-  const { readSceneFile } = await import('../src/node/render.js');
-  const { programSource } = await import('../src/shaders.js');
-  const { sceneDefines } = await import('../src/program-features.js');
-  const { litScene } = await import('../src/scene.js');
+  const { readSceneFile } = await import('../src/headless/render-figure.js');
+  const { programSource } = await import('../src/gpu/shaders.js');
+  const { sceneDefines } = await import('../src/shading/program-features.js');
+  const { litScene } = await import('../src/scene/scene.js');
   try {
     // As drawn: without the lights the scene's view switches off.
     const scene = litScene(await readSceneFile(args.scene));
@@ -75,8 +75,8 @@ if (!process.env.DISPLAY && !process.env.SHADING_LAB_UNDER_XVFB) {
 }
 
 register('./raw-hooks.mjs', import.meta.url);
-const { readSceneFile, renderScene, loadSceneMesh } = await import('../src/node/render.js');
-const { encodePNG } = await import('../src/node/headless.js');
+const { readSceneFile, renderScene, loadSceneMesh } = await import('../src/headless/render-figure.js');
+const { encodePNG } = await import('../src/headless/headless-gl.js');
 
 // The mesh's warnings (the OBJ reader's, an inside-out mesh turned, file normals that could not
 // be used) on stderr: the picture is made anyway, and the exit status stays 0.

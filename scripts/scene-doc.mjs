@@ -179,7 +179,7 @@ export function sceneFormat(schema) {
     'The image is linear (no gamma curve), each channel clamped to [0, 1] once, after the sum over',
     'lights; PNG row 0 is the top row.',
     '',
-    'The app starts on `DEFAULT_SCENE` (in `src/scene.js`): the lecture\'s lab, a teapot lit by one',
+    'The app starts on `DEFAULT_SCENE` (in `src/scene/scene.js`): the lecture\'s lab, a teapot lit by one',
     'point light at p0 = (0, 0, .6) with 1/d², ka = kd = .5, ks = 1, Ia = .1, Id = Is = .8, α = 10.',
     'The teapot is fitted into the unit sphere and moved to z = −1, so that the light sits about one',
     'unit in front of its body, where 1/d² is near 1 (the lecture\'s picture); the camera looks at it',

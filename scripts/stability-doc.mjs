@@ -3,7 +3,7 @@
 // the same cases: node scripts/stability-doc.mjs > /tmp/table.md, then paste (or check a diff).
 import { CASES } from '../tests/stability/cases.js';
 import { mediumpVerdict } from '../tests/stability/mediump.js';
-import { readScene } from '../src/scene.js';
+import { readScene } from '../src/scene/scene.js';
 import { loadMesh } from '../src/mesh/load.js';
 import { withNormals } from '../src/mesh/prepare.js';
 

@@ -40,11 +40,12 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
 import { PNG } from 'pngjs';
-import { readScene } from '../src/scene.js';
+import { readScene } from '../src/scene/scene.js';
 import { loadMesh } from '../src/mesh/load.js';
 import { withNormals } from '../src/mesh/prepare.js';
-import { referenceImage, pixelDelta, silhouetteMask, heatMap } from '../src/reference/index.js';
-import { flipRows } from '../src/image.js';
+import { referenceImage } from '../src/reference/reference.js';
+import { pixelDelta, silhouetteMask, heatMap } from '../src/reference/errors.js';
+import { flipRows } from '../src/gpu/pixels.js';
 import { launchBrowser } from '../tests/helpers/browser.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');

@@ -2,10 +2,10 @@
 // committed with a camera framed to it), a scene from a preset, a file or a link, lights added
 // and removed, Auto, the screenshot and the scene file. Every change still ends in a commit; a
 // failure shows what went wrong and commits nothing, so nothing the user had is lost.
-import { readScene } from '../scene.js';
+import { readScene } from '../scene/scene.js';
 import { OBJ_SIZE_LIMIT } from '../mesh/obj.js';
-import { MAX_LIGHTS } from '../program-features.js';
-import { lookAtInverse } from '../camera.js';
+import { MAX_LIGHTS } from '../shading/program-features.js';
+import { lookAtInverse } from '../camera/camera.js';
 import { VIEW_DEFAULTS, LINK_VIEW_KEYS, NO_PITFALL_SET, drawnScene, withScenePitfalls, modeChange, sceneView, isPresetScene, aimChange } from './state.js';
 import { stateFromHash } from './url-state.js';
 import { presetById } from './presets.js';

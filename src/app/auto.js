@@ -3,11 +3,11 @@
 // Each candidate is drawn at a small size with the scene's camera: its frame time is the median
 // of a few frames closed by a one-pixel readPixels, its error the 99th percentile of |Δ| over the
 // interior pixels against the exact reference (ray-cast for a sphere, src/reference).
-import { readImage } from '../image.js';
+import { readImage } from '../gpu/pixels.js';
 import { errorMeasures } from '../reference/errors.js';
 import { referenceImage } from '../reference/reference.js';
 import { sphere } from '../mesh/sphere.js';
-import { SHADING_MODES } from '../program-features.js';
+import { SHADING_MODES } from '../shading/program-features.js';
 
 const SPHERE_LEVELS = [8, 16, 32, 64, 128];
 

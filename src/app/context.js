@@ -4,9 +4,9 @@
 // context comes back they are made again from the app's own data (the CPU mesh, the shader
 // files), so nothing the user had is lost. `renderer` etc. are getters: whoever asks after a
 // restore gets the live ones.
-import { createRenderer } from '../renderer.js';
-import { createOverlay } from '../overlay.js';
-import { SHADER_FILES } from '../shaders.js';
+import { createRenderer } from '../gpu/renderer.js';
+import { createOverlay } from '../gpu/overlay.js';
+import { SHADER_FILES } from '../gpu/shaders.js';
 
 export function createGL(canvas, { onRestored } = {}) {
   const gl = canvas.getContext('webgl', { antialias: true, preserveDrawingBuffer: false });

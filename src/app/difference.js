@@ -6,7 +6,7 @@
 // is the map's only main-thread work, and the worker would drop all but the newest anyway); an
 // answer that is not for the latest request is dropped; while one is being computed the legend
 // says so and how long it has taken.
-import { readImage } from '../image.js';
+import { readImage } from '../gpu/pixels.js';
 import { DIFFERENCE_PAIRS, drawnScene, drawPitfalls, anyPitfall, NO_PITFALL_SET, fitView } from './state.js';
 
 export function createDifference({ onResult, onProgress, onStale }) {

@@ -1,13 +1,13 @@
-// The app's calls into the engine modules (src/frame.js, src/probe.js, src/transform.js,
-// src/projection.js, src/camera.js, src/orbit.js), each in one place, so a change of argument
+// The app's calls into the engine modules (src/shading/frame.js, src/reference/probe.js, src/camera/transform.js,
+// src/camera/projection.js, src/camera/camera.js, src/camera/orbit.js), each in one place, so a change of argument
 // order there is a one-line change here.
 import { mat4 } from 'gl-matrix';
-import { modelMatrix } from '../transform.js';
-import { projectionMatrix } from '../projection.js';
-import { lookAt } from '../camera.js';
-import { orbit } from '../orbit.js';
-import { probe } from '../probe.js';
-import { frameOf } from '../frame.js';
+import { modelMatrix } from '../camera/transform.js';
+import { projectionMatrix } from '../camera/projection.js';
+import { lookAt } from '../camera/camera.js';
+import { orbit } from '../camera/orbit.js';
+import { probe } from '../reference/probe.js';
+import { frameOf } from '../shading/frame.js';
 
 /** The scene's model matrix M (T Rz Ry Rx S). */
 export const modelOf = (transform, out = mat4.create()) => modelMatrix(transform, out);
@@ -24,7 +24,7 @@ export const orbitEye = (camera, azimuth, elevation) => orbit(camera.eye, camera
 /**
  * The probe of pixel (px, py) (row 0 at the top) of a width x height pane drawing `scene` in
  * `mode` with `pitfalls`; `mesh` is the app's CPU mesh { positions, cells, normals, faceNormals,
- * closed }. The frame is the one the GPU draws with (src/frame.js), so the probe honours every
+ * closed }. The frame is the one the GPU draws with (src/shading/frame.js), so the probe honours every
  * pitfall. Its vectors are in eye space.
  */
 export function probePixel(scene, mesh, { width, height, mode, pitfalls }, px, py) {

@@ -8,7 +8,7 @@
 // guard: two edge pixels by 2/255 at 959 × 711); the panel says so.
 // The panes are drawn band by band, rows of BAND pixels at a time, each band a short task of its
 // own, after the picture settles (a short idle), never while dragging; a new commit starts over.
-import { PITFALL_NAMES } from '../program-features.js';
+import { PITFALL_NAMES } from '../shading/program-features.js';
 import { panes as panesOf } from './state.js';
 
 const BAND = 64;       // rows drawn and compared per step

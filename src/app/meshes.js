@@ -4,7 +4,7 @@
 // { positions, cells, normals, faceNormals, closed, bounds, counts, notes }.
 import { loadMesh } from '../mesh/load.js';
 import { withNormals } from '../mesh/prepare.js';
-import { faceNormals } from '../normals.js';
+import { faceNormals } from '../mesh/normals.js';
 import { isClosed } from '../mesh/closed.js';
 import { analyticNormal } from '../mesh/analytic.js';
 import { normalError } from '../mesh/normal-error.js';

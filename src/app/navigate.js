@@ -2,6 +2,7 @@
 // sphere: framing a new mesh, zooming within limits, panning, keyboard orbit. Each returns a
 // new camera object (the store's state is never edited in place).
 import { vec3 } from 'gl-matrix';
+import { boundingSphere } from '../mesh/bounds.js';
 import { modelOf, orbitEye } from './engine.js';
 
 // Zoom stops with the eye this far outside the bounding sphere (a fraction of its radius), and
@@ -11,24 +12,10 @@ export const ZOOM_MAX_RADII = 20;
 // Framing: the bounding sphere fills this fraction of the vertical field of view.
 const FRAME_FILL = 0.9;
 
-/** The object-space bounding sphere { center, radius } of a position array (bounding-box centre). */
+/** The object-space bounding sphere { center, radius } of a position array; radius 1 when empty. */
 export function boundsOf(positions) {
-  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i < positions.length; i += 3) {
-    for (let k = 0; k < 3; k++) {
-      const x = positions[i + k];
-      if (x < lo[k]) lo[k] = x;
-      if (x > hi[k]) hi[k] = x;
-    }
-  }
-  if (!(lo[0] <= hi[0])) return { center: [0, 0, 0], radius: 1 };
-  const c = [0, 1, 2].map((k) => (lo[k] + hi[k]) / 2);
-  let r2 = 0;
-  for (let i = 0; i < positions.length; i += 3) {
-    const dx = positions[i] - c[0], dy = positions[i + 1] - c[1], dz = positions[i + 2] - c[2];
-    r2 = Math.max(r2, dx * dx + dy * dy + dz * dz);
-  }
-  return { center: c, radius: Math.sqrt(r2) || 1 };
+  const { center, radius } = boundingSphere(positions);
+  return positions.length ? { center, radius: radius || 1 } : { center: [0, 0, 0], radius: 1 };
 }
 
 /** The bounding sphere in world space under the scene's model transform (radius by the largest scale). */

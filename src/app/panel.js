@@ -3,8 +3,8 @@
 // orbit, Back) is copied back into the mirror and shown. Folders whose shape depends on the
 // state (the lights, the mesh's parameters) are rebuilt when that shape changes.
 import GUI from 'lil-gui';
-import { SHADING_MODES, LIGHT_TYPES, SPECULAR_MODELS, WEIGHTINGS } from '../scene.js';
-import { MAX_LIGHTS, PITFALL_NAMES } from '../program-features.js';
+import { SHADING_MODES, LIGHT_TYPES, SPECULAR_MODELS, WEIGHTINGS } from '../scene/scene.js';
+import { MAX_LIGHTS, PITFALL_NAMES } from '../shading/program-features.js';
 import { ELLIPSOID_RADII } from '../mesh/ellipsoid.js';
 import { VIEW_LAYOUTS, DIFFERENCES, DIFFERENCE_PAIRS, WIREFRAMES, NORMAL_LINES, modeChange, specularChange, layoutFixesMode, layoutFixesSpecular, moveLight } from './state.js';
 import { PRESETS, PITFALL_EXPLANATIONS, PITFALL_LABELS } from './presets.js';

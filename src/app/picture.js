@@ -3,9 +3,9 @@
 // its light markers and normal lines; or the difference map (difference.js); then the 2D
 // overlay (wireframe, vertex dots, the probe's mark). A frame is closed by a one-pixel
 // readPixels, so the frame time shown is the GPU's too.
-import { lightMarkers } from '../markers.js';
-import { normalLines } from '../normal-overlay.js';
-import { readImage } from '../image.js';
+import { lightMarkers } from '../gpu/light-markers.js';
+import { normalLines } from '../gpu/normal-overlay.js';
+import { readImage } from '../gpu/pixels.js';
 import { fitCanvas } from './canvas.js';
 import { panes as panesOf, drawnScene, fitView, markerLights } from './state.js';
 import { createOverlay2d } from './overlay2d.js';

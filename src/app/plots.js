@@ -1,7 +1,7 @@
 // Two small plots for the light being edited: its attenuation 1 / (a + b d + c d^2) against
 // distance, and a spot's falloff cos^e(theta) (zero past the cutoff) against the angle off its
-// axis. Canvas 2D; the curves come from the same JS functions the tests use (src/lighting.js).
-import { attenuation } from '../lighting.js';
+// axis. Canvas 2D; the curves come from the same JS functions the tests use (src/shading/lighting.js).
+import { attenuation } from '../shading/lighting.js';
 
 // The plot's box: the title has a band of its own above it (the curve starts at its top left,
 // where the title was drawn over it), the x label a band below.

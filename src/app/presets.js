@@ -1,6 +1,6 @@
 // Scenes that each teach one thing, with the view that shows it: the scenes menu. A preset is a
 // scene file's content (read by readScene like any other) and the view to open it in.
-import { DEFAULT_SCENE } from '../scene.js';
+import { DEFAULT_SCENE } from '../scene/scene.js';
 
 // The textbook's companion demos (Angel & Shreiner, Chap6), as scene files (scenes/textbook/,
 // measured against the demos: docs/lecture.md). Bundled at build time; an OBJ they name is
@@ -127,7 +127,7 @@ export const PITFALL_PRESETS = Object.freeze({
 });
 
 // The shading modes in which each pitfall changes the picture: no renormalization exists only
-// where n, v and i are interpolated and then used (Phong, src/program-features.js); the others
+// where n, v and i are interpolated and then used (Phong, src/shading/program-features.js); the others
 // are in the lighting every mode evaluates, at a face's centroid, a vertex or a pixel.
 export const PITFALL_MODES = Object.freeze({
   noRenormalize: Object.freeze(['phong']),

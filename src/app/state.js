@@ -1,11 +1,11 @@
 // What the state means for the picture: the view's defaults, the layouts, the difference maps,
 // the scene that is drawn (the scene without its switched-off lights) and the panes of the
 // canvas, each with its scene, mode, pitfalls and caption. Pure: no DOM, no `gl`.
-import { NO_PITFALLS, PITFALL_NAMES } from '../program-features.js';
-import { LAYOUTS, DIFFERENCES, WIREFRAMES, NORMAL_LINES, SCENE_VIEW_DEFAULTS, aimAxis } from '../scene.js';
+import { NO_PITFALLS, PITFALL_NAMES } from '../shading/program-features.js';
+import { LAYOUTS, DIFFERENCES, WIREFRAMES, NORMAL_LINES, SCENE_VIEW_DEFAULTS, aimAxis } from '../scene/scene.js';
 import { paneCaption, MODE_CAPTIONS } from './captions.js';
 
-// The view's menus are the scene file's `view` (src/scene.js): a saved scene opens in them.
+// The view's menus are the scene file's `view` (src/scene/scene.js): a saved scene opens in them.
 export { DIFFERENCES, WIREFRAMES, NORMAL_LINES };
 
 // What the canvas shows: one view, or several side by side with one shared camera.
@@ -156,7 +156,7 @@ export function drawnScene(scene, view) {
  * The lights as their markers draw them: each in its own colour at full brightness (its Id over
  * its largest component), so a dim light's marker shows its hue as brightly as a strong one's
  * and two lights of different tints never look alike; a switched-off light has no colour (its
- * marker is grey, src/markers.js).
+ * marker is grey, src/gpu/light-markers.js).
  */
 export function markerLights(scene, view) {
   return scene.lights.map((L, k) => {
@@ -180,7 +180,7 @@ export function darkness(scene, view) {
  * The scene as a pane of `aspect` (width / height) draws it: a pane taller than it is wide
  * keeps the scene's field of view across its width (a split pane or a phone held upright would
  * otherwise crop the sides of what the camera frames). An orthographic box (which the renderer
- * maps onto the pane exactly as given, src/projection.js) is widened about its centre to the
+ * maps onto the pane exactly as given, src/camera/projection.js) is widened about its centre to the
  * pane's aspect, across or up, so it is never cropped and a circle stays round; a pane of the
  * box's own aspect draws it exactly.
  */

@@ -1,4 +1,4 @@
-// The app's one state: the scene (the scene file's plain data, src/scene.js) and the view (what
+// The app's one state: the scene (the scene file's plain data, src/scene/scene.js) and the view (what
 // is shown of it and how), in one frozen object that only `commit` replaces. Every view of the
 // page (canvas, captions, URL, panel, probe, GLSL listing) subscribes and derives itself from
 // the state it is handed; none keeps a copy it edits.

@@ -5,9 +5,9 @@
 // tampered link gives an error that names the field, never a half-applied state. A saved scene
 // file holds the same view (less the pitfalls, which are its own `pitfalls`), read by the same
 // reader (scene.js readSceneView); a user's OBJ travels only in the file (mesh.text).
-import { readScene, readSceneView, SceneError } from '../scene.js';
+import { readScene, readSceneView, SceneError } from '../scene/scene.js';
 import { VIEW_DEFAULTS, LINK_VIEW_KEYS } from './state.js';
-import { PITFALL_NAMES, MAX_LIGHTS } from '../program-features.js';
+import { PITFALL_NAMES, MAX_LIGHTS } from '../shading/program-features.js';
 
 const KEY = 'scene=';
 const VIEW_KEY = 'view=';

@@ -8,7 +8,7 @@ import { probePixel, projectionOf } from './engine.js';
 import { plotAttenuation, plotSpot, plotNote } from './plots.js';
 import { SHORTCUTS } from './shortcuts.js';
 import { count } from './words.js';
-import { PITFALL_NAMES } from '../program-features.js';
+import { PITFALL_NAMES } from '../shading/program-features.js';
 
 const $ = (id) => document.getElementById(id);
 const f3 = (a) => `(${[...a].map((x) => x.toFixed(3)).join(', ')})`;

@@ -1,4 +1,5 @@
-// The axis-aligned bounding box of a position array, and its diagonal: the one length every
+// The axis-aligned bounding box of a position array, its diagonal and the sphere about its
+// centre. The diagonal is the one length every
 // tolerance in the mesh code is measured against (welding, normal-line lengths), so that a
 // model behaves the same in millimetres or in kilometres. Non-finite coordinates (NaN) are
 // skipped: a comparison with NaN is false, so it never becomes a bound.
@@ -26,4 +27,19 @@ export function boundingBox(positions, out = new Float64Array(6)) {
 export function boundingDiagonal(positions) {
   const b = boundingBox(positions);
   return Math.hypot(b[3] - b[0], b[4] - b[1], b[5] - b[2]);
+}
+
+/**
+ * The sphere about the bounding box's centre through the farthest vertex: { center: [x, y, z],
+ * radius } (radius 0 for no vertices or one point). What framing and fitting a model measure.
+ */
+export function boundingSphere(positions) {
+  const b = boundingBox(positions);
+  const c = [(b[0] + b[3]) / 2, (b[1] + b[4]) / 2, (b[2] + b[5]) / 2];
+  let r2 = 0;
+  for (let i = 0; i < positions.length; i += 3) {
+    const dx = positions[i] - c[0], dy = positions[i + 1] - c[1], dz = positions[i + 2] - c[2];
+    r2 = Math.max(r2, dx * dx + dy * dy + dz * dz);
+  }
+  return { center: c, radius: Math.sqrt(r2) };
 }

@@ -21,7 +21,7 @@
 // Returns { positions, cells, split, creases, origin }: `split` vertices were added,
 // `creases` edges (shared by two or more faces) were found sharp, and origin[w] is the input
 // vertex that output vertex w copies (the identity for the first V).
-import { faceNormals } from '../normals.js';
+import { faceNormals } from './normals.js';
 
 export const CREASE_ANGLE = 30;
 

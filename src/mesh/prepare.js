@@ -14,7 +14,7 @@
 // normalsIssue: a face names an undefined `vn`, ...), that reason joins the mesh's warnings.
 import { splitCreases } from './creases.js';
 import { weldMap } from './weld.js';
-import { vertexNormals, faceNormals } from '../normals.js';
+import { vertexNormals, faceNormals } from './normals.js';
 
 export const NORMAL_SOURCES = Object.freeze(['file', 'computed', 'analytic']);
 

@@ -1,6 +1,6 @@
 // The code editor: CodeMirror 6, GLSL highlighted by the legacy clike `shader` mode (through
 // StreamLanguage) or JavaScript by lang-javascript, and the grader's messages as inline
-// diagnostics at the student's own lines (src/grade/glsl.js maps the compiler's lines of the
+// diagnostics at the student's own lines (src/grade/core/glsl-text.js maps the compiler's lines of the
 // pasted program back to the file's). No autocompletion (Enter must always mean a new line) and
 // Tab left to move the focus (keyboard users can leave the editor).
 //
@@ -14,7 +14,7 @@ import { history, defaultKeymap, historyKeymap } from '@codemirror/commands';
 import { lintGutter, setDiagnostics, lintKeymap } from '@codemirror/lint';
 import { shader } from '@codemirror/legacy-modes/mode/clike';
 import { javascript } from '@codemirror/lang-javascript';
-import { findRegions } from '../grade/regions.js';
+import { findRegions } from '../grade/core/regions.js';
 
 const glsl = StreamLanguage.define(shader);
 

@@ -1,8 +1,8 @@
 // The exercises, bundled into the page at build time (no network at run time): each
 // exercises/<id>/exercise.json with its stub/ and mistakes/, and the lab's own files they are
-// made from, into the same objects src/node/grade-exercises.js makes from disk
-// (src/grade/exercise.js readExercise and exerciseTexts), in lecture order.
-import { readExercise, exerciseTexts, ExerciseError } from '../grade/exercise.js';
+// made from, into the same objects src/grade/batch/exercise-files.js makes from disk
+// (src/grade/core/exercise.js readExercise and exerciseTexts), in lecture order.
+import { readExercise, exerciseTexts, ExerciseError } from '../grade/core/exercise.js';
 
 /**
  * Exercises from `raws` ("/exercises/<id>/exercise.json" -> parsed JSON), `texts`
@@ -45,6 +45,6 @@ export function bundledExercises() {
   const raws = import.meta.glob('/exercises/*/exercise.json', { eager: true, import: 'default' });
   const texts = import.meta.glob(['/exercises/*/stub/*', '/exercises/*/mistakes/*'], { eager: true, query: '?raw', import: 'default' });
   // The lab's files exercises are made from: its shaders, and the JS modules a JS exercise grades.
-  const lab = import.meta.glob(['/shaders/*.{glsl,vert,frag}', '/src/normals.js', '/src/camera.js'], { eager: true, query: '?raw', import: 'default' });
+  const lab = import.meta.glob(['/shaders/*.{glsl,vert,frag}', '/src/mesh/normals.js', '/src/camera/camera.js'], { eager: true, query: '?raw', import: 'default' });
   return assembleExercises(raws, texts, lab);
 }

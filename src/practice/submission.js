@@ -1,5 +1,5 @@
 // The submission file the page downloads: one JSON holding the exercise's files, the form the
-// batch grader reads as a SUBMISSION argument (src/node/grade-submission.js readSubmission:
+// batch grader reads as a SUBMISSION argument (src/grade/batch/read-submission.js readSubmission:
 // { "files": { "<name>": "<text>" } }; the other keys are for people and are not read).
 //
 //   npm run grade -- --exercise diffuse diffuse-submission.json

@@ -17,7 +17,7 @@
 // at azimuth 2π/s: h bisects v and i, so it points at azimuth π/s, midway. The equator
 // vertices' averaged normals are exactly radial (the grid around each is symmetric under the
 // half turn about it), so the bound is met there, not approximated.
-import { readScene } from '../scene.js';
+import { readScene } from '../scene/scene.js';
 
 /** cos(Δθ/2)^α with Δθ = 2π / segments: Gouraud's peak over the per-fragment peak. */
 export function gouraudPeakBound(segments, alpha) {

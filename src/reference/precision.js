@@ -1,4 +1,4 @@
-// The arithmetics the reference renderer can evaluate the lighting in, for src/lighting.js's
+// The arithmetics the reference renderer can evaluate the lighting in, for src/shading/lighting.js's
 // last argument: each is { name, round, length3, pow }, and round(x) is applied to the result
 // of every operation, so "float32" means what a shader computing in highp float32 gets at best
 // (every step correctly rounded to 24 significant bits).
@@ -20,7 +20,7 @@
 // error grows with y, fused multiply-adds that round once for two operations). The emulation is
 // the best a device at that precision can do, so the errors it shows are a lower bound.
 
-import { FLOAT64 } from '../lighting.js';
+import { FLOAT64 } from '../shading/lighting.js';
 
 export { FLOAT64 };
 
@@ -82,7 +82,7 @@ export const FP16 = arithmetic('fp16', roundHalf);
 // A precision setting for a whole program: the vertex stage always runs at highp (GLSL ES 1.00
 // gives vertex shaders highp float by default, and shaders/*.vert never lower it); the fragment
 // stage runs at what shaders/precision.glsl gets (highp where the device has it, else mediump).
-// `uniforms`: how the frame's matrices and lights are stored (src/frame.js createFrame): as
+// `uniforms`: how the frame's matrices and lights are stored (src/shading/frame.js createFrame): as
 // the GPU gets them (float32), except in the exact float64 image.
 export const PRECISIONS = Object.freeze({
   float64: Object.freeze({ name: 'float64', vertex: FLOAT64, fragment: FLOAT64, uniforms: Float64Array }),

@@ -1,4 +1,4 @@
-// A rasterizer in JavaScript that draws a mesh the way the GPU pipeline of src/renderer.js does,
+// A rasterizer in JavaScript that draws a mesh the way the GPU pipeline of src/gpu/renderer.js does,
 // so its images can be held against the GPU's pixel for pixel, and then made exact (float64,
 // h per fragment) to be the reference for a mesh that has no analytic surface.
 //
@@ -20,14 +20,14 @@
 //                   mirroring model transform), depth test LESS against a buffer cleared to 1
 //   fragment stage  interpolated-color.frag or phong.frag through shade.js, once per pixel
 //                   (a visibility pass first, so hidden fragments are never shaded)
-import { faceNormals, vertexNormals } from '../normals.js';
+import { faceNormals, vertexNormals } from '../mesh/normals.js';
 import { isClosed } from '../mesh/closed.js';
-import { halfway, normalize, clamp01 } from '../lighting.js';
-import { frameOf, createFrame } from '../frame.js';
-import { NO_PITFALLS, SHADING_MODES } from '../program-features.js';
+import { halfway, normalize, clamp01 } from '../shading/lighting.js';
+import { frameOf, createFrame } from '../shading/frame.js';
+import { NO_PITFALLS, SHADING_MODES } from '../shading/program-features.js';
 import { shaderStage, shade } from './shade.js';
 import { precisionStages } from './precision.js';
-import { blankImage, putPixel } from './image.js';
+import { blankImage, putPixel } from './reference-image.js';
 
 // ---- the hot loops: module functions of plain numbers and typed arrays. (The pixel loop used
 // to sit in a closure made per render, which the engine optimized afresh in every render: 18
@@ -223,7 +223,7 @@ const farDist = (D, o) => D[o + 3] - D[o + 2];  // z <= w
 /**
  * Rasterize `mesh` ({ positions, cells }, optional normals and closed) as `scene` describes, at
  * width x height, in `mode` ('flat', 'gouraud' or 'phong'), with `pitfalls` on: the frame is
- * src/frame.js's, the very values the GPU draws with, and the program's defines decide what is
+ * src/shading/frame.js's, the very values the GPU draws with, and the program's defines decide what is
  * interpolated. Options:
  *   precision     'float64' (default), 'float32', 'mediump' or 'fp16' (precision.js)
  *   halfway       'varyings' (default): h interpolated where the GPU's program does it

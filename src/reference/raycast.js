@@ -12,13 +12,13 @@
 // does this.
 import { vec3 } from 'gl-matrix';
 import { ELLIPSOID_RADII } from '../mesh/ellipsoid.js';
-import { frameOf, createFrame } from '../frame.js';
-import { NO_PITFALLS } from '../program-features.js';
-import { pixelRay } from '../rays.js';
+import { frameOf, createFrame } from '../shading/frame.js';
+import { NO_PITFALLS } from '../shading/program-features.js';
+import { pixelRay } from '../camera/rays.js';
 import { frameInverses } from './space.js';
 import { shaderStage, shade } from './shade.js';
 import { precisionStages } from './precision.js';
-import { blankImage, putPixel } from './image.js';
+import { blankImage, putPixel } from './reference-image.js';
 
 // The object-space shapes, by scene mesh name: each takes the scene's mesh entry and returns
 // { intersect(o, d): the entering t or NaN, normal(p, out): the outward normal (any length) }.
@@ -125,7 +125,7 @@ export function torusShape(major, minor) {
 }
 
 /**
- * What casting rays through `frame` (src/frame.js) needs: the frame and its float64 inverses.
+ * What casting rays through `frame` (src/shading/frame.js) needs: the frame and its float64 inverses.
  */
 export function rayCaster(frame) {
   return { frame, ...frameInverses(frame), o: [0, 0, 0], d: [0, 0, 0], q: [0, 0, 0], no: [0, 0, 0], ray: { origin: [0, 0, 0], dir: [0, 0, 0] } };

@@ -18,7 +18,7 @@ import { torus } from '../mesh/torus.js';
 import { fitUnitSphere } from '../mesh/fit.js';
 import { analyticShape, raycast } from './raycast.js';
 import { rasterize } from './rasterize.js';
-import { NO_PITFALLS } from '../program-features.js';
+import { NO_PITFALLS } from '../shading/program-features.js';
 
 export const REFERENCE_MODES = Object.freeze(['exact', 'flat', 'gouraud', 'phong', 'blinn-phong']);
 

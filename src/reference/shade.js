@@ -4,11 +4,11 @@
 //   n = normalize(n); v = normalize(-p); color = clamp(lighting(p, n, v), 0.0, 1.0);
 //
 // with p the eye-space point and n its (not yet unit) eye-space normal, evaluated by the JS
-// twin (src/lighting.js) in a stage's arithmetic. The stage's uniforms (the frame's eye-space
+// twin (src/shading/lighting.js) in a stage's arithmetic. The stage's uniforms (the frame's eye-space
 // lights, the material) are rounded to its precision once, as uploading them to a shader at
 // that precision would; the frame's pitfalls become the arithmetic's switches, as they become
 // the program's defines.
-import { lighting, lightingVaryings, normalize, clamp01 } from '../lighting.js';
+import { lighting, lightingVaryings, normalize, clamp01 } from '../shading/lighting.js';
 
 // A number, array or typed array rounded by `round`; anything else as it is.
 function roundValue(v, round) {
@@ -25,7 +25,7 @@ export function roundValues(obj, round) {
 }
 
 /**
- * A program stage for `frame` (src/frame.js) in arithmetic `ar`: { ar, lights, material,
+ * A program stage for `frame` (src/shading/frame.js) in arithmetic `ar`: { ar, lights, material,
  * noRenormalize } with the lights in eye space, in scene order, and the pitfalls' switches.
  */
 export function shaderStage(frame, ar) {

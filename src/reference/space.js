@@ -1,4 +1,4 @@
-// What the reference needs beyond the frame (src/frame.js), which holds what the GPU gets: the
+// What the reference needs beyond the frame (src/shading/frame.js), which holds what the GPU gets: the
 // inverses that take a pixel back to a ray, in float64 from the frame's own (float32) matrices,
 // so the reference casts its rays through the very transforms the GPU draws with.
 import { mat4 } from 'gl-matrix';

@@ -12,8 +12,8 @@ import { VIEW_DEFAULTS, NO_PITFALL_SET, LINK_VIEW_KEYS, drawnScene, panes } from
 import { stateToHash, sceneToHash } from '../../src/app/url-state.js';
 import { presetById } from '../../src/app/presets.js';
 import { worldBounds } from '../../src/app/navigate.js';
-import { readScene, defaultScene } from '../../src/scene.js';
-import { MAX_LIGHTS } from '../../src/program-features.js';
+import { readScene, defaultScene } from '../../src/scene/scene.js';
+import { MAX_LIGHTS } from '../../src/shading/program-features.js';
 
 const rad = (d) => (d * Math.PI) / 180;
 const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);

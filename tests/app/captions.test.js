@@ -18,8 +18,8 @@
 import { describe, it, expect } from 'vitest';
 import { paneCaption, MODE_CAPTIONS, PITFALL_CAPTIONS } from '../../src/app/captions.js';
 import { panes, VIEW_DEFAULTS, NO_PITFALL_SET } from '../../src/app/state.js';
-import { readScene } from '../../src/scene.js';
-import { PITFALL_NAMES, SHADING_MODES } from '../../src/program-features.js';
+import { readScene } from '../../src/scene/scene.js';
+import { PITFALL_NAMES, SHADING_MODES } from '../../src/shading/program-features.js';
 
 const NAMES = { flat: 'Flat', gouraud: 'Gouraud', phong: 'Phong' };
 

@@ -8,14 +8,14 @@
 //   - no specular guard changes nothing without a specular term (ks = 0);
 //   - a light behind the sphere shows both of the last two.
 import { describe, it, expect, beforeAll, afterAll, vi } from 'vitest';
-import { createHeadlessContext, destroyHeadless } from '../../src/node/headless.js';
-import { createRenderer } from '../../src/renderer.js';
+import { createHeadlessContext, destroyHeadless } from '../../src/headless/headless-gl.js';
+import { createRenderer } from '../../src/gpu/renderer.js';
 import { createExplainer } from '../../src/app/explain.js';
 import { createStore } from '../../src/app/store.js';
 import { createMeshes } from '../../src/app/meshes.js';
 import { VIEW_DEFAULTS, NO_PITFALL_SET } from '../../src/app/state.js';
 import { presetById } from '../../src/app/presets.js';
-import { readScene } from '../../src/scene.js';
+import { readScene } from '../../src/scene/scene.js';
 
 const W = 192, H = 128;
 let gl, renderer;

@@ -1,9 +1,9 @@
 // The app's camera moves (src/app/navigate.js): bounds, framing, zoom limits, orbit and pan,
-// checked with gl-matrix's own look-at and perspective (independent of src/camera.js).
+// checked with gl-matrix's own look-at and perspective (independent of src/camera/camera.js).
 import { describe, it, expect } from 'vitest';
 import { mat4, vec3, vec4 } from 'gl-matrix';
 import { boundsOf, worldBounds, frameCamera, zoomLimits, zoomCamera, orbitCamera, panCamera, ZOOM_MIN_MARGIN, ZOOM_MAX_RADII } from '../../src/app/navigate.js';
-import { readScene } from '../../src/scene.js';
+import { readScene } from '../../src/scene/scene.js';
 import { sphere } from '../../src/mesh/sphere.js';
 
 const rad = (d) => (d * Math.PI) / 180;
@@ -155,7 +155,7 @@ describe('zoom', () => {
 });
 
 describe('orbitCamera', () => {
-  // gl-matrix's vectors (src/orbit.js) are float32: 6 digits.
+  // gl-matrix's vectors (src/camera/orbit.js) are float32: 6 digits.
   it('turns the eye about up through at, keeping its distance', () => {
     const cam = persp({ eye: [0, 0, 3], at: [0, 0, 0] });
     const o = orbitCamera(cam, Math.PI / 2, 0);

@@ -5,8 +5,8 @@ import { describe, it, expect } from 'vitest';
 import { pitfallNote, modesWithPitfalls } from '../../src/app/pitfall-notes.js';
 import { PITFALL_EXPLANATIONS, PITFALL_MODES } from '../../src/app/presets.js';
 import { VIEW_DEFAULTS, panes } from '../../src/app/state.js';
-import { readScene, DEFAULT_SCENE } from '../../src/scene.js';
-import { PITFALL_NAMES } from '../../src/program-features.js';
+import { readScene, DEFAULT_SCENE } from '../../src/scene/scene.js';
+import { PITFALL_NAMES } from '../../src/shading/program-features.js';
 
 const stateOf = (shading, view = {}) => ({
   scene: readScene({ ...structuredClone(DEFAULT_SCENE), shading }, { source: 'test' }),

@@ -1,6 +1,6 @@
 // The scenes menu (src/app/presets.js): each preset is a scene file the reader accepts and a view
 // a link could hold, and it shows what its sentence says. The lighting here is the lecture's
-// formula written out in the test (not src/lighting.js):
+// formula written out in the test (not src/shading/lighting.js):
 //   diffuse max(i·n, 0), specular max(r·v, 0)^α (Phong) or max(n·h, 0)^α (Blinn-Phong),
 //   r = 2(i·n)n − i, h = (i + v)/|i + v|, zero where i·n ≤ 0.
 import { describe, it, expect } from 'vitest';
@@ -8,8 +8,8 @@ import { mat4, vec3 } from 'gl-matrix';
 import { PRESETS, presetById, PITFALL_PRESETS, PITFALL_EXPLANATIONS, PITFALL_LABELS } from '../../src/app/presets.js';
 import { readView } from '../../src/app/url-state.js';
 import { LINK_VIEW_KEYS, VIEW_DEFAULTS, panes } from '../../src/app/state.js';
-import { readScene } from '../../src/scene.js';
-import { PITFALL_NAMES } from '../../src/program-features.js';
+import { readScene } from '../../src/scene/scene.js';
+import { PITFALL_NAMES } from '../../src/shading/program-features.js';
 import { loadMesh } from '../../src/mesh/load.js';
 import { sphere } from '../../src/mesh/sphere.js';
 

@@ -6,9 +6,9 @@ import {
   drawPitfalls, anyPitfall, drawnScene, darkness, fitView, panes, paneRect, glare, withScenePitfalls,
   modeChange, specularChange, markerLights, aimChange, moveLight, sceneView, isPresetScene,
 } from '../../src/app/state.js';
-import { readScene, LAYOUTS } from '../../src/scene.js';
+import { readScene, LAYOUTS } from '../../src/scene/scene.js';
 import { presetById } from '../../src/app/presets.js';
-import { PITFALL_NAMES, SHADING_MODES } from '../../src/program-features.js';
+import { PITFALL_NAMES, SHADING_MODES } from '../../src/shading/program-features.js';
 
 const deg = (r) => (r * 180) / Math.PI;
 const rad = (d) => (d * Math.PI) / 180;

@@ -1,8 +1,8 @@
 import { describe, it, expect } from 'vitest';
 import { sceneToHash, sceneFromHash, stateToHash, stateFromHash, linkView, readView } from '../../src/app/url-state.js';
 import { VIEW_DEFAULTS, VIEW_LAYOUTS, DIFFERENCES, WIREFRAMES, NORMAL_LINES, LINK_VIEW_KEYS, NO_PITFALL_SET } from '../../src/app/state.js';
-import { PITFALL_NAMES } from '../../src/program-features.js';
-import { readScene, defaultScene, SceneError } from '../../src/scene.js';
+import { PITFALL_NAMES } from '../../src/shading/program-features.js';
+import { readScene, defaultScene, SceneError } from '../../src/scene/scene.js';
 
 describe('the scene in the URL', () => {
   it('round-trips a scene through the hash', () => {

@@ -5,7 +5,7 @@ import { describe, it, expect } from 'vitest';
 import { announcement, probeOf, probeText, probeAnchor, probeRayPoint, pngName } from '../../src/app/views.js';
 import { VIEW_DEFAULTS, NO_PITFALL_SET } from '../../src/app/state.js';
 import { createMeshes } from '../../src/app/meshes.js';
-import { readScene } from '../../src/scene.js';
+import { readScene } from '../../src/scene/scene.js';
 
 const state = (scene = {}, view = {}) => ({ scene: readScene(scene), view: { ...VIEW_DEFAULTS, ...view, pitfalls: { ...NO_PITFALL_SET, ...view.pitfalls } } });
 

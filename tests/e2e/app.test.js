@@ -6,9 +6,9 @@ import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { startApp, ROOT } from '../helpers/app-page.js';
-import { createHeadlessContext, destroyHeadless } from '../../src/node/headless.js';
-import { renderScene } from '../../src/node/render.js';
-import { readScene } from '../../src/scene.js';
+import { createHeadlessContext, destroyHeadless } from '../../src/headless/headless-gl.js';
+import { renderScene } from '../../src/headless/render-figure.js';
+import { readScene } from '../../src/scene/scene.js';
 
 const root = ROOT;
 let app, page;

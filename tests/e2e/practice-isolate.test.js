@@ -1,5 +1,5 @@
 // The Practice page's JavaScript isolate and what the page shows of a verdict, in Chromium: the
-// student's module runs in QuickJS in a Worker (src/practice/js-worker.js) and finds no worker
+// student's module runs in QuickJS in a Worker (src/grade/page/js-worker.js) and finds no worker
 // globals there; tampering with Number.isFinite does not launder NaN; a memory bomb gets the
 // memory limit; a syntax error is marked at its line and column; after a compile error the
 // summary and every scene card give the current version's score; no stray "null" under a JS
@@ -10,14 +10,14 @@ import { readFileSync, mkdirSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { startApp, ROOT } from '../helpers/app-page.js';
-import { findRegions, replaceRegion, regionBody } from '../../src/grade/regions.js';
-import { loadExercises } from '../../src/node/grade-exercises.js';
+import { findRegions, replaceRegion, regionBody } from '../../src/grade/core/regions.js';
+import { loadExercises } from '../../src/grade/batch/exercise-files.js';
 
 const SHOTS = process.env.SCREENSHOT_DIR ?? mkdtempSync(path.join(tmpdir(), 'shading-lab-practice-isolate-shots-'));
 mkdirSync(SHOTS, { recursive: true });
 const read = (rel) => readFileSync(path.join(ROOT, rel), 'utf8');
-// The solutions are the lab's own files; the starters are made from them (src/grade/exercise.js).
-const FACE_SOLUTION = read('src/normals.js');
+// The solutions are the lab's own files; the starters are made from them (src/grade/core/exercise.js).
+const FACE_SOLUTION = read('src/mesh/normals.js');
 const EXERCISES = await loadExercises();
 
 let app, page;

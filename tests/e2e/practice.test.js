@@ -15,13 +15,13 @@ import { spawnSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { startApp, ROOT } from '../helpers/app-page.js';
-import { loadExercises } from '../../src/node/grade-exercises.js';
+import { loadExercises } from '../../src/grade/batch/exercise-files.js';
 
 const SHOTS = process.env.SCREENSHOT_DIR ?? mkdtempSync(path.join(tmpdir(), 'shading-lab-practice-shots-'));
 mkdirSync(SHOTS, { recursive: true });
 const DOWNLOADS = mkdtempSync(path.join(tmpdir(), 'shading-lab-practice-downloads-'));
 const read = (rel) => readFileSync(path.join(ROOT, rel), 'utf8');
-// The solutions are the lab's own files; the starters are made from them (src/grade/exercise.js).
+// The solutions are the lab's own files; the starters are made from them (src/grade/core/exercise.js).
 const DIFFUSE_SOLUTION = read('shaders/phong-reflection.glsl');
 const DIFFUSE_STARTER = (await loadExercises()).find((e) => e.id === 'diffuse').starter['phong-reflection.glsl'];
 
@@ -310,7 +310,7 @@ describe('Practice page', () => {
   it('a JS exercise runs in a worker: the solution scores full, a known mistake is named, an endless loop gets a time limit', async () => {
     await openPractice('face-normals');
     let n = await verdicts();
-    await paste(read('src/normals.js'));
+    await paste(read('src/mesh/normals.js'));
     await nextVerdict(n);
     expect(await summary()).toMatchObject({ score: 10, reason: 'pass' });
     n = await verdicts();

@@ -1,10 +1,10 @@
-// The page's GPU worker (src/practice/render-worker.js, through render-client.js) in Chromium,
+// The page's GPU worker (src/grade/page/render-worker.js, through render-client.js) in Chromium,
 // given a student's raw files as the Practice page now passes them: the text an editor writes
 // draws what the plain file draws, and what must not reach WebGL is refused in the worker with
 // the batch's own reason and line.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { startApp } from '../helpers/app-page.js';
-import { loadExercises } from '../../src/node/grade-exercises.js';
+import { loadExercises } from '../../src/grade/batch/exercise-files.js';
 
 const exercises = await loadExercises();
 const ex = exercises.find((e) => e.id === 'diffuse');

@@ -7,7 +7,7 @@ import { writeFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { startApp, openApp } from '../helpers/app-page.js';
-import { readScene } from '../../src/scene.js';
+import { readScene } from '../../src/scene/scene.js';
 
 let app, page;
 
@@ -235,7 +235,7 @@ describe('scenes and lights', () => {
     const hue = (c) => { const m = Math.max(...c); return c.map((x) => x / m); };
     const added = lights.slice(1).map((L) => hue(L.Id));
     for (let a = 0; a < added.length; a++) for (let b = 0; b < a; b++) expect(Math.hypot(...added[a].map((x, i) => x - added[b][i])), `lights ${a + 2} and ${b + 2}`).toBeGreaterThan(0.3);
-    // The markers: each light's marker drawn in its hue at full brightness (src/markers.js lifts
+    // The markers: each light's marker drawn in its hue at full brightness (src/gpu/light-markers.js lifts
     // a colour c to 0.4 + 0.6 c), found in the picture pixel by pixel.
     await commit({ view: { markers: true } });
     await settled();

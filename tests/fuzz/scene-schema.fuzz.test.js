@@ -5,7 +5,7 @@
 import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
 import Ajv2020Module from 'ajv/dist/2020.js';
-import { readScene, SceneError, DEFAULT_SCENE } from '../../src/scene.js';
+import { readScene, SceneError, DEFAULT_SCENE } from '../../src/scene/scene.js';
 import { SCHEMA_FILE } from '../../scripts/scene-doc.mjs';
 import { fuzz, rng } from './mutate.js';
 

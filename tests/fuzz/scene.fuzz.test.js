@@ -1,7 +1,7 @@
 // The scene reader against 10,000 mutated scene files (seeded): only SceneError may escape,
 // nothing hangs, time per byte stays bounded, memory stays bounded.
 import { describe, it, expect } from 'vitest';
-import { readScene, SceneError, DEFAULT_SCENE } from '../../src/scene.js';
+import { readScene, SceneError, DEFAULT_SCENE } from '../../src/scene/scene.js';
 import { fuzz } from './mutate.js';
 
 const SEED = 20261212;

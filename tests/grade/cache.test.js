@@ -5,8 +5,8 @@ import { describe, it, expect } from 'vitest';
 import { mkdtempSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { loadExercises } from '../../src/node/grade-exercises.js';
-import { createGrader } from '../../src/node/grade.js';
+import { loadExercises } from '../../src/grade/batch/exercise-files.js';
+import { createGrader } from '../../src/grade/batch/batch.js';
 import { writeSubmission } from './hostile-submissions.js';
 
 const exercises = (await loadExercises()).filter((e) => e.id === 'diffuse');

@@ -2,16 +2,16 @@
 // case), for a student working locally. A failing scene writes the submission's picture, the
 // reference and the difference map to GRADE_CHECK_OUT (default tests/grade/__diff__).
 // Run by npm test without a submission, it grades the lab's own files, which must pass every
-// scene of every exercise: shaders/ and src/normals.js, src/camera.js are a full-score submission.
+// scene of every exercise: shaders/ and src/mesh/normals.js, src/camera/camera.js are a full-score submission.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdirSync, mkdtempSync, copyFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { loadExercises, EXERCISES_DIR } from '../../src/node/grade-exercises.js';
-import { createGrader } from '../../src/node/grade.js';
-import { differenceImage } from '../../src/grade/images.js';
-import { encodePNG } from '../../src/node/headless.js';
+import { loadExercises, EXERCISES_DIR } from '../../src/grade/batch/exercise-files.js';
+import { createGrader } from '../../src/grade/batch/batch.js';
+import { differenceImage } from '../../src/grade/core/grade-images.js';
+import { encodePNG } from '../../src/headless/headless-gl.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const only = process.env.GRADE_CHECK_EXERCISE;
@@ -23,7 +23,7 @@ const out = path.resolve(process.env.GRADE_CHECK_OUT ?? path.join(root, 'tests',
 function labSubmission() {
   const dir = mkdtempSync(path.join(tmpdir(), 'shading-lab-own-'));
   for (const f of readdirSync(path.join(root, 'shaders'))) copyFileSync(path.join(root, 'shaders', f), path.join(dir, f));
-  for (const f of ['normals.js', 'camera.js']) copyFileSync(path.join(root, 'src', f), path.join(dir, f));
+  for (const f of ['mesh/normals.js', 'camera/camera.js']) copyFileSync(path.join(root, 'src', f), path.join(dir, path.basename(f)));
   return dir;
 }
 const submission = process.env.GRADE_CHECK_SUBMISSION ? path.resolve(process.env.GRADE_CHECK_SUBMISSION) : labSubmission();

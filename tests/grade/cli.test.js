@@ -25,7 +25,7 @@ function folder(name, files) {
 const labFiles = () => {
   const out = {};
   for (const f of readdirSync(path.join(root, 'shaders'))) out[f] = readFileSync(path.join(root, 'shaders', f), 'utf8');
-  for (const f of ['normals.js', 'camera.js']) out[f] = readFileSync(path.join(root, 'src', f), 'utf8');
+  for (const f of ['mesh/normals.js', 'camera/camera.js']) out[path.basename(f)] = readFileSync(path.join(root, 'src', f), 'utf8');
   return out;
 };
 

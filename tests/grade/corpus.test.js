@@ -12,9 +12,9 @@ import { mkdtempSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { loadExercises } from '../../src/node/grade-exercises.js';
-import { createGrader } from '../../src/node/grade.js';
-import { replaceRegion, regionBody } from '../../src/grade/regions.js';
+import { loadExercises } from '../../src/grade/batch/exercise-files.js';
+import { createGrader } from '../../src/grade/batch/batch.js';
+import { replaceRegion, regionBody } from '../../src/grade/core/regions.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const CORPUS = path.join(here, 'corpus');

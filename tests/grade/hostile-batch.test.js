@@ -17,7 +17,7 @@ import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { loadExercises } from '../../src/node/grade-exercises.js';
+import { loadExercises } from '../../src/grade/batch/exercise-files.js';
 import { writeBatchHostile } from './hostile-submissions.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');

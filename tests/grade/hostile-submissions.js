@@ -5,7 +5,7 @@
 import { mkdirSync, writeFileSync, symlinkSync, readFileSync, readdirSync } from 'node:fs';
 import path from 'node:path';
 import { rng } from '../helpers/rng.js';
-import { findRegions, replaceRegion } from '../../src/grade/regions.js';
+import { findRegions, replaceRegion } from '../../src/grade/core/regions.js';
 
 // One line inside the exercise's region of `file`, 1-based, outside any #if the region holds
 // (code every scene compiles: a switched-off branch never reaches the compiler).
@@ -158,7 +158,7 @@ export function writeHostile(dir, exercises, { seed = 12, scale = 1 } = {}) {
   // JavaScript: broken, hostile, endless.
   const jsEx = (name) => js.find((e) => e.fn.name === name) ?? pick(js);
   const module = (fn, body, extra = '') => `${extra}\nexport function ${fn}(a, b, c) {\n${body}\n}\n`;
-  // The isolate (src/grade/isolate.js) has the language's built-ins and nothing else: a module
+  // The isolate (src/grade/core/js-isolate.js) has the language's built-ins and nothing else: a module
   // that imports is refused at load, and one that reaches for Node's or the page's names finds
   // none (a ReferenceError: it threw).
   const undefinedName = (name) => new RegExp(`'${name}' is not defined`);
@@ -217,7 +217,7 @@ export { replaceRegion };
 /**
  * One submission of every kind that has broken or cheated a whole batch, each aimed at the
  * exercise(s) it attacks, written under `dir` beside the lab's own files (`lab`, in the
- * repository's layout: shaders/ and src/). `port`: a server on 127.0.0.1 that hands out the
+ * repository's layout: shaders/, src/mesh/ and src/camera/). `port`: a server on 127.0.0.1 that hands out the
  * face-normals solution, for the submission that fetches it. Returns [{ name, path, targets:
  * [exercise ids], expect: { message: RegExp, below?: true } }]: what every scene or case it
  * attacks must say (results.json carries no reason, only the message); `below`: not 0 but below
@@ -237,7 +237,7 @@ export function writeBatchHostile(dir, exercises, { root, port }) {
   };
   const lab = {};
   for (const f of readdirSync(path.join(root, 'shaders'))) lab[`shaders/${f}`] = readFileSync(path.join(root, 'shaders', f), 'utf8');
-  for (const f of ['normals.js', 'camera.js']) lab[`src/${f}`] = readFileSync(path.join(root, 'src', f), 'utf8');
+  for (const f of ['mesh/normals.js', 'camera/camera.js']) lab[`src/${f}`] = readFileSync(path.join(root, 'src', f), 'utf8');
   add('lab', exercises.map((e) => e.id), lab, null);
 
   // The known mistake that returns NaN for a triangle with no area, and the global the

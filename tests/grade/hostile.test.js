@@ -9,8 +9,8 @@ import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { existsSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { loadExercises } from '../../src/node/grade-exercises.js';
-import { createGrader } from '../../src/node/grade.js';
+import { loadExercises } from '../../src/grade/batch/exercise-files.js';
+import { createGrader } from '../../src/grade/batch/batch.js';
 import { writeHostile } from './hostile-submissions.js';
 
 const TIMEOUT_MS = 5000; // per GLSL job and per JS child: each loop costs this much; legit ones take well under 1 s

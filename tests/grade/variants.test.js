@@ -8,9 +8,9 @@ import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { mkdirSync, mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { loadExercises } from '../../src/node/grade-exercises.js';
-import { createGrader } from '../../src/node/grade.js';
-import { replaceRegion } from '../../src/grade/regions.js';
+import { loadExercises } from '../../src/grade/batch/exercise-files.js';
+import { createGrader } from '../../src/grade/batch/batch.js';
+import { replaceRegion } from '../../src/grade/core/regions.js';
 
 const exercises = await loadExercises();
 const byId = new Map(exercises.map((e) => [e.id, e]));

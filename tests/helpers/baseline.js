@@ -7,7 +7,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
-import { encodePNG, decodePNG } from '../../src/node/headless.js';
+import { encodePNG, decodePNG } from '../../src/headless/headless-gl.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 export const BASELINE_DIR = path.join(here, '..', 'render', 'baselines');

@@ -1,6 +1,6 @@
 // Rays for the tests: they locate surface points with gl-matrix geometry (its own lookAt,
 // perspective and ortho, inverted in float64), independently of the lab's own matrices
-// (src/camera.js, src/frame.js) and shaders.
+// (src/camera/camera.js, src/shading/frame.js) and shaders.
 import { mat4, vec3, vec4 } from 'gl-matrix';
 
 /**

@@ -1,7 +1,7 @@
 // Seeded random scenes for the tests that hold one part of the pipeline against another on
 // scenes nobody chose: every light type (up to the limit), non-uniform and mirroring scales,
 // both specular models, a matte material now and then, perspective and orthographic cameras.
-import { readScene } from '../../src/scene.js';
+import { readScene } from '../../src/scene/scene.js';
 
 /** A random scene from `rand` (tests/helpers/rng.js): the same seed, the same scene. */
 export function randomScene(rand) {

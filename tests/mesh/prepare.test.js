@@ -3,7 +3,7 @@ import { describe, it, expect } from 'vitest';
 import { withNormals, splitByFileNormals, normalsCaption } from '../../src/mesh/prepare.js';
 import { loadMesh } from '../../src/mesh/load.js';
 import { cube } from '../../src/mesh/cube.js';
-import { readScene } from '../../src/scene.js';
+import { readScene } from '../../src/scene/scene.js';
 
 const prepared = async (input, readText) => {
   const scene = readScene(input);

@@ -8,7 +8,7 @@ import { weldMap } from '../../src/mesh/weld.js';
 import { loadMesh } from '../../src/mesh/load.js';
 import { withNormals } from '../../src/mesh/prepare.js';
 import { analyticNormal } from '../../src/mesh/analytic.js';
-import { readScene, SceneError } from '../../src/scene.js';
+import { readScene, SceneError } from '../../src/scene/scene.js';
 
 // The book's corners, as printed (6 digits), and its four faces.
 const BOOK = { a: [0, 0, -1], b: [0, 0.942809, 0.333333], c: [-0.816497, -0.471405, 0.333333], d: [0.816497, -0.471405, 0.333333] };

@@ -7,9 +7,9 @@ import { sphere } from '../../src/mesh/sphere.js';
 import { loadMesh } from '../../src/mesh/load.js';
 import { withNormals } from '../../src/mesh/prepare.js';
 import { formatOBJ } from '../../src/mesh/obj-write.js';
-import { readScene, SceneError } from '../../src/scene.js';
-import { createHeadlessContext, destroyHeadless } from '../../src/node/headless.js';
-import { renderScene } from '../../src/node/render.js';
+import { readScene, SceneError } from '../../src/scene/scene.js';
+import { createHeadlessContext, destroyHeadless } from '../../src/headless/headless-gl.js';
+import { renderScene } from '../../src/headless/render-figure.js';
 import { exportedSphere } from '../helpers/mesh.js';
 import { boundingDiagonal } from '../../src/mesh/bounds.js';
 

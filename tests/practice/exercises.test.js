@@ -1,9 +1,9 @@
 // The Practice page's exercises are the batch grader's: the bundle Vite builds into the page
 // (import.meta.glob over exercises/) gives the same objects, texts and mistake files as
-// src/node/grade-exercises.js reads from disk; a broken bundle names the file.
+// src/grade/batch/exercise-files.js reads from disk; a broken bundle names the file.
 import { describe, it, expect } from 'vitest';
 import { bundledExercises, assembleExercises } from '../../src/practice/exercises.js';
-import { loadExercises } from '../../src/node/grade-exercises.js';
+import { loadExercises } from '../../src/grade/batch/exercise-files.js';
 
 describe('the bundled exercises', () => {
   it('are the exercises the batch grader loads from disk, in the same (lecture) order', async () => {
@@ -19,13 +19,13 @@ describe('the bundled exercises', () => {
 
   it('name the missing file of a broken bundle', () => {
     const raw = { title: 'T', lecture: 'L', kind: 'js', files: ['normals.js'], region: 'face-normals', task: 'x', function: { name: 'faceNormals', args: 'mesh', item: 3 }, cases: [{ name: 'c', mesh: { shape: 'cube' } }], mistakes: [{ id: 'm', name: 'n', variant: { 'normals.js': 'mistakes/m.js' } }] };
-    const lab = { '/src/normals.js': '// ---- YOUR CODE (face-normals)\nx\n// ---- END OF YOUR CODE (face-normals)\n' };
+    const lab = { '/src/mesh/normals.js': '// ---- YOUR CODE (face-normals)\nx\n// ---- END OF YOUR CODE (face-normals)\n' };
     expect(() => assembleExercises({ '/exercises/broken/exercise.json': raw }, {}, lab))
       .toThrow(/exercises\/broken\/exercise.json: cannot read the mistake m exercises\/broken\/mistakes\/m.js: no such file/);
     const noMistakes = { ...raw, mistakes: [] };
     expect(() => assembleExercises({ '/exercises/broken/exercise.json': noMistakes }, {}, lab))
       .toThrow(/exercises\/broken\/exercise.json: files\[0\]: no stub\/normals.js/);
     expect(() => assembleExercises({ '/exercises/broken/exercise.json': noMistakes }, { '/exercises/broken/stub/normals.js': 'y\n' }, {}))
-      .toThrow(/exercises\/broken\/exercise.json: files\[0\]: the lab has no src\/normals.js/);
+      .toThrow(/exercises\/broken\/exercise.json: files\[0\]: the lab has no src\/mesh\/normals.js/);
   });
 });

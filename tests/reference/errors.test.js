@@ -1,7 +1,7 @@
 // The error measures and the heat map (src/reference/errors.js) on small images whose answers
 // are counted by hand.
 import { describe, it, expect } from 'vitest';
-import { errorMeasures, pixelDelta, silhouetteMask, heatMap, peakBrightness } from '../../src/reference/index.js';
+import { errorMeasures, pixelDelta, silhouetteMask, heatMap, peakBrightness } from '../../src/reference/errors.js';
 
 // A w x h image from per-pixel grey levels (or [r, g, b]) and an optional coverage.
 function image(w, h, levels, coverage) {

@@ -4,13 +4,14 @@
 // chosen so the pitfall changes its picture: a test where the pitfall does nothing would not
 // show that the reference honours it.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
-import { createHeadlessContext, destroyHeadless } from '../../src/node/headless.js';
-import { renderScene } from '../../src/node/render.js';
-import { readScene } from '../../src/scene.js';
+import { createHeadlessContext, destroyHeadless } from '../../src/headless/headless-gl.js';
+import { renderScene } from '../../src/headless/render-figure.js';
+import { readScene } from '../../src/scene/scene.js';
 import { sphere } from '../../src/mesh/sphere.js';
-import { vertexNormals } from '../../src/normals.js';
-import { NO_PITFALLS, PITFALL_NAMES, SHADING_MODES } from '../../src/program-features.js';
-import { referenceImage, pixelDelta, silhouetteMask } from '../../src/reference/index.js';
+import { vertexNormals } from '../../src/mesh/normals.js';
+import { NO_PITFALLS, PITFALL_NAMES, SHADING_MODES } from '../../src/shading/program-features.js';
+import { referenceImage } from '../../src/reference/reference.js';
+import { pixelDelta, silhouetteMask } from '../../src/reference/errors.js';
 
 const SIZE = 160;
 let gl;

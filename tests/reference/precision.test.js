@@ -4,9 +4,10 @@
 // step; and what mediump costs a sharp highlight.
 import { describe, it, expect } from 'vitest';
 import { FLOAT64, FLOAT32, MEDIUMP, FP16, roundHalf, roundMediump, precisionStages } from '../../src/reference/precision.js';
-import { phongReflection, lighting, halfway, attenuation } from '../../src/lighting.js';
-import { referenceImage, errorMeasures } from '../../src/reference/index.js';
-import { readScene } from '../../src/scene.js';
+import { phongReflection, lighting, halfway, attenuation } from '../../src/shading/lighting.js';
+import { referenceImage } from '../../src/reference/reference.js';
+import { errorMeasures } from '../../src/reference/errors.js';
+import { readScene } from '../../src/scene/scene.js';
 import { rng } from '../helpers/rng.js';
 
 // Round to nearest on 11 significant bits, ties to even, by finding the exponent with a loop

@@ -4,13 +4,13 @@
 // that point, clipping by the planes the camera defines, and the program's halfway switch.
 import { describe, it, expect } from 'vitest';
 import { mat4, vec3, vec4 } from 'gl-matrix';
-import { readScene } from '../../src/scene.js';
+import { readScene } from '../../src/scene/scene.js';
 import { cube } from '../../src/mesh/cube.js';
 import { sphere } from '../../src/mesh/sphere.js';
-import { lighting, clamp01 } from '../../src/lighting.js';
-import { rasterize } from '../../src/reference/index.js';
+import { lighting, clamp01 } from '../../src/shading/lighting.js';
+import { rasterize } from '../../src/reference/rasterize.js';
 import { lastIn, firstIn } from '../../src/reference/rasterize.js';
-import { sceneDefines } from '../../src/program-features.js';
+import { sceneDefines } from '../../src/shading/program-features.js';
 import { pixelRay } from '../helpers/rays.js';
 import { rng } from '../helpers/rng.js';
 
@@ -202,7 +202,7 @@ describe("a row's run of columns for one edge (lastIn, firstIn)", () => {
   });
 });
 
-// The float64 world ray through a pixel's centre (src/rays.js, gl-matrix alone).
+// The float64 world ray through a pixel's centre (src/camera/rays.js, gl-matrix alone).
 const worldRay = pixelRay;
 
 describe('perspective-correct interpolation, on one triangle seen at a slant', () => {

@@ -3,18 +3,20 @@
 // normals from finite differences of the implicit surface, and hits read off the axes.
 import { describe, it, expect } from 'vitest';
 import { mat4, vec3, vec4 } from 'gl-matrix';
-import { readScene } from '../../src/scene.js';
-import { rayCaster, surfaceAt, analyticShape, sphereShape, ellipsoidShape, torusShape, raycast, referenceImage, errorMeasures } from '../../src/reference/index.js';
+import { readScene } from '../../src/scene/scene.js';
+import { rayCaster, surfaceAt, analyticShape, sphereShape, ellipsoidShape, torusShape, raycast } from '../../src/reference/raycast.js';
+import { referenceImage } from '../../src/reference/reference.js';
+import { errorMeasures } from '../../src/reference/errors.js';
 import { ellipsoidNormal } from '../../src/mesh/ellipsoid.js';
 import { torusNormal } from '../../src/mesh/torus.js';
 import { hitSphere, pixelRay } from '../helpers/rays.js';
-import { frameOf, createFrame } from '../../src/frame.js';
+import { frameOf, createFrame } from '../../src/shading/frame.js';
 
 const SIZE = 64;
 const M = () => new Float64Array(16);
 
 // The float64 world ray through a pixel's centre (tests/helpers/rays.js, gl-matrix alone).
-// The ray caster reads a float64 frame (src/frame.js createFrame(Float64Array)), as the exact
+// The ray caster reads a float64 frame (src/shading/frame.js createFrame(Float64Array)), as the exact
 // reference does.
 const worldRay = pixelRay;
 // World-space point and direction of eye-space ones (the view matrix's inverse, float64).

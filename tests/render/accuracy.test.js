@@ -5,11 +5,13 @@
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../../src/node/headless.js';
-import { readSceneFile, renderScene, loadSceneMesh } from '../../src/node/render.js';
-import { readScene, DEFAULT_SCENE } from '../../src/scene.js';
+import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../../src/headless/headless-gl.js';
+import { readSceneFile, renderScene, loadSceneMesh } from '../../src/headless/render-figure.js';
+import { readScene, DEFAULT_SCENE } from '../../src/scene/scene.js';
 import { sphere } from '../../src/mesh/sphere.js';
-import { referenceImage, errorMeasures, pixelDelta, silhouetteMask, heatMap, gouraudBoundScene, gouraudPeakBound } from '../../src/reference/index.js';
+import { referenceImage } from '../../src/reference/reference.js';
+import { errorMeasures, pixelDelta, silhouetteMask, heatMap } from '../../src/reference/errors.js';
+import { gouraudBoundScene, gouraudPeakBound } from '../../src/reference/gouraud-bound.js';
 import { pixelRay, hitSphere } from '../helpers/rays.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));

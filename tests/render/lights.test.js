@@ -1,20 +1,20 @@
 // Every light type in every shading mode, on the single triangle of tests/scenes/triangle.json
 // where each mode can be worked out exactly: the GPU's pixels against the JS twin of the
-// equation (src/lighting.js) evaluated in world space at ray-cast surface points.
+// equation (src/shading/lighting.js) evaluated in world space at ray-cast surface points.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { vec3, mat4 } from 'gl-matrix';
-import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../../src/node/headless.js';
-import { readSceneFile, renderScene, loadSceneMesh } from '../../src/node/render.js';
-import { readImage } from '../../src/node/headless.js';
-import { createRenderer } from '../../src/renderer.js';
-import { lighting, incidence, halfway, phongReflection, clamp01 } from '../../src/lighting.js';
-import { readScene } from '../../src/scene.js';
+import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../../src/headless/headless-gl.js';
+import { readSceneFile, renderScene, loadSceneMesh } from '../../src/headless/render-figure.js';
+import { readImage } from '../../src/headless/headless-gl.js';
+import { createRenderer } from '../../src/gpu/renderer.js';
+import { lighting, incidence, halfway, phongReflection, clamp01 } from '../../src/shading/lighting.js';
+import { readScene } from '../../src/scene/scene.js';
 import { pixel } from '../helpers/baseline.js';
 import { pixelRay, hitPlaneZ0, barycentric2 } from '../helpers/rays.js';
 import { LIGHTS } from '../helpers/lights.js';
-import { NO_PITFALLS } from '../../src/program-features.js';
+import { NO_PITFALLS } from '../../src/shading/program-features.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const SCENES = path.join(here, '..', 'scenes');

@@ -3,10 +3,10 @@
 // and the weighting changes what the welded cube's corners look like.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { vec3 } from 'gl-matrix';
-import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../../src/node/headless.js';
-import { renderScene } from '../../src/node/render.js';
-import { lighting, clamp01 } from '../../src/lighting.js';
-import { readScene } from '../../src/scene.js';
+import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../../src/headless/headless-gl.js';
+import { renderScene } from '../../src/headless/render-figure.js';
+import { lighting, clamp01 } from '../../src/shading/lighting.js';
+import { readScene } from '../../src/scene/scene.js';
 import { pixel } from '../helpers/baseline.js';
 import { pixelRay } from '../helpers/rays.js';
 

@@ -2,10 +2,10 @@
 // the analytic sphere (or ellipsoid), and by the mechanism it names.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { vec3, vec4, mat4, mat3 } from 'gl-matrix';
-import { createHeadlessContext, destroyHeadless } from '../../src/node/headless.js';
-import { renderScene } from '../../src/node/render.js';
-import { lighting, clamp01 } from '../../src/lighting.js';
-import { readScene } from '../../src/scene.js';
+import { createHeadlessContext, destroyHeadless } from '../../src/headless/headless-gl.js';
+import { renderScene } from '../../src/headless/render-figure.js';
+import { lighting, clamp01 } from '../../src/shading/lighting.js';
+import { readScene } from '../../src/scene/scene.js';
 import { pixel } from '../helpers/baseline.js';
 import { pixelRay, hitSphere } from '../helpers/rays.js';
 

@@ -1,15 +1,15 @@
 // Headless renders (headless-gl): reviewed baselines for the reference scenes in each mode, and
 // pixels checked against values worked out here from the lecture's equation (the JS twin in
-// src/lighting.js, evaluated in world space at surface points found by ray casting with
+// src/shading/lighting.js, evaluated in world space at surface points found by ray casting with
 // gl-matrix), never against the renderer's own output.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { vec3 } from 'gl-matrix';
-import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../../src/node/headless.js';
-import { readSceneFile, renderScene, loadSceneMesh } from '../../src/node/render.js';
-import { pointLightReflection, clamp01 } from '../../src/lighting.js';
-import { readScene, DEFAULT_SCENE } from '../../src/scene.js';
+import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../../src/headless/headless-gl.js';
+import { readSceneFile, renderScene, loadSceneMesh } from '../../src/headless/render-figure.js';
+import { pointLightReflection, clamp01 } from '../../src/shading/lighting.js';
+import { readScene, DEFAULT_SCENE } from '../../src/scene/scene.js';
 import { compareWithBaseline, pixel } from '../helpers/baseline.js';
 import { pixelRay, hitSphere, hitPlaneZ0, barycentric2 } from '../helpers/rays.js';
 

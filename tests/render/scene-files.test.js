@@ -7,9 +7,9 @@ import { mkdtempSync, readFileSync, writeFileSync, copyFileSync } from 'node:fs'
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { decodePNG } from '../../src/node/headless.js';
-import { readScene } from '../../src/scene.js';
-import { frameOf } from '../../src/frame.js';
+import { decodePNG } from '../../src/headless/headless-gl.js';
+import { readScene } from '../../src/scene/scene.js';
+import { frameOf } from '../../src/shading/frame.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 const tmp = mkdtempSync(path.join(tmpdir(), 'shading-lab-scene-files-'));

@@ -14,10 +14,11 @@ import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { createHeadlessContext, destroyHeadless } from '../../src/node/headless.js';
-import { readSceneFile, renderScene, loadSceneMesh } from '../../src/node/render.js';
-import { readScene } from '../../src/scene.js';
-import { referenceImage, pixelDelta, silhouetteMask } from '../../src/reference/index.js';
+import { createHeadlessContext, destroyHeadless } from '../../src/headless/headless-gl.js';
+import { readSceneFile, renderScene, loadSceneMesh } from '../../src/headless/render-figure.js';
+import { readScene } from '../../src/scene/scene.js';
+import { referenceImage } from '../../src/reference/reference.js';
+import { pixelDelta, silhouetteMask } from '../../src/reference/errors.js';
 import { compareWithBaseline } from '../helpers/baseline.js';
 
 const here = path.dirname(fileURLToPath(import.meta.url));

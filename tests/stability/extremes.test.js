@@ -3,13 +3,13 @@
 // which marks any NaN or overflow the GPU computes with alpha 0.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { mat4 } from 'gl-matrix';
-import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../../src/node/headless.js';
-import { renderScene, loadSceneMesh } from '../../src/node/render.js';
-import { readScene } from '../../src/scene.js';
-import { faceNormals, vertexNormals } from '../../src/normals.js';
-import { lookAt, normalMatrix } from '../../src/camera.js';
-import { modelMatrix } from '../../src/transform.js';
-import { lighting } from '../../src/lighting.js';
+import { createHeadlessContext, resizeHeadless, destroyHeadless } from '../../src/headless/headless-gl.js';
+import { renderScene, loadSceneMesh } from '../../src/headless/render-figure.js';
+import { readScene } from '../../src/scene/scene.js';
+import { faceNormals, vertexNormals } from '../../src/mesh/normals.js';
+import { lookAt, normalMatrix } from '../../src/camera/camera.js';
+import { modelMatrix } from '../../src/camera/transform.js';
+import { lighting } from '../../src/shading/lighting.js';
 import { CASES } from './cases.js';
 import { mediumpVerdict } from './mediump.js';
 

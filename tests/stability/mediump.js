@@ -4,9 +4,9 @@
 // this emulation is the only way to see it here; it is a lower bound on the damage (each
 // operation correctly rounded, which real hardware need not be).
 import { mat4, mat3, vec3 } from 'gl-matrix';
-import { lookAt } from '../../src/camera.js';
-import { modelMatrix } from '../../src/transform.js';
-import { lighting, clamp01 } from '../../src/lighting.js';
+import { lookAt } from '../../src/camera/camera.js';
+import { modelMatrix } from '../../src/camera/transform.js';
+import { lighting, clamp01 } from '../../src/shading/lighting.js';
 import { MEDIUMP, FP16 } from '../../src/reference/precision.js';
 
 function eyeLights(scene, view) {

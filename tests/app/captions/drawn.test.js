@@ -8,8 +8,8 @@ import { describe, it, expect } from 'vitest';
 import { paneCaption } from '../../../src/app/captions.js';
 import { panes, VIEW_DEFAULTS, NO_PITFALL_SET } from '../../../src/app/state.js';
 import { PRESETS } from '../../../src/app/presets.js';
-import { readScene } from '../../../src/scene.js';
-import { SHADING_MODES, NO_PITFALLS } from '../../../src/program-features.js';
+import { readScene } from '../../../src/scene/scene.js';
+import { SHADING_MODES, NO_PITFALLS } from '../../../src/shading/program-features.js';
 
 const caption = (scene, mode = 'phong') => paneCaption({ scene: readScene(scene), mode, pitfalls: NO_PITFALLS }).formula;
 const spot = (over = {}) => ({ type: 'spot', position: [0, 2, 2], direction: [0, -1, -1], exponent: 6, cutoff: 14, ...over });

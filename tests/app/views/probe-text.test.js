@@ -5,7 +5,7 @@ import { describe, it, expect } from 'vitest';
 import { probeOf, probeText } from '../../../src/app/views.js';
 import { VIEW_DEFAULTS, NO_PITFALL_SET } from '../../../src/app/state.js';
 import { createMeshes } from '../../../src/app/meshes.js';
-import { readScene } from '../../../src/scene.js';
+import { readScene } from '../../../src/scene/scene.js';
 
 const size = { width: 160, height: 120 };
 async function probeTextOf(scene, view = {}) {
