@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // npm run docs:scene: write docs/scene-format.md from docs/scene.schema.json, so the page says
-// exactly what the schema (and so the reader, tests/scene-schema.test.js) accepts. Imported,
+// exactly what the schema (and so the reader, tests/scene/scene/schema.test.js) accepts. Imported,
 // it exports sceneFormat(schema), the page as a string, for the test that holds the two equal.
 import { readFileSync, writeFileSync } from 'node:fs';
 import path from 'node:path';

@@ -215,7 +215,7 @@ function addAngle(P, cells, sum) {
     // so that the Taylor series u - u^3/3 + ... - u^15/15 is taken at |u| <= tan(15 deg) =
     // 0.268, where the first term left out, u^17/17, is below 6e-12 rad. About half the time
     // of Math.atan2, and like atan2 (and unlike acos of a cosine) precise near 0 and pi.
-    // tests/normals.test.js checks it.
+    // tests/mesh/normals.test.js checks it.
     const x1 = big === 0 ? dotB : dotA, x2 = big === 2 ? dotB : dotC;
     const a1 = x1 < 0 ? -x1 : x1, a2 = x2 < 0 ? -x2 : x2;
     const swap1 = len > a1, swap2 = len > a2;

@@ -4,7 +4,7 @@
 // returns a new, complete scene object (plain data). A bad field throws a SceneError that
 // names it (`lights[0].attenuation`) and says what was expected. The defaults are written
 // out below and in docs/scene.schema.json, from which docs/scene-format.md is generated
-// (npm run docs:scene; tests/scene-schema.test.js holds the three to agreeing).
+// (npm run docs:scene; tests/scene/scene/schema.test.js holds the three to agreeing).
 
 import { jsonErrorPosition } from './json-error.js';
 import { SHADING_MODES, MAX_LIGHTS, PITFALL_NAMES } from '../shading/program-features.js';
