@@ -68,7 +68,7 @@ function setLight(gl, u, L) {
  * Upload a frame's values to the program `p` (in use): uniform calls only, every value read
  * from the frame, nothing computed here.
  */
-export function applyFrame(gl, p, frame) {
+function applyFrame(gl, p, frame) {
   const U = p.u;
   gl.uniformMatrix4fv(U.modelView, false, frame.modelView);
   gl.uniformMatrix4fv(U.projection, false, frame.projection);
@@ -95,16 +95,15 @@ export function applyFrame(gl, p, frame) {
   for (let k = 0; k < d.LIGHT_DIR_VARYINGS; k++) gl.uniform4f(U.lightDir[k], S[4 * k], S[4 * k + 1], S[4 * k + 2], S[4 * k + 3]);
 }
 
-export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) {
-  if (!gl) throw new Error('createRenderer: no WebGL context');
+/**
+ * The program cache: one compiled program per frame signature, built from `files` on first
+ * use. Programs of the previous shader files are kept as a fallback while their replacements
+ * are tried, so a shader that fails to compile leaves the last good program drawing.
+ */
+function createProgramCache(gl, initialFiles) {
   let files = initialFiles;
-  // Programs of the previous shader files, kept while their replacements are tried: a shader
-  // that fails to compile leaves the last good program drawing (see setShaderFiles).
-  const fallback = new Map();
-  // 32-bit indices: core in WebGL 2, an extension (almost always present) in WebGL 1.
-  const uint32 = (typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext) || gl.getExtension('OES_element_index_uint');
   const programs = new Map(); // signature -> program
-  const scratchFrame = createFrame();
+  const fallback = new Map(); // signature -> program of the previous files
 
   /**
    * The cached program for `program` (a frame's program: programOf's output), generated,
@@ -134,162 +133,6 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
     return p;
   }
 
-  /** The program a mode and scene need (compiled on first use): for tools and tests. */
-  function programFor(mode, scene, { generic = false, pitfalls = scene.pitfalls ?? NO_PITFALLS } = {}) {
-    return compiled(programOf(sceneFeatures(scene), mode, generic, pitfalls));
-  }
-
-  // Index data as the context can draw it: 16-bit when the mesh has at most 65536 vertices
-  // (half the index memory and bandwidth of 32-bit), 32-bit where the context has it (core in
-  // WebGL 2, OES_element_index_uint in WebGL 1), otherwise no index at all (unrolled triangles).
-  function indexFor(mesh) {
-    const vertexCount = mesh.positions.length / 3;
-    if (vertexCount <= 65536) return { data: Uint16Array.from(mesh.cells), type: gl.UNSIGNED_SHORT };
-    if (uint32) return { data: mesh.cells, type: gl.UNSIGNED_INT };
-    return null;
-  }
-
-  /**
-   * Upload a mesh once. Smooth modes (Gouraud, Phong) use the indexed, welded mesh with vertex
-   * normals (mesh.normals if given, else the lecture's average); flat shading's unshared
-   * vertices are built the first time flat is drawn. The handle holds GPU buffers and counts
-   * only: the CPU mesh stays with whoever loaded it.
-   */
-  function upload(mesh) {
-    const normals = mesh.normals ?? vertexNormals(mesh.positions, mesh.cells);
-    const index = indexFor(mesh);
-    const gpu = {
-      vertexCount: mesh.positions.length / 3,
-      triangleCount: mesh.cells.length / 3,
-      // A closed mesh never shows its back faces: cull them (frame.cull).
-      closed: mesh.closed ?? isClosed(mesh),
-      smooth: null, flat: null,
-    };
-    if (index) {
-      gpu.smooth = {
-        position: makeBuffer(gl, gl.ARRAY_BUFFER, mesh.positions),
-        normal: makeBuffer(gl, gl.ARRAY_BUFFER, normals),
-        index: makeBuffer(gl, gl.ELEMENT_ARRAY_BUFFER, index.data),
-        indexType: index.type,
-        count: mesh.cells.length,
-      };
-    } else {
-      const flat = flatAttributes(mesh.positions, mesh.cells, faceNormals(mesh.positions, mesh.cells));
-      const unrolledNormals = new Float32Array(flat.positions.length);
-      for (let c = 0; c < mesh.cells.length; c++) unrolledNormals.set(normals.subarray(mesh.cells[c] * 3, mesh.cells[c] * 3 + 3), c * 3);
-      gpu.smooth = {
-        position: makeBuffer(gl, gl.ARRAY_BUFFER, flat.positions),
-        normal: makeBuffer(gl, gl.ARRAY_BUFFER, unrolledNormals),
-        index: null, indexType: 0, count: flat.count,
-      };
-    }
-    // Flat shading's buffers, made on its first draw: until then (and only until then) this
-    // closure keeps the mesh; the handle itself has no CPU data to read back.
-    let pending = mesh;
-    gpu.buildFlat = () => {
-      const flat = flatAttributes(pending.positions, pending.cells, faceNormals(pending.positions, pending.cells));
-      pending = null;
-      gpu.flat = {
-        position: makeBuffer(gl, gl.ARRAY_BUFFER, flat.positions),
-        normal: makeBuffer(gl, gl.ARRAY_BUFFER, flat.normals),
-        centroid: makeBuffer(gl, gl.ARRAY_BUFFER, flat.centroids),
-        index: null, indexType: 0, count: flat.count,
-      };
-    };
-    return gpu;
-  }
-
-  function release(gpu) {
-    for (const part of [gpu.smooth, gpu.flat]) {
-      if (!part) continue;
-      for (const b of [part.position, part.normal, part.centroid, part.index]) if (b) gl.deleteBuffer(b);
-    }
-    gpu.smooth = gpu.flat = null;
-  }
-
-  function bindAttribute(buffer, slot) {
-    gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-    gl.enableVertexAttribArray(slot);
-    gl.vertexAttribPointer(slot, 3, gl.FLOAT, false, 0, 0);
-  }
-
-  /**
-   * Draw `gpu` (from upload) as `scene` describes, into the viewport width x height at (x, y)
-   * (pixels from the bottom left; a split screen draws several). options.mode overrides
-   * scene.shading; options.generic uses the generic light program; options.pitfalls turns on
-   * the lecture's mistakes on purpose (program-features.js: NO_PITFALLS). The frame is
-   * src/shading/frame.js's, computed into scratch storage: drawing allocates nothing.
-   */
-  function draw(gpu, scene, { x = 0, y = 0, width, height, mode = scene.shading, generic = false, pitfalls = scene.pitfalls ?? NO_PITFALLS } = {}) {
-    frameOf(scene, { width, height, mode, generic, pitfalls, closed: gpu ? gpu.closed : true }, scratchFrame);
-    drawFrame(gpu, scratchFrame, { x, y });
-  }
-
-  /** Draw `gpu` with a frame made by frameOf, its viewport at (x, y). */
-  function drawFrame(gpu, frame, { x = 0, y = 0 } = {}) {
-    const { width, height } = frame;
-    let p;
-    let failure = null;
-    try {
-      p = compiled(frame.program);
-    } catch (err) {
-      // A new shader that does not compile: draw with the last good program, then report.
-      if (!err.fallback) throw err;
-      p = err.fallback;
-      failure = err;
-    }
-    gl.viewport(x, y, width, height);
-    // A sub-viewport's clear must stay inside it; a full-buffer draw needs no scissor test.
-    const full = x === 0 && y === 0 && width === gl.drawingBufferWidth && height === gl.drawingBufferHeight;
-    if (full) {
-      gl.disable(gl.SCISSOR_TEST);
-    } else {
-      gl.enable(gl.SCISSOR_TEST);
-      gl.scissor(x, y, width, height);
-    }
-    const bg = frame.background;
-    gl.clearColor(bg[0], bg[1], bg[2], 1);
-    gl.clearDepth(1);
-    gl.enable(gl.DEPTH_TEST);
-    gl.depthFunc(gl.LESS);
-    // WebGL dithers by default: the 8-bit output would carry noise the equation did not make
-    // (and dithering costs time per fragment in software rasterizers).
-    gl.disable(gl.DITHER);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    if (!gpu || !gpu.smooth) return;
-
-    // Back faces of a closed mesh are hidden behind its front faces: culling them saves their
-    // vertices' rasterization and fragments. Open models (the teapot, an OBJ sheet or box)
-    // show their inside, so both sides are drawn.
-    if (frame.cull) {
-      gl.enable(gl.CULL_FACE);
-      gl.cullFace(gl.BACK);
-      gl.frontFace(frame.frontFace === 'cw' ? gl.CW : gl.CCW);
-    } else {
-      gl.disable(gl.CULL_FACE);
-    }
-    gl.useProgram(p.program);
-    applyFrame(gl, p, frame);
-
-    let part = gpu.smooth;
-    const flat = frame.mode === 'flat';
-    if (flat) {
-      if (!gpu.flat) gpu.buildFlat();
-      part = gpu.flat;
-    }
-    bindAttribute(part.position, ATTRIBUTES.a_position);
-    bindAttribute(part.normal, ATTRIBUTES.a_normal);
-    if (flat) bindAttribute(part.centroid, ATTRIBUTES.a_centroid);
-    else gl.disableVertexAttribArray(ATTRIBUTES.a_centroid);
-    if (part.index) {
-      gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, part.index);
-      gl.drawElements(gl.TRIANGLES, part.count, part.indexType, 0);
-    } else {
-      gl.drawArrays(gl.TRIANGLES, 0, part.count);
-    }
-    if (failure) throw failure;
-  }
-
   /**
    * Replace the shader files (an edited shader, a changed define). Programs are rebuilt from the
    * new files on their next use; until one compiles, the old program keeps drawing and draw()
@@ -311,16 +154,202 @@ export function createRenderer(gl, { files: initialFiles = SHADER_FILES } = {}) 
   }
 
   return {
+    compiled,
+    setShaderFiles,
+    dispose,
+    get files() { return files; },
+    /** The programs compiled so far: key, mode, defines, compile and link times, source. */
+    list: () => [...programs.values()].map(({ key, mode, defines, compileMs, linkMs, source }) => ({ key, mode, defines, compileMs, linkMs, source })),
+  };
+}
+
+// Index data as the context can draw it: 16-bit when the mesh has at most 65536 vertices
+// (half the index memory and bandwidth of 32-bit), 32-bit where the context has it (core in
+// WebGL 2, OES_element_index_uint in WebGL 1), otherwise no index at all (unrolled triangles).
+function indexFor(gl, uint32, mesh) {
+  const vertexCount = mesh.positions.length / 3;
+  if (vertexCount <= 65536) return { data: Uint16Array.from(mesh.cells), type: gl.UNSIGNED_SHORT };
+  if (uint32) return { data: mesh.cells, type: gl.UNSIGNED_INT };
+  return null;
+}
+
+// The smooth modes' buffers: the indexed mesh, or its triangles unrolled where the context
+// cannot index it, each corner carrying its vertex's normal.
+function smoothBuffers(gl, mesh, normals, index) {
+  if (index) {
+    return {
+      position: makeBuffer(gl, gl.ARRAY_BUFFER, mesh.positions),
+      normal: makeBuffer(gl, gl.ARRAY_BUFFER, normals),
+      index: makeBuffer(gl, gl.ELEMENT_ARRAY_BUFFER, index.data),
+      indexType: index.type,
+      count: mesh.cells.length,
+    };
+  }
+  const flat = flatAttributes(mesh.positions, mesh.cells, faceNormals(mesh.positions, mesh.cells));
+  const unrolledNormals = new Float32Array(flat.positions.length);
+  for (let c = 0; c < mesh.cells.length; c++) unrolledNormals.set(normals.subarray(mesh.cells[c] * 3, mesh.cells[c] * 3 + 3), c * 3);
+  return {
+    position: makeBuffer(gl, gl.ARRAY_BUFFER, flat.positions),
+    normal: makeBuffer(gl, gl.ARRAY_BUFFER, unrolledNormals),
+    index: null, indexType: 0, count: flat.count,
+  };
+}
+
+/**
+ * Upload a mesh once. Smooth modes (Gouraud, Phong) use the indexed, welded mesh with vertex
+ * normals (mesh.normals if given, else the lecture's average); flat shading's unshared
+ * vertices are built the first time flat is drawn. The handle holds GPU buffers and counts
+ * only: the CPU mesh stays with whoever loaded it.
+ */
+function uploadMesh(gl, uint32, mesh) {
+  const normals = mesh.normals ?? vertexNormals(mesh.positions, mesh.cells);
+  const gpu = {
+    vertexCount: mesh.positions.length / 3,
+    triangleCount: mesh.cells.length / 3,
+    // A closed mesh never shows its back faces: cull them (frame.cull).
+    closed: mesh.closed ?? isClosed(mesh),
+    smooth: smoothBuffers(gl, mesh, normals, indexFor(gl, uint32, mesh)),
+    flat: null,
+  };
+  // Flat shading's buffers, made on its first draw: until then (and only until then) this
+  // closure keeps the mesh; the handle itself has no CPU data to read back.
+  let pending = mesh;
+  gpu.buildFlat = () => {
+    const flat = flatAttributes(pending.positions, pending.cells, faceNormals(pending.positions, pending.cells));
+    pending = null;
+    gpu.flat = {
+      position: makeBuffer(gl, gl.ARRAY_BUFFER, flat.positions),
+      normal: makeBuffer(gl, gl.ARRAY_BUFFER, flat.normals),
+      centroid: makeBuffer(gl, gl.ARRAY_BUFFER, flat.centroids),
+      index: null, indexType: 0, count: flat.count,
+    };
+  };
+  return gpu;
+}
+
+function releaseMesh(gl, gpu) {
+  for (const part of [gpu.smooth, gpu.flat]) {
+    if (!part) continue;
+    for (const b of [part.position, part.normal, part.centroid, part.index]) if (b) gl.deleteBuffer(b);
+  }
+  gpu.smooth = gpu.flat = null;
+}
+
+// Viewport, scissor, depth and clear for one frame at (x, y).
+function clearTarget(gl, frame, x, y) {
+  const { width, height } = frame;
+  gl.viewport(x, y, width, height);
+  // A sub-viewport's clear must stay inside it; a full-buffer draw needs no scissor test.
+  const full = x === 0 && y === 0 && width === gl.drawingBufferWidth && height === gl.drawingBufferHeight;
+  if (full) {
+    gl.disable(gl.SCISSOR_TEST);
+  } else {
+    gl.enable(gl.SCISSOR_TEST);
+    gl.scissor(x, y, width, height);
+  }
+  const bg = frame.background;
+  gl.clearColor(bg[0], bg[1], bg[2], 1);
+  gl.clearDepth(1);
+  gl.enable(gl.DEPTH_TEST);
+  gl.depthFunc(gl.LESS);
+  // WebGL dithers by default: the 8-bit output would carry noise the equation did not make
+  // (and dithering costs time per fragment in software rasterizers).
+  gl.disable(gl.DITHER);
+  gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+}
+
+function bindAttribute(gl, buffer, slot) {
+  gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+  gl.enableVertexAttribArray(slot);
+  gl.vertexAttribPointer(slot, 3, gl.FLOAT, false, 0, 0);
+}
+
+// Culling, the program and its uniforms, the mode's buffers, and the draw call.
+function drawMesh(gl, p, gpu, frame) {
+  // Back faces of a closed mesh are hidden behind its front faces: culling them saves their
+  // vertices' rasterization and fragments. Open models (the teapot, an OBJ sheet or box)
+  // show their inside, so both sides are drawn.
+  if (frame.cull) {
+    gl.enable(gl.CULL_FACE);
+    gl.cullFace(gl.BACK);
+    gl.frontFace(frame.frontFace === 'cw' ? gl.CW : gl.CCW);
+  } else {
+    gl.disable(gl.CULL_FACE);
+  }
+  gl.useProgram(p.program);
+  applyFrame(gl, p, frame);
+
+  let part = gpu.smooth;
+  const flat = frame.mode === 'flat';
+  if (flat) {
+    if (!gpu.flat) gpu.buildFlat();
+    part = gpu.flat;
+  }
+  bindAttribute(gl, part.position, ATTRIBUTES.a_position);
+  bindAttribute(gl, part.normal, ATTRIBUTES.a_normal);
+  if (flat) bindAttribute(gl, part.centroid, ATTRIBUTES.a_centroid);
+  else gl.disableVertexAttribArray(ATTRIBUTES.a_centroid);
+  if (part.index) {
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, part.index);
+    gl.drawElements(gl.TRIANGLES, part.count, part.indexType, 0);
+  } else {
+    gl.drawArrays(gl.TRIANGLES, 0, part.count);
+  }
+}
+
+export function createRenderer(gl, { files = SHADER_FILES } = {}) {
+  if (!gl) throw new Error('createRenderer: no WebGL context');
+  const cache = createProgramCache(gl, files);
+  // 32-bit indices: core in WebGL 2, an extension (almost always present) in WebGL 1.
+  const uint32 = (typeof WebGL2RenderingContext !== 'undefined' && gl instanceof WebGL2RenderingContext) || gl.getExtension('OES_element_index_uint');
+  const scratchFrame = createFrame();
+
+  /** The program a mode and scene need (compiled on first use): for tools and tests. */
+  function programFor(mode, scene, { generic = false, pitfalls = scene.pitfalls ?? NO_PITFALLS } = {}) {
+    return cache.compiled(programOf(sceneFeatures(scene), mode, generic, pitfalls));
+  }
+
+  /**
+   * Draw `gpu` (from upload) as `scene` describes, into the viewport width x height at (x, y)
+   * (pixels from the bottom left; a split screen draws several). options.mode overrides
+   * scene.shading; options.generic uses the generic light program; options.pitfalls turns on
+   * the lecture's mistakes on purpose (src/shading/program-features.js: NO_PITFALLS). The
+   * frame is src/shading/frame.js's, computed into scratch storage: drawing allocates nothing.
+   */
+  function draw(gpu, scene, { x = 0, y = 0, width, height, mode = scene.shading, generic = false, pitfalls = scene.pitfalls ?? NO_PITFALLS } = {}) {
+    frameOf(scene, { width, height, mode, generic, pitfalls, closed: gpu ? gpu.closed : true }, scratchFrame);
+    drawFrame(gpu, scratchFrame, { x, y });
+  }
+
+  /** Draw `gpu` with a frame made by frameOf, its viewport at (x, y). */
+  function drawFrame(gpu, frame, { x = 0, y = 0 } = {}) {
+    let p;
+    let failure = null;
+    try {
+      p = cache.compiled(frame.program);
+    } catch (err) {
+      // A new shader that does not compile: draw with the last good program, then report.
+      if (!err.fallback) throw err;
+      p = err.fallback;
+      failure = err;
+    }
+    clearTarget(gl, frame, x, y);
+    // No mesh: the clear is the whole frame (and a failed compile is not reported).
+    if (!gpu || !gpu.smooth) return;
+    drawMesh(gl, p, gpu, frame);
+    if (failure) throw failure;
+  }
+
+  return {
     gl,
-    upload,
-    release,
+    upload: (mesh) => uploadMesh(gl, uint32, mesh),
+    release: (gpu) => releaseMesh(gl, gpu),
     draw,
     drawFrame,
     programFor,
-    setShaderFiles,
-    get files() { return files; },
-    /** The programs compiled so far: key, mode, defines, compile and link times, source. */
-    programs: () => [...programs.values()].map(({ key, mode, defines, compileMs, linkMs, source }) => ({ key, mode, defines, compileMs, linkMs, source })),
-    dispose,
+    setShaderFiles: cache.setShaderFiles,
+    get files() { return cache.files; },
+    programs: cache.list,
+    dispose: cache.dispose,
   };
 }
