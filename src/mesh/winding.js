@@ -47,7 +47,7 @@ export function flipCells(cells, out = new Uint32Array(cells.length)) {
  * the triangles that then repeat a vertex (zero area, as each pole quad's second half) are set
  * aside. They add nothing to V; a real hole still leaves an edge without its twin.
  */
-export function closedSurface({ positions, cells }) {
+function closedSurface({ positions, cells }) {
   return isClosed(weld({ positions, cells }, { dropCollapsed: true }));
 }
 

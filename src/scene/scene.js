@@ -388,7 +388,7 @@ function aimLights(c, lights, transform) {
 }
 
 /** The world point a spot `L` is aimed at under the model `transform`, or null when it is not aimed. */
-export function aimPoint(L, transform) {
+function aimPoint(L, transform) {
   if (L.aim === undefined) return null;
   return L.aim === 'center' ? [...transform.translate] : [...L.aim];
 }
@@ -499,7 +499,7 @@ export function litScene(scene) {
 }
 
 /** The longest `description` accepted: one line for a menu or a caption, not a document. */
-export const MAX_DESCRIPTION_LENGTH = 300;
+const MAX_DESCRIPTION_LENGTH = 300;
 
 // `description`: one line on what the scene shows and how it differs from the lab's defaults
 // (the textbook presets say why each switch is set). Kept in the scene when given, for menus

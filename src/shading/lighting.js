@@ -23,7 +23,7 @@
  * Math.pow, which was 40% of a Phong fragment in the reference.
  */
 export const POW_BY_SQUARING_MAX = 128;
-export function pow64(x, y) {
+function pow64(x, y) {
   if (!(y >= 0 && y <= POW_BY_SQUARING_MAX && Math.floor(y) === y)) return Math.pow(x, y);
   let r = 1, b = x;
   for (let n = y; n > 0; n >>= 1) {
@@ -41,7 +41,7 @@ export const FLOAT64 = Object.freeze({ name: 'float64', round: (x) => x, length3
 const dot = (a, b, R) => R(R(R(a[0] * b[0]) + R(a[1] * b[1])) + R(a[2] * b[2]));
 
 /** MAX_ATTENUATION of the GLSL: a light on the surface (d -> 0, a = 0) saturates instead of NaN. */
-export const MAX_ATTENUATION = 1e4;
+const MAX_ATTENUATION = 1e4;
 
 /** float attenuation(vec3 abc, float d): min(1 / (a + d (b + c d)), MAX_ATTENUATION), Horner's form. */
 export function attenuation(abc, d, ar = FLOAT64) {

@@ -72,7 +72,7 @@ export function programSignature(f, mode, generic = false, pit = NO_PITFALLS) {
 }
 
 /** The #defines for a mode and a scene's features (see shaders/lights.glsl). A new object. */
-export function programDefines(f, mode, generic = false, pit = NO_PITFALLS) {
+function programDefines(f, mode, generic = false, pit = NO_PITFALLS) {
   const pitfalls = {
     PITFALL_NO_MAX: pit.noMax ? 1 : 0, PITFALL_NO_GUARD: pit.noSpecularGuard ? 1 : 0, DEBUG_NAN: pit.debugNaN ? 1 : 0,
     TWO_SIDED: f.twoSided ? 1 : 0,
