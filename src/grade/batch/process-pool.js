@@ -1,22 +1,9 @@
 // A pool of GLSL grade workers (src/grade/batch/glsl-worker.js), each a child process with its own
-// headless-gl context, serving jobs one at a time. A job that runs past `timeoutMs` (a shader
-// whose loop hangs the draw) has its worker killed and answers { error: { kind: 'timeout' } };
-// a worker that dies under a job (a driver crash) answers { error: { kind: 'crash' } } after one
-// retry in a fresh worker; one whose memory passes `memoryMb` (a macro bomb grows the driver's
-// compiler without bound) is killed and answers { error: { kind: 'memory' } }. Either way the
-// pool starts a new worker and goes on: no job can stop, hang or crash the batch. A worker dies
-// with the process that started it (setpriv --pdeathsig: the kernel kills it even while a
-// student's loop holds it in a draw).
-//
-// Memory is the worker's resident set, read every MEMORY_POLL_MS while it draws: the memory it
-// really uses. A limit on its address space or data segment alone would refuse honest errors
-// (headless-gl reserves over 1 GB, untouched, to report one link error); one is set as well, at
-// the cap plus ADDRESS_ROOM_MB (prlimit --data), for a growth too fast for the reading.
-//
-// The workers render with Mesa's softpipe unless told otherwise (driver: 'llvmpipe'), its vertex
-// stage interpreted too (DRAW_USE_LLVM=0): a batch of distinct student programs spends its time
-// compiling, and for the grader's small pictures an interpreter that compiles in milliseconds
-// beats a JIT that takes 50-100 ms a program to draw faster (npm run bench -- grade measures both).
+// headless-gl context, serving jobs one at a time. A job that runs too long, a worker that dies
+// under a job or one that outgrows its memory answers { error: { kind: 'timeout' | 'crash' |
+// 'memory' } } and the pool starts a new worker: no job can stop, hang or crash the batch. A
+// worker that dies before it is ready (a broken setup) fails the pool at once: every job, and
+// glInfo, reject with an error naming the worker and quoting its stderr.
 import { fork } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
@@ -28,6 +15,10 @@ const RAW_HOOKS = path.resolve(path.dirname(WORKER), '..', '..', '..', 'scripts'
 // How a process dies at its data limit: malloc fails in the driver (C++ throws bad_alloc and
 // aborts) or in V8.
 const OUT_OF_MEMORY = /bad_alloc|out of memory|Cannot allocate memory|allocation failed/i;
+// Memory is the worker's resident set, read this often while it draws: the memory it really
+// uses. A limit on its address space or data segment alone would refuse honest errors
+// (headless-gl reserves over 1 GB, untouched, to report one link error); one is set as well, at
+// the cap plus ADDRESS_ROOM_MB (prlimit --data), for a growth too fast for the reading.
 const MEMORY_POLL_MS = 50;
 const ADDRESS_ROOM_MB = 3072;
 
@@ -38,69 +29,124 @@ function tool(name) {
   return found;
 }
 
-export function createPool({ size = 2, timeoutMs = 10_000, memoryMb = 1024, driver = 'softpipe', env = {} } = {}) {
+// A function that starts one worker. prlimit and setpriv each exec the next, so the worker keeps
+// their pid and the IPC channel; it dies with the process that started it (--pdeathsig: the
+// kernel kills it even while a student's loop holds it in a draw). Mesa's softpipe unless told
+// otherwise, its vertex stage interpreted too (DRAW_USE_LLVM=0): a batch of distinct student
+// programs spends its time compiling, and for the grader's small pictures an interpreter that
+// compiles in milliseconds beats a JIT (npm run bench -- grade measures both).
+function launcher({ worker, memoryMb, driver, env }) {
+  const prlimit = tool('prlimit');
+  const setpriv = tool('setpriv');
+  const driverEnv = driver === 'softpipe' ? { GALLIUM_DRIVER: 'softpipe', DRAW_USE_LLVM: '0' } : { GALLIUM_DRIVER: 'llvmpipe' };
+  return () => fork(worker, [], {
+    execPath: prlimit,
+    execArgv: [`--data=${(memoryMb + ADDRESS_ROOM_MB) * 1024 * 1024}`, '--', setpriv, '--pdeathsig', 'KILL', '--', process.execPath, '--import', RAW_HOOKS],
+    serialization: 'advanced',
+    stdio: ['ignore', 'ignore', 'pipe', 'ipc'],
+    env: { ...process.env, ...driverEnv, ...env },
+  });
+}
+
+const lastLines = (text, n, sep) => text.trim().split('\n').filter(Boolean).slice(-n).join(sep);
+const death = (code, signal) => signal ?? `exit code ${code}`;
+const timeoutError = (timeoutMs) => ({ kind: 'timeout', message: `drawing took longer than ${timeoutMs / 1000} s and was stopped` });
+const memoryError = (memoryMb) => ({ kind: 'memory', message: `drawing needed more than the ${memoryMb} MB of memory a program may use and was stopped (a macro that expands to millions of tokens does this)` });
+const crashError = (stderr, code, signal) => ({ kind: 'crash', message: `the renderer process died (${death(code, signal)})${stderr ? `: ${lastLines(stderr, 3, ' / ')}` : ''}` });
+const startError = (worker, stderr, code, signal) => new Error(`the GLSL grader's worker ${worker} could not start (${death(code, signal)}):\n${lastLines(stderr, 8, '\n') || '(nothing on stderr)'}`);
+
+// The worker's job, its watch stopped.
+function release(w) {
+  clearTimeout(w.timer);
+  clearInterval(w.memory);
+  const job = w.job;
+  w.job = null;
+  return job;
+}
+
+// Watches `job` on worker `w`: past `timeoutMs`, or once its resident set passes `memoryMb`,
+// `stop(kind)` answers the job and the worker is killed.
+function guard(w, job, { timeoutMs, memoryMb }, stop) {
+  w.timer = setTimeout(() => {
+    if (job.killed) return;
+    job.killed = true;
+    stop('timeout');
+    w.child.kill('SIGKILL');
+  }, timeoutMs);
+  w.memory = setInterval(async () => {
+    const status = await readFile(`/proc/${w.child.pid}/status`, 'utf8').catch(() => '');
+    const kb = Number(/VmRSS:\s*(\d+)/.exec(status)?.[1] ?? 0);
+    if (w.job !== job || job.killed || kb <= memoryMb * 1024) return;
+    job.killed = true;
+    stop('memory');
+    w.child.kill('SIGKILL');
+  }, MEMORY_POLL_MS);
+}
+
+/**
+ * Start `size` workers. options: timeoutMs and memoryMb (per job), driver ('softpipe' |
+ * 'llvmpipe'), env (added to the workers'), worker (the worker's file, glsl-worker.js).
+ */
+export function createPool({ size = 2, timeoutMs = 10_000, memoryMb = 1024, driver = 'softpipe', env = {}, worker = WORKER } = {}) {
   const queue = [];
   const workers = [];
   let closed = false;
+  // Set when a worker died before it was ready: every job waiting or to come rejects with it.
+  let broken = null;
   let nextId = 1;
   const stats = { jobs: 0, timeouts: 0, crashes: 0, memory: 0, restarts: 0 };
-  const prlimit = tool('prlimit');
-  const setpriv = tool('setpriv');
-  let saidGl;
-  const glInfo = new Promise((resolve) => { saidGl = resolve; });
+  const launch = launcher({ worker, memoryMb, driver, env });
+  let saidGl, noGl;
+  const glInfo = new Promise((resolve, reject) => { saidGl = resolve; noGl = reject; });
+  // Whoever awaits glInfo sees a failure; one nobody awaits must not end the process.
+  glInfo.catch(() => {});
 
   function spawn() {
-    // prlimit and setpriv each exec the next, so the worker keeps their pid and the IPC channel.
-    const child = fork(WORKER, [], {
-      execPath: prlimit,
-      execArgv: [`--data=${(memoryMb + ADDRESS_ROOM_MB) * 1024 * 1024}`, '--', setpriv, '--pdeathsig', 'KILL', '--', process.execPath, '--import', RAW_HOOKS],
-      serialization: 'advanced',
-      stdio: ['ignore', 'ignore', 'pipe', 'ipc'],
-      env: { ...process.env, ...(driver === 'softpipe' ? { GALLIUM_DRIVER: 'softpipe', DRAW_USE_LLVM: '0' } : { GALLIUM_DRIVER: 'llvmpipe' }), ...env },
-    });
-    const w = { child, ready: false, job: null, timer: null, memory: null, stderr: '' };
-    child.stderr.on('data', (d) => { w.stderr = (w.stderr + d).slice(-4096); });
-    child.on('message', (m) => {
-      if (m.ready) { w.ready = true; saidGl(m.gl); pump(); return; }
-      const job = w.job;
-      if (!job || m.id !== job.id) return;
-      clearTimeout(w.timer);
-      clearInterval(w.memory);
-      w.job = null;
-      stats.jobs++;
-      job.resolve(m);
-      pump();
-    });
+    const w = { child: launch(), ready: false, job: null, timer: null, memory: null, stderr: '' };
+    w.child.stderr.on('data', (d) => { w.stderr = (w.stderr + d).slice(-4096); });
+    w.child.on('message', (m) => answered(w, m));
     // 'close', not 'exit': the worker's last words on stderr (out of memory?) have been read.
-    child.on('close', (code, signal) => {
-      const i = workers.indexOf(w);
-      if (i >= 0) workers.splice(i, 1);
-      clearTimeout(w.timer);
-      clearInterval(w.memory);
-      const job = w.job;
-      w.job = null;
-      if (job && !job.killed) {
-        if (OUT_OF_MEMORY.test(w.stderr)) outOfMemory(job);
-        else if (!job.retried) { job.retried = true; queue.unshift(job); } else {
-          stats.crashes++;
-          job.resolve({ id: job.id, error: { kind: 'crash', message: `the renderer process died (${signal ?? `exit code ${code}`})${w.stderr ? `: ${w.stderr.trim().split('\n').slice(-3).join(' / ')}` : ''}` } });
-        }
-      }
-      if (!closed && !w.ready && !job) {
-        // Died before it could serve: a broken setup (no display, no headless-gl). Fail what waits.
-        const why = w.stderr.trim().split('\n').filter(Boolean).slice(-4).join('\n') || `exit code ${code}`;
-        for (const j of queue.splice(0)) j.reject(new Error(`the GLSL grader's renderer could not start:\n${why}`));
-        return;
-      }
-      if (!closed) { stats.restarts++; workers.push(spawn()); }
-      pump();
-    });
+    w.child.on('close', (code, signal) => died(w, code, signal));
     return w;
   }
 
-  function outOfMemory(job) {
-    stats.memory++;
-    job.resolve({ id: job.id, error: { kind: 'memory', message: `drawing needed more than the ${memoryMb} MB of memory a program may use and was stopped (a macro that expands to millions of tokens does this)` } });
+  function answered(w, m) {
+    if (m.ready) { w.ready = true; saidGl(m.gl); pump(); return; }
+    if (!w.job || m.id !== w.job.id) return;
+    const job = release(w);
+    stats.jobs++;
+    job.resolve(m);
+    pump();
+  }
+
+  function died(w, code, signal) {
+    const i = workers.indexOf(w);
+    if (i >= 0) workers.splice(i, 1);
+    const job = release(w);
+    if (job && !job.killed) lostJob(job, w.stderr, code, signal);
+    if (closed) return;
+    // Died before it could serve: a broken setup (a wrong path, no display, no headless-gl).
+    if (!w.ready) return fail(startError(worker, w.stderr, code, signal));
+    stats.restarts++;
+    workers.push(spawn());
+    pump();
+  }
+
+  // A job whose worker died under it: out of memory, or once more in a fresh worker, then a crash.
+  function lostJob(job, stderr, code, signal) {
+    if (OUT_OF_MEMORY.test(stderr)) stopped(job, 'memory');
+    else if (!job.retried) { job.retried = true; queue.unshift(job); } else stopped(job, 'crash', crashError(stderr, code, signal));
+  }
+
+  function stopped(job, kind, error = kind === 'timeout' ? timeoutError(timeoutMs) : memoryError(memoryMb)) {
+    stats[{ timeout: 'timeouts', memory: 'memory', crash: 'crashes' }[kind]]++;
+    job.resolve({ id: job.id, error });
+  }
+
+  function fail(err) {
+    broken ??= err;
+    noGl(broken);
+    for (const j of queue.splice(0)) j.reject(broken);
   }
 
   function pump() {
@@ -108,21 +154,7 @@ export function createPool({ size = 2, timeoutMs = 10_000, memoryMb = 1024, driv
       if (!w.ready || w.job || !queue.length) continue;
       const job = queue.shift();
       w.job = job;
-      w.timer = setTimeout(() => {
-        if (job.killed) return;
-        job.killed = true;
-        stats.timeouts++;
-        job.resolve({ id: job.id, error: { kind: 'timeout', message: `drawing took longer than ${timeoutMs / 1000} s and was stopped` } });
-        w.child.kill('SIGKILL');
-      }, timeoutMs);
-      w.memory = setInterval(async () => {
-        const status = await readFile(`/proc/${w.child.pid}/status`, 'utf8').catch(() => '');
-        const kb = Number(/VmRSS:\s*(\d+)/.exec(status)?.[1] ?? 0);
-        if (w.job !== job || job.killed || kb <= memoryMb * 1024) return;
-        job.killed = true;
-        outOfMemory(job);
-        w.child.kill('SIGKILL');
-      }, MEMORY_POLL_MS);
+      guard(w, job, { timeoutMs, memoryMb }, (kind) => stopped(job, kind));
       w.child.send({ id: job.id, files: job.files, lines: job.lines, scenes: job.scenes });
     }
   }
@@ -136,13 +168,14 @@ export function createPool({ size = 2, timeoutMs = 10_000, memoryMb = 1024, driv
      */
     render(files, scenes, lines = {}) {
       if (closed) return Promise.reject(new Error('the pool is closed'));
+      if (broken) return Promise.reject(broken);
       return new Promise((resolve, reject) => {
         queue.push({ id: nextId++, files, lines, scenes, resolve, reject });
         pump();
       });
     },
     stats,
-    /** The workers' GL (version and renderer), once the first has started. */
+    /** The workers' GL (version and renderer), once the first has started; rejects if none can. */
     glInfo,
     close() {
       closed = true;
