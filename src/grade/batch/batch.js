@@ -47,78 +47,62 @@ async function labSourceHash() {
   return labHash;
 }
 
-/**
- * Set up grading for `exercises` (loaded by grade-exercises.js): starts the GLSL workers and
- * draws every GLSL exercise's references, starter and mistakes once (src/grade/core/grade.js). options:
- * workers (default: the CPU count, at most 4), timeoutMs (per GLSL job and per JS submission,
- * default 10 s), driver ('softpipe' | 'llvmpipe'), memoryMb (the JS sandbox's heap).
- */
-export async function createGrader({ exercises, workers = Math.min(4, Math.max(1, os.cpus().length)), timeoutMs = 10_000, driver = 'softpipe', memoryMb = 256, cacheDir = CACHE_DIR } = {}) {
-  const glsl = exercises.filter((e) => e.kind === 'glsl');
-  const js = exercises.filter((e) => e.kind === 'js');
-  const pool = glsl.length ? createPool({ size: workers, timeoutMs, driver }) : null;
-  const stats = { glslJobs: 0, glslCached: 0, jsChildren: 0, referenceMs: 0, referencesFromCache: 0, timeouts: 0, workerMs: 0, firstSceneMs: 0, otherScenesMs: 0, sandboxMs: 0 };
-
-  // At most `workers` sandboxes at once: their time limit is wall-clock, and a batch that
-  // started every submission's child together would starve them all past it.
-  const slots = { free: workers, waiting: [] };
-  const sandboxed = async (...args) => {
-    if (slots.free > 0) slots.free--; else await new Promise((r) => slots.waiting.push(r));
-    try { return await runSandboxed(...args); } finally { const next = slots.waiting.shift(); if (next) next(); else slots.free++; }
+// At most `n` calls of `run` at once: a sandbox's time limit is wall-clock, and a batch that
+// started every submission's child together would starve them all past it.
+function limited(n, run) {
+  let free = n;
+  const waiting = [];
+  return async (...args) => {
+    if (free > 0) free--; else await new Promise((r) => waiting.push(r));
+    try { return await run(...args); } finally { const next = waiting.shift(); if (next) next(); else free++; }
   };
-  // The core's JS runner: the calls' arguments encoded for the child (once per case's arguments),
-  // the outcomes decoded back.
+}
+
+// The core's JS runner, given a time limit: the calls' arguments encoded for the child (once per
+// case's arguments), the outcomes decoded back.
+function jsRunner(stats, memoryMb, workers) {
+  const sandboxed = limited(workers, runSandboxed);
   const encoded = new WeakMap();
   const encode = (args) => { let e = encoded.get(args); if (!e) { e = encodeArgs(args); encoded.set(args, e); } return e; };
-  const runJs = (limitMs) => async (modules, calls) => {
+  return (limitMs) => async (modules, calls) => {
     stats.jsChildren++;
     const run = await sandboxed(modules, calls.map((c) => ({ ...c, args: encode(c.args) })), { timeoutMs: limitMs, memoryMb });
     stats.sandboxMs += run.ms;
     return { ...run, outcomes: run.outcomes.map((o) => (o ? decodeOutcome(o) : o)) };
   };
+}
 
-  // References: the lab's own program on each scene (with coverage), the starter's and each
-  // mistake's pictures, kept on disk between runs.
-  const t0 = performance.now();
-  const refs = new Map();
-  const keyOf = async (ex) => hash([CACHE_FORMAT, driver, await pool.glInfo, await labSourceHash(), ex.scenes, ex.tolerance, ex.starter, ex.mistakes.map((m) => [m.id, m.pitfall, m.files])]);
-  const drawTrusted = (files, scenes) => pool.render(files, scenes);
-  try {
-    await Promise.all(glsl.map(async (ex) => {
-      const file = cacheDir ? path.join(cacheDir, `${ex.id}-${(await keyOf(ex)).slice(0, 24)}.v8`) : null;
-      if (file) {
-        const kept = await readFile(file).then((b) => deserialize(b), () => null);
-        if (kept) {
-          const byId = new Map(kept.mistakes.map((m) => [m.id, m.images]));
-          refs.set(ex.id, { ...kept, mistakes: ex.mistakes.map((m) => ({ ...m, images: byId.get(m.id) })) });
-          stats.referencesFromCache++;
-          return;
-        }
-      }
-      const r = await glslReferences(ex, drawTrusted);
-      refs.set(ex.id, r);
-      if (file) {
-        // Written whole, then renamed: a run stopped halfway leaves no half a file to read.
-        const tmp = `${file}.${process.pid}.tmp`;
-        await mkdir(cacheDir, { recursive: true });
-        await writeFile(tmp, serialize({ ...r, mistakes: r.mistakes.map((m) => ({ id: m.id, images: m.images })) }));
-        await rename(tmp, file);
-      }
-    }));
-    // JS references: the lab's functions in this process; the starter and the mistakes sandboxed.
-    await Promise.all(js.map(async (ex) => refs.set(ex.id, await jsReferences(ex, runJs(Math.max(timeoutMs, 30_000))))));
-  } catch (err) {
-    pool?.close();
-    throw err;
+// A GLSL exercise's references: the lab's own program on each scene (with coverage), the
+// starter's and each mistake's pictures, kept in `cacheDir` between runs (none: drawn each run).
+// { refs, kept } (kept: read from the cache).
+async function glslReferencesKept(ex, pool, { driver, cacheDir }) {
+  const key = async () => hash([CACHE_FORMAT, driver, await pool.glInfo, await labSourceHash(), ex.scenes, ex.tolerance, ex.starter, ex.mistakes.map((m) => [m.id, m.pitfall, m.files])]);
+  const file = cacheDir ? path.join(cacheDir, `${ex.id}-${(await key()).slice(0, 24)}.v8`) : null;
+  if (file) {
+    const kept = await readFile(file).then((b) => deserialize(b), () => null);
+    if (kept) {
+      const byId = new Map(kept.mistakes.map((m) => [m.id, m.images]));
+      return { refs: { ...kept, mistakes: ex.mistakes.map((m) => ({ ...m, images: byId.get(m.id) })) }, kept: true };
+    }
   }
-  stats.referenceMs = performance.now() - t0;
+  const r = await glslReferences(ex, (files, scenes) => pool.render(files, scenes));
+  if (file) {
+    // Written whole, then renamed: a run stopped halfway leaves no half a file to read.
+    const tmp = `${file}.${process.pid}.tmp`;
+    await mkdir(cacheDir, { recursive: true });
+    await writeFile(tmp, serialize({ ...r, mistakes: r.mistakes.map((m) => ({ id: m.id, images: m.images })) }));
+    await rename(tmp, file);
+  }
+  return { refs: r, kept: false };
+}
 
-  // The student's GLSL, checked, tagged and drawn (the one step that is the batch's own):
-  // { images } or { reason, message }.
-  const glslCache = new Map();
-  async function drawStudent(ex, student) {
+// The student's GLSL, checked, tagged and drawn (the one step that is the batch's own), each
+// distinct text once: { images } or { reason, message }.
+function studentDrawer(pool, stats) {
+  const drawn = new Map();
+  return async (ex, student) => {
     const key = hash([ex.id, student]);
-    let result = glslCache.get(key);
+    let result = drawn.get(key);
     if (result) stats.glslCached++;
     else {
       // The earlier exercises' regions put back from the lab; the worker makes the text plain,
@@ -131,12 +115,66 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
         stats.firstSceneMs += result.images[0].ms;
         for (const img of result.images.slice(1)) stats.otherScenesMs += img.ms;
       } else if (result.error.kind === 'timeout') stats.timeouts++;
-      glslCache.set(key, result);
+      drawn.set(key, result);
     }
     return result.error ? drawFailure(result.error, ex.files) : { images: result.images };
+  };
+}
+
+// One child runs every JS exercise `exs` of a submission (core.runCalls reruns the rest after a
+// call that stops it): Map id → tests.
+async function gradeJsExercises(exs, files, refs, run) {
+  const out = new Map();
+  const modules = {};
+  const calls = [];
+  for (const ex of exs) {
+    const f = ex.files[0];
+    const got = files[f];
+    if (got.problem) { out.set(ex.id, failAll(ex, got.problem === 'missing' ? 'missing' : 'file', got.problem === 'missing' ? `no ${f} in the submission: this exercise grades ${f}` : got.problem)); continue; }
+    // Each exercise its own module: the regions of earlier exercises put back from the lab.
+    modules[`${ex.id}/${f}`] = gradedFiles(ex, { [f]: got.text }).files[f];
+    calls.push(...jsCalls(ex, refs.get(ex.id).cases, `${ex.id}/${f}`));
   }
+  const outcomes = calls.length ? await runCalls(run, modules, calls, stoppedAt) : new Map();
+  for (const ex of exs) {
+    if (out.has(ex.id)) continue;
+    const r = refs.get(ex.id);
+    const each = perCase(ex, r.cases, calls, outcomes);
+    out.set(ex.id, jsTests(ex, r, (ci) => each[ci], { [ex.files[0]]: files[ex.files[0]].text }));
+  }
+  return out;
+}
 
+/**
+ * Set up grading for `exercises` (loaded by grade-exercises.js): starts the GLSL workers and
+ * draws every GLSL exercise's references, starter and mistakes once (src/grade/core/grade.js). options:
+ * workers (default: the CPU count, at most 4), timeoutMs (per GLSL job and per JS submission,
+ * default 10 s), driver ('softpipe' | 'llvmpipe'), memoryMb (the JS sandbox's heap).
+ */
+export async function createGrader({ exercises, workers = Math.min(4, Math.max(1, os.cpus().length)), timeoutMs = 10_000, driver = 'softpipe', memoryMb = 256, cacheDir = CACHE_DIR } = {}) {
+  const glsl = exercises.filter((e) => e.kind === 'glsl');
+  const js = exercises.filter((e) => e.kind === 'js');
+  const pool = glsl.length ? createPool({ size: workers, timeoutMs, driver }) : null;
+  const stats = { glslJobs: 0, glslCached: 0, jsChildren: 0, referenceMs: 0, referencesFromCache: 0, timeouts: 0, workerMs: 0, firstSceneMs: 0, otherScenesMs: 0, sandboxMs: 0 };
+  const runJs = jsRunner(stats, memoryMb, workers);
 
+  const t0 = performance.now();
+  const refs = new Map();
+  try {
+    await Promise.all(glsl.map(async (ex) => {
+      const { refs: r, kept } = await glslReferencesKept(ex, pool, { driver, cacheDir });
+      if (kept) stats.referencesFromCache++;
+      refs.set(ex.id, r);
+    }));
+    // JS references: the lab's functions in this process; the starter and the mistakes sandboxed.
+    await Promise.all(js.map(async (ex) => refs.set(ex.id, await jsReferences(ex, runJs(Math.max(timeoutMs, 30_000))))));
+  } catch (err) {
+    pool?.close();
+    throw err;
+  }
+  stats.referenceMs = performance.now() - t0;
+
+  const drawStudent = pool ? studentDrawer(pool, stats) : null;
   async function gradeGlsl(ex, files) {
     for (const f of ex.files) {
       const got = files[f];
@@ -146,30 +184,7 @@ export async function createGrader({ exercises, workers = Math.min(4, Math.max(1
     const student = Object.fromEntries(ex.files.map((f) => [f, files[f].text]));
     return glslTests(ex, refs.get(ex.id), await drawStudent(ex, student), student);
   }
-
-  // One child runs every JS exercise's calls of a submission (core.runCalls reruns the rest
-  // after a call that stops it).
-  async function gradeJs(exs, files) {
-    const out = new Map();
-    const modules = {};
-    const calls = [];
-    for (const ex of exs) {
-      const f = ex.files[0];
-      const got = files[f];
-      if (got.problem) { out.set(ex.id, failAll(ex, got.problem === 'missing' ? 'missing' : 'file', got.problem === 'missing' ? `no ${f} in the submission: this exercise grades ${f}` : got.problem)); continue; }
-      // Each exercise its own module: the regions of earlier exercises put back from the lab.
-      modules[`${ex.id}/${f}`] = gradedFiles(ex, { [f]: got.text }).files[f];
-      calls.push(...jsCalls(ex, refs.get(ex.id).cases, `${ex.id}/${f}`));
-    }
-    const outcomes = calls.length ? await runCalls(runJs(timeoutMs), modules, calls, stoppedAt) : new Map();
-    for (const ex of exs) {
-      if (out.has(ex.id)) continue;
-      const r = refs.get(ex.id);
-      const each = perCase(ex, r.cases, calls, outcomes);
-      out.set(ex.id, jsTests(ex, r, (ci) => each[ci], { [ex.files[0]]: files[ex.files[0]].text }));
-    }
-    return out;
-  }
+  const gradeJs = (exs, files) => gradeJsExercises(exs, files, refs, runJs(timeoutMs));
 
   const exerciseOf = (ex, tests) => ({ id: ex.id, title: ex.title, kind: ex.kind, ...totalOf(tests), tests });
 
