@@ -4,6 +4,10 @@
 import { describe, it, expect } from 'vitest';
 import { bundledExercises, assembleExercises } from '../../src/practice/exercises.js';
 import { loadExercises } from '../../src/grade/batch/exercise-files.js';
+import { labPath } from '../../src/grade/core/exercise.js';
+import { readFileSync } from 'node:fs';
+
+const source = (rel) => readFileSync(new URL(`../../${rel}`, import.meta.url), 'utf8');
 
 describe('the bundled exercises', () => {
   it('are the exercises the batch grader loads from disk, in the same (lecture) order', async () => {
@@ -27,5 +31,18 @@ describe('the bundled exercises', () => {
       .toThrow(/exercises\/broken\/exercise.json: files\[0\]: no stub\/normals.js/);
     expect(() => assembleExercises({ '/exercises/broken/exercise.json': noMistakes }, { '/exercises/broken/stub/normals.js': 'y\n' }, {}))
       .toThrow(/exercises\/broken\/exercise.json: files\[0\]: the lab has no src\/mesh\/normals.js/);
+  });
+
+  // The page's glob must stay a literal for Vite, so the lab's JS files are named twice: in it and
+  // in src/grade/core/exercise.js's LAB_MODULES. Both are read here as text.
+  it('bundle the lab JS files that LAB_MODULES names, and those the JS exercises grade', async () => {
+    const glob = /const lab = import\.meta\.glob\(\[([^\]]*)\]/.exec(source('src/practice/exercises.js'))[1];
+    const globbed = [...glob.matchAll(/'\/(src\/[^']+)'/g)].map((m) => m[1]).sort();
+    const table = /const LAB_MODULES = \{([^}]*)\}/.exec(source('src/grade/core/exercise.js'))[1];
+    const named = [...table.matchAll(/'[^']+':\s*'([^']+)'/g)].map((m) => m[1]).sort();
+    expect(globbed.length).toBeGreaterThanOrEqual(2);
+    expect(named).toEqual(globbed);
+    const graded = [...new Set((await loadExercises()).filter((e) => e.kind === 'js').flatMap((e) => e.files.map((f) => labPath('js', f))))].sort();
+    expect(graded).toEqual(globbed);
   });
 });
