@@ -1,38 +1,21 @@
-// A rasterizer in JavaScript that draws a mesh the way the GPU pipeline of src/gpu/renderer.js does,
-// so its images can be held against the GPU's pixel for pixel, and then made exact (float64,
-// h per fragment) to be the reference for a mesh that has no analytic surface.
-//
-//   vertex stage    the same inputs as renderer.upload(): mesh.normals or the lecture's vertex
-//                   normals, flat shading's face normals and float32 centroids; the shaders'
-//                   work per vertex (gouraud.vert, flat.vert, phong.vert) through shade.js
-//   clipping        against the near and far planes in clip space (varyings are linear there);
-//                   x and y need none: pixels outside the viewport are never visited
-//   rasterization   WebGL's conventions: a pixel is covered when its centre (x + 0.5, y + 0.5)
-//                   is inside the triangle; a centre exactly on an edge belongs to the triangle
-//                   on the edge's left or, for a horizontal edge, above it in window coordinates
-//                   (y up), so a shared edge is drawn once (what headless-gl does: the "top-left"
-//                   rule applied to y-up window coordinates, i.e. left and bottom edges of the
-//                   picture). Coverage is decided on vertices snapped to 1/2^subpixelBits of a
-//                   pixel (8 bits, as Mesa's rasterizers do); interpolation uses them unsnapped.
-//   interpolation   perspective-correct: screen-space barycentrics b_i, weights b_i / w_i
-//                   renormalized (what GLSL ES 1.00 varyings get); depth linear in screen space
-//   culling, depth  back faces culled when the mesh is closed (front face CCW, or CW under a
-//                   mirroring model transform), depth test LESS against a buffer cleared to 1
-//   fragment stage  interpolated-color.frag or phong.frag through shade.js, once per pixel
-//                   (a visibility pass first, so hidden fragments are never shaded)
-import { faceNormals, vertexNormals } from '../mesh/normals.js';
+// A rasterizer in JavaScript that draws a mesh the way the GPU pipeline of src/gpu/renderer.js
+// does, so its images can be held against the GPU's pixel for pixel, and made exact (float64, h
+// per fragment) to be the reference for a mesh with no analytic surface. Its stages:
+// vertexStage (vertex-stage.js), then setup and depth-tested coverage into a visibility buffer
+// (rasterStage, drawTriangle, coverRows), then fragmentStage once per visible pixel
+// (fragmentColor of fragment-stage.js).
+import { faceNormals } from '../mesh/normals.js';
 import { isClosed } from '../mesh/closed.js';
-import { halfway, normalize, clamp01 } from '../shading/lighting.js';
 import { frameOf, createFrame } from '../shading/frame.js';
 import { NO_PITFALLS, SHADING_MODES } from '../shading/program-features.js';
-import { shaderStage, shade } from './shade.js';
+import { shaderStage } from './shade.js';
 import { precisionStages } from './precision.js';
 import { blankImage, putPixel } from './reference-image.js';
+import { vertexContext, vertexStage } from './vertex-stage.js';
+import { fragmentContext, fragmentColor } from './fragment-stage.js';
 
-// ---- the hot loops: module functions of plain numbers and typed arrays. (The pixel loop used
-// to sit in a closure made per render, which the engine optimized afresh in every render: 18
-// times in 9 renders, against twice for coverRows. shadeBox, called once a render, is still
-// optimized mid-loop in each; one call per row did not measurably help, so it stays one call.)
+// The hot loops are module functions of plain numbers and typed arrays, not closures made per
+// render, so the engine optimizes them once (docs/accuracy.md, "The reference's speed").
 
 // Whether pixel centre px is inside edge e(px) = r - dy (px - ex) or on it and the edge owns its
 // ties: the edge test of coverRows, the same expression, so every bit is the same.
@@ -136,54 +119,6 @@ function weightsAt(triData, r, i, j, out) {
   return out;
 }
 
-/**
- * The fragment stage, once per pixel of the visibility box that a triangle won (q: what
- * rasterize prepared, the same shape on every call), into image.
- */
-function shadeBox(q, image) {
-  const { mode, winner, BX0, BY1, BW, BH, W, H, tris, triData, D, S, K, Hv, nSrc, faceColor, Rf, vs, fs, varyings, slots, lw, p, n, c } = q;
-  for (let local = 0, lr = 0; lr < BH; lr++) {
-    for (let lc = 0; lc < BW; lc++, local++) {
-      const r = winner[local];
-      if (r < 0) continue;
-      const pix = (H - 1 - BY1 + lr) * W + BX0 + lc; // in the image
-      const t = r * 4;
-      if (mode === 'flat') {
-        const f = tris[t + 3];
-        c[0] = Rf(faceColor[f * 3]); c[1] = Rf(faceColor[f * 3 + 1]); c[2] = Rf(faceColor[f * 3 + 2]);
-        putPixel(image, pix, c);
-        continue;
-      }
-      weightsAt(triData, r, BX0 + lc, BY1 - lr, lw);
-      const l1 = lw[0], l2 = lw[1], l0 = 1 - l1 - l2;
-      const o0 = tris[t] * S + 4, o1 = tris[t + 1] * S + 4, o2 = tris[t + 2] * S + 4;
-      if (mode === 'gouraud') {
-        c[0] = Rf(l0 * D[o0] + l1 * D[o1] + l2 * D[o2]);
-        c[1] = Rf(l0 * D[o0 + 1] + l1 * D[o1 + 1] + l2 * D[o2 + 1]);
-        c[2] = Rf(l0 * D[o0 + 2] + l1 * D[o1 + 2] + l2 * D[o2 + 2]);
-        // Unclamped corners (CLAMP_VERTEX_COLOR 0): the framebuffer clamps the blend.
-        if (!vs.clamp) clamp01(c, c);
-      } else {
-        for (let j = 0; j < 3; j++) {
-          p[j] = Rf(l0 * D[o0 + j] + l1 * D[o1 + j] + l2 * D[o2 + j]);
-          n[j] = Rf(l0 * D[o0 + 3 + j] + l1 * D[o1 + 3 + j] + l2 * D[o2 + 3 + j]);
-        }
-        // h per light, then v and i per light: read in the order they were stored.
-        for (let e = 0; e < K - 6; e++) {
-          const val = Rf(l0 * D[o0 + 6 + e] + l1 * D[o1 + 6 + e] + l2 * D[o2 + 6 + e]);
-          const j = Math.floor(e / 3), comp = e % 3;
-          if (j < Hv) slots[3 * j + comp] = val;
-          else if (j === Hv) slots[3 * 2 * nSrc + comp] = val;
-          else slots[3 * (nSrc + j - Hv - 1) + comp] = val;
-        }
-        shade(c, fs, p, n, varyings);
-      }
-      putPixel(image, pix, c);
-    }
-  }
-  return image;
-}
-
 // A growable store of clip-space vertices: 4 clip coordinates then K varyings each.
 function vertexStore(count, K) {
   const S = 4 + K;
@@ -220,6 +155,177 @@ function clipPolygon(poly, store, dist) {
 const nearDist = (D, o) => D[o + 2] + D[o + 3]; // z >= -w
 const farDist = (D, o) => D[o + 3] - D[o + 2];  // z <= w
 
+// The window box the mesh can reach, { BX0, BY0, BX1, BY1 }: the window coordinates of its
+// vertices, a pixel more on each side for the snapping, when every vertex lies between the near
+// and far planes (else a clipped triangle may reach anywhere: the whole viewport).
+function screenBox(store, W, H) {
+  const Dv = store.data, S = store.S;
+  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity, inside = store.count > 0;
+  for (let q = 0; q < store.count && inside; q++) {
+    const o = q * S, w = Dv[o + 3];
+    if (!(w > 0 && Dv[o + 2] >= -w && Dv[o + 2] <= w)) { inside = false; break; }
+    const x = ((Dv[o] / w + 1) * W) / 2, y = ((Dv[o + 1] / w + 1) * H) / 2;
+    if (x < minX) minX = x; if (x > maxX) maxX = x; if (y < minY) minY = y; if (y > maxY) maxY = y;
+  }
+  if (!inside) return { BX0: 0, BY0: 0, BX1: W - 1, BY1: H - 1 };
+  return {
+    BX0: Math.max(0, Math.floor(minX) - 1), BX1: Math.min(W - 1, Math.ceil(maxX) + 1),
+    BY0: Math.max(0, Math.floor(minY) - 1), BY1: Math.min(H - 1, Math.ceil(maxY) + 1),
+  };
+}
+
+// Setup and coverage follow WebGL's conventions:
+//   clipping        against the near and far planes in clip space (varyings are linear there);
+//                   x and y need none: pixels outside the viewport are never visited
+//   coverage        a pixel is covered when its centre (x + 0.5, y + 0.5) is inside the
+//                   triangle; a centre exactly on an edge belongs to the triangle on the edge's
+//                   left or, for a horizontal edge, above it in window coordinates (y up), so a
+//                   shared edge is drawn once (what headless-gl does: the "top-left" rule in y-up
+//                   window coordinates, i.e. left and bottom edges of the picture), decided on
+//                   vertices snapped to 1/2^subpixelBits of a pixel (8 bits, as Mesa's
+//                   rasterizers do); interpolation uses them unsnapped
+//   interpolation   perspective-correct: screen-space barycentrics b_i, weights b_i / w_i
+//                   renormalized (what GLSL ES 1.00 varyings get); depth linear in screen space
+//   culling, depth  back faces culled when the mesh is closed (front face CCW, or CW under a
+//                   mirroring model transform), depth test LESS against a buffer cleared to 1
+
+/**
+ * The raster state of one render: the box (screenBox) and its visibility buffers (depth, and
+ * per pixel the winning raster triangle's record or -1), the records (tris: [v0, v1, v2, face]
+ * each; triData: TRI numbers each, for weightsAt) and the scratch of drawTriangle.
+ */
+function rasterState(store, W, H, subpixelBits, cull, frontCCW) {
+  const box = screenBox(store, W, H);
+  const BW = Math.max(0, box.BX1 - box.BX0 + 1), BH = Math.max(0, box.BY1 - box.BY0 + 1);
+  return {
+    ...box, BW, BH, W, H, store, cull, frontCCW,
+    snap: Number.isFinite(subpixelBits) ? 2 ** subpixelBits : 0,
+    depth: new Float64Array(BW * BH).fill(1),
+    winner: new Int32Array(BW * BH).fill(-1),
+    // Per record, what its perspective-correct weights come from: the fragment stage recomputes
+    // them for the winner alone, with the visibility pass's expressions, instead of storing two
+    // doubles for every pixel.
+    triData: new Float64Array(TRI * 1024),
+    tris: [],
+    wx: [0, 0, 0], wy: [0, 0, 0], wz: [0, 0, 0], iw: [0, 0, 0], sx: [0, 0, 0], sy: [0, 0, 0],
+    tri: new Float64Array(T_SIZE),
+  };
+}
+
+/** Setup and depth-tested coverage of the triangle of store vertices i0, i1, i2 (of mesh face `face`) into rs. */
+function drawTriangle(rs, i0, i1, i2, face) {
+  const { store, W, H, snap, wx, wy, wz, iw, sx, sy, tri } = rs;
+  const D = store.data, S = store.S;
+  for (let k = 0; k < 3; k++) {
+    const o = (k === 0 ? i0 : k === 1 ? i1 : i2) * S;
+    const w = D[o + 3];
+    wx[k] = ((D[o] / w + 1) * W) / 2;
+    wy[k] = ((D[o + 1] / w + 1) * H) / 2;
+    wz[k] = (D[o + 2] / w + 1) / 2;
+    iw[k] = 1 / w;
+    sx[k] = snap ? Math.round(wx[k] * snap) / snap : wx[k]; sy[k] = snap ? Math.round(wy[k] * snap) / snap : wy[k];
+  }
+  const area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sy[1] - sy[0]) * (sx[2] - sx[0]);
+  if (area === 0) return;
+  if (rs.cull && (area > 0) !== rs.frontCCW) return; // a back face of a closed mesh
+  // Make the triangle counter-clockwise, so one inside test and one tie rule serve both sides.
+  const B = area < 0 ? 2 : 1, C = area < 0 ? 1 : 2;
+  const ex0 = sx[0], ex1 = sx[B], ex2 = sx[C], ey0 = sy[0], ey1 = sy[B], ey2 = sy[C];
+  const ux0 = wx[0], ux1 = wx[B], ux2 = wx[C], uy0 = wy[0], uy1 = wy[B], uy2 = wy[C];
+  const x0 = Math.max(rs.BX0, Math.floor(Math.min(ex0, ex1, ex2) - 0.5)), x1 = Math.min(rs.BX1, Math.ceil(Math.max(ex0, ex1, ex2) - 0.5));
+  const y0 = Math.max(rs.BY0, Math.floor(Math.min(ey0, ey1, ey2) - 0.5)), y1 = Math.min(rs.BY1, Math.ceil(Math.max(ey0, ey1, ey2) - 0.5));
+  if (x0 > x1 || y0 > y1) return;
+  // Edge k runs from vertex k to vertex k + 1; it owns its tie pixels when the triangle lies
+  // to its right in x (dy < 0), or above it (dy == 0, dx > 0): left and bottom edges.
+  const dx0 = ex1 - ex0, dy0 = ey1 - ey0, dx1 = ex2 - ex1, dy1 = ey2 - ey1, dx2 = ex0 - ex2, dy2 = ey0 - ey2;
+  tri[T_EX] = ex0; tri[T_EX + 1] = ex1; tri[T_EX + 2] = ex2; tri[T_EY] = ey0; tri[T_EY + 1] = ey1; tri[T_EY + 2] = ey2;
+  tri[T_DX] = dx0; tri[T_DX + 1] = dx1; tri[T_DX + 2] = dx2; tri[T_DY] = dy0; tri[T_DY + 1] = dy1; tri[T_DY + 2] = dy2;
+  tri[T_OWN] = dy0 < 0 || (dy0 === 0 && dx0 > 0) ? 1 : 0;
+  tri[T_OWN + 1] = dy1 < 0 || (dy1 === 0 && dx1 > 0) ? 1 : 0;
+  tri[T_OWN + 2] = dy2 < 0 || (dy2 === 0 && dx2 > 0) ? 1 : 0;
+  const uarea = (ux1 - ux0) * (uy2 - uy0) - (uy1 - uy0) * (ux2 - ux0);
+  const bx0 = ux2 - ux1, by0 = uy2 - uy1, bx1 = ux0 - ux2, by1 = uy0 - uy2;
+  tri[T_BX0] = bx0; tri[T_BY0] = by0; tri[T_BX1] = bx1; tri[T_BY1] = by1;
+  tri[T_UX1] = ux1; tri[T_UX2] = ux2; tri[T_UY1] = uy1; tri[T_UY2] = uy2; tri[T_UAREA] = uarea;
+  tri[T_Z] = wz[0]; tri[T_Z + 1] = wz[B]; tri[T_Z + 2] = wz[C];
+  const record = rs.tris.length / 4;
+  if (!coverRows(tri, x0, x1, y0, y1, rs.BX0, rs.BY1, rs.BW, rs.depth, rs.winner, record)) return;
+  rs.tris.push(i0, B === 1 ? i1 : i2, B === 1 ? i2 : i1, face);
+  if ((record + 1) * TRI > rs.triData.length) { const bigger = new Float64Array(rs.triData.length * 2); bigger.set(rs.triData); rs.triData = bigger; }
+  const t = rs.triData, o = record * TRI;
+  t[o] = bx0; t[o + 1] = by0; t[o + 2] = bx1; t[o + 3] = by1;
+  t[o + 4] = ux1; t[o + 5] = ux2; t[o + 6] = uy1; t[o + 7] = uy2;
+  t[o + 8] = uarea; t[o + 9] = iw[0]; t[o + 10] = iw[B]; t[o + 11] = iw[C];
+}
+
+/** Setup and coverage of every face (clipped to the near and far planes first where it crosses them) into rs. */
+function rasterStage(rs, cells, flat) {
+  const store = rs.store, S = store.S;
+  for (let f = 0, F = cells.length / 3; f < F; f++) {
+    const i0 = flat ? f * 3 : cells[f * 3], i1 = flat ? f * 3 + 1 : cells[f * 3 + 1], i2 = flat ? f * 3 + 2 : cells[f * 3 + 2];
+    const D = store.data;
+    const o0 = i0 * S, o1 = i1 * S, o2 = i2 * S;
+    const inside = D[o0 + 2] >= -D[o0 + 3] && D[o0 + 2] <= D[o0 + 3] && D[o1 + 2] >= -D[o1 + 3] && D[o1 + 2] <= D[o1 + 3] && D[o2 + 2] >= -D[o2 + 3] && D[o2 + 2] <= D[o2 + 3];
+    if (inside) { drawTriangle(rs, i0, i1, i2, f); continue; }
+    let poly = clipPolygon([i0, i1, i2], store, nearDist);
+    if (poly.length >= 3) poly = clipPolygon(poly, store, farDist);
+    for (let k = 1; k + 1 < poly.length; k++) drawTriangle(rs, poly[0], poly[k], poly[k + 1], f);
+  }
+}
+
+/**
+ * The fragment stage, once per pixel of the visibility box that a raster triangle won, into
+ * image: flat's face colour, or fragmentColor with the winner's weights there. One loop over
+ * the box, not a call per pixel from outside, so the engine optimizes it as one hot loop.
+ */
+function fragmentStage(fc, rs, faceColor, image) {
+  const { winner, BX0, BY1, BW, BH, W, H, tris, triData } = rs;
+  const D = rs.store.data, S = rs.store.S, Rf = fc.Rf, flat = fc.mode === 'flat';
+  const lw = [0, 0], c = [0, 0, 0];
+  for (let local = 0, lr = 0; lr < BH; lr++) {
+    for (let lc = 0; lc < BW; lc++, local++) {
+      const r = winner[local];
+      if (r < 0) continue;
+      const pix = (H - 1 - BY1 + lr) * W + BX0 + lc; // in the image
+      const t = r * 4;
+      if (flat) {
+        const f = tris[t + 3];
+        c[0] = Rf(faceColor[f * 3]); c[1] = Rf(faceColor[f * 3 + 1]); c[2] = Rf(faceColor[f * 3 + 2]);
+      } else {
+        weightsAt(triData, r, BX0 + lc, BY1 - lr, lw);
+        const l1 = lw[0], l2 = lw[1];
+        fragmentColor(fc, c, D, tris[t] * S, tris[t + 1] * S, tris[t + 2] * S, 1 - l1 - l2, l1, l2);
+      }
+      putPixel(image, pix, c);
+    }
+  }
+  return image;
+}
+
+// image.fragmentAt of a render (see rasterize): what the fragment stage received at a pixel.
+function fragmentAtOf(rs, vc, fc, faceColor, lights) {
+  const { BX0, BY1, BW, BH, H, winner, tris } = rs;
+  const D = rs.store.data, S = rs.store.S, K = vc.K, mode = vc.mode;
+  const srcIndex = fc.srcLights.map((L) => L.index);
+  return (px, py) => {
+    const bx = px - BX0, by = py - (H - 1 - BY1);
+    if (bx < 0 || by < 0 || bx >= BW || by >= BH) return null;
+    const r = winner[by * BW + bx];
+    if (r < 0) return null;
+    const t = r * 4;
+    const face = tris[t + 3];
+    if (mode === 'flat') return { face, color: Array.from(faceColor.subarray(face * 3, face * 3 + 3)) };
+    const lw = weightsAt(rs.triData, r, px, H - 1 - py, [0, 0]);
+    const l1 = lw[0], l2 = lw[1], l0 = 1 - l1 - l2;
+    const o = [tris[t] * S + 4, tris[t + 1] * S + 4, tris[t + 2] * S + 4];
+    const all = Array.from({ length: K }, (_, j) => l0 * D[o[0] + j] + l1 * D[o[1] + j] + l2 * D[o[2] + j]);
+    if (mode === 'gouraud') return { face, weights: [l0, l1, l2], color: all };
+    const Hv = vc.Hv;
+    const halfways = Hv ? lights.map((L, k) => { const j = srcIndex.indexOf(k); return j >= 0 && j < Hv ? all.slice(6 + 3 * j, 9 + 3 * j) : null; }) : null;
+    return { face, weights: [l0, l1, l2], p: all.slice(0, 3), n: all.slice(3, 6), halfways };
+  };
+}
+
 /**
  * Rasterize `mesh` ({ positions, cells }, optional normals and closed) as `scene` describes, at
  * width x height, in `mode` ('flat', 'gouraud' or 'phong'), with `pitfalls` on: the frame is
@@ -239,225 +345,15 @@ export function rasterize(scene, mesh, { width, height, mode = scene.shading, pr
   const closed = mesh.closed ?? isClosed(mesh);
   const stages = precisionStages(precision);
   const frame = frameOf(scene, { width, height, mode, pitfalls, closed }, createFrame(stages.uniforms));
-  const vs = shaderStage(frame, stages.vertex);
-  const fs = shaderStage(frame, stages.fragment);
-  const Rv = stages.vertex.round, Rf = stages.fragment.round;
-  const defines = frame.program.defines;
+  const vc = vertexContext(frame, mode, shaderStage(frame, stages.vertex), stages.vertex, { halfwayPerFragment: halfwayMode !== 'varyings' });
+  const fc = fragmentContext(frame, vc, shaderStage(frame, stages.fragment));
 
-  const P = mesh.positions, cells = mesh.cells;
-  const V = P.length / 3, F = cells.length / 3;
-  const fn = faceNormals(P, cells);
-  const MV = frame.modelView, PR = frame.projection, N = frame.normalMatrix;
-  // The lit lights in the program's order (point, spot, directional): source j of
-  // frame.lights.sources is light srcLights[j], scene index srcLights[j].index.
-  const Ls = frame.lights;
-  const srcLights = [...Ls.point, ...Ls.spot, ...Ls.directional];
-  const S4 = Ls.sources;
-  const Hv = mode === 'phong' && halfwayMode === 'varyings' ? defines.HALFWAY_VARYINGS : 0;
-  const noRenormalize = defines.PITFALL_NO_RENORMALIZE === 1;
-  const Ld = defines.LIGHT_DIR_VARYINGS;
-
-  // Varyings per vertex: Gouraud's colour; Phong's eye position, eye normal, then h per light
-  // (HALFWAY_VARYINGS), then the pitfall's unit v and unit i per light (LIGHT_DIR_VARYINGS).
-  const viewAt = 6 + 3 * Hv, dirsAt = viewAt + 3;
-  const K = mode === 'gouraud' ? 3 : mode === 'phong' ? 6 + 3 * Hv + (noRenormalize ? 3 + 3 * Ld : 0) : 0;
-  const store = vertexStore(mode === 'flat' ? 3 * F : V, K);
-  const S = store.S;
-  const p = [0, 0, 0], n = [0, 0, 0], c = [0, 0, 0], iv = [0, 0, 0], v = [0, 0, 0], h = [0, 0, 0], mp = [0, 0, 0];
-
-  // Eye position (rounded to the vertex stage) and clip coordinates of object point (x, y, z).
-  function toClip(o, x, y, z) {
-    const D = store.data;
-    p[0] = Rv(MV[0] * x + MV[4] * y + MV[8] * z + MV[12]);
-    p[1] = Rv(MV[1] * x + MV[5] * y + MV[9] * z + MV[13]);
-    p[2] = Rv(MV[2] * x + MV[6] * y + MV[10] * z + MV[14]);
-    for (let r = 0; r < 4; r++) D[o + r] = PR[r] * p[0] + PR[4 + r] * p[1] + PR[8 + r] * p[2] + PR[12 + r];
-  }
-  function eyeNormal(out, A, a) {
-    out[0] = Rv(N[0] * A[a] + N[3] * A[a + 1] + N[6] * A[a + 2]);
-    out[1] = Rv(N[1] * A[a] + N[4] * A[a + 1] + N[7] * A[a + 2]);
-    out[2] = Rv(N[2] * A[a] + N[5] * A[a + 1] + N[8] * A[a + 2]);
-    return out;
-  }
-  // phong.vert's unit vector from p towards source j: normalize(xyz - w p).
-  function toSource(out, j) {
-    const o = 4 * j, w = S4[o + 3];
-    out[0] = Rv(S4[o] - Rv(w * p[0])); out[1] = Rv(S4[o + 1] - Rv(w * p[1])); out[2] = Rv(S4[o + 2] - Rv(w * p[2]));
-    return normalize(out, out, stages.vertex);
-  }
-
-  // The vertex stage.
-  const faceColor = mode === 'flat' ? new Float64Array(F * 3) : null;
-  if (mode === 'flat') {
-    // flat.vert: every triangle has its own three vertices, lit once at its float32 centroid.
-    const cp = [0, 0, 0];
-    for (let f = 0; f < F; f++) {
-      const a = cells[f * 3] * 3, b = cells[f * 3 + 1] * 3, d = cells[f * 3 + 2] * 3;
-      const cx = Math.fround((P[a] + P[b] + P[d]) / 3), cy = Math.fround((P[a + 1] + P[b + 1] + P[d + 1]) / 3), cz = Math.fround((P[a + 2] + P[b + 2] + P[d + 2]) / 3);
-      cp[0] = Rv(MV[0] * cx + MV[4] * cy + MV[8] * cz + MV[12]);
-      cp[1] = Rv(MV[1] * cx + MV[5] * cy + MV[9] * cz + MV[13]);
-      cp[2] = Rv(MV[2] * cx + MV[6] * cy + MV[10] * cz + MV[14]);
-      shade(c, vs, cp, eyeNormal(n, fn, f * 3));
-      faceColor.set(c, f * 3);
-      for (let k = 0; k < 3; k++) {
-        const q = cells[f * 3 + k] * 3;
-        toClip(store.add() * S, P[q], P[q + 1], P[q + 2]);
-      }
-    }
-  } else {
-    const normals = mesh.normals ?? vertexNormals(P, cells, { faceNormals: fn });
-    for (let q = 0; q < V; q++) {
-      const o = store.add() * S;
-      toClip(o, P[q * 3], P[q * 3 + 1], P[q * 3 + 2]);
-      eyeNormal(n, normals, q * 3);
-      const D = store.data;
-      if (mode === 'gouraud') {
-        shade(c, vs, p, n);
-        D[o + 4] = c[0]; D[o + 5] = c[1]; D[o + 6] = c[2];
-        continue;
-      }
-      // phong.vert: v_position, v_normal (not normalized here), h per light, the pitfall's v and i.
-      D[o + 4] = p[0]; D[o + 5] = p[1]; D[o + 6] = p[2];
-      D[o + 7] = n[0]; D[o + 8] = n[1]; D[o + 9] = n[2];
-      if (Hv || noRenormalize) {
-        mp[0] = -p[0]; mp[1] = -p[1]; mp[2] = -p[2];
-        normalize(v, mp, stages.vertex);
-      }
-      for (let j = 0; j < Hv; j++) {
-        halfway(h, toSource(iv, j), v, stages.vertex);
-        D[o + 10 + 3 * j] = h[0]; D[o + 11 + 3 * j] = h[1]; D[o + 12 + 3 * j] = h[2];
-      }
-      if (noRenormalize) {
-        D[o + 4 + viewAt] = v[0]; D[o + 5 + viewAt] = v[1]; D[o + 6 + viewAt] = v[2];
-        for (let j = 0; j < Ld; j++) {
-          toSource(iv, j);
-          D[o + 4 + dirsAt + 3 * j] = iv[0]; D[o + 5 + dirsAt + 3 * j] = iv[1]; D[o + 6 + dirsAt + 3 * j] = iv[2];
-        }
-      }
-    }
-  }
-
-  // Rasterization into a visibility buffer: per pixel, the raster triangle that won the depth
-  // test and its perspective-correct weights.
-  const W = width, H = height;
-  // The visibility buffers cover only the screen box the mesh can reach: the window
-  // coordinates of its vertices, a pixel more on each side for the snapping, when every vertex
-  // lies between the near and far planes (else a clipped triangle may reach anywhere: the
-  // whole viewport). Box pixel (i, j), j up, is local index (BY1 - j) BW + (i - BX0).
-  let BX0 = 0, BY0 = 0, BX1 = W - 1, BY1 = H - 1;
-  {
-    const Dv = store.data;
-    let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity, inside = store.count > 0;
-    for (let q = 0; q < store.count && inside; q++) {
-      const o = q * S, w = Dv[o + 3];
-      if (!(w > 0 && Dv[o + 2] >= -w && Dv[o + 2] <= w)) { inside = false; break; }
-      const x = ((Dv[o] / w + 1) * W) / 2, y = ((Dv[o + 1] / w + 1) * H) / 2;
-      if (x < minX) minX = x; if (x > maxX) maxX = x; if (y < minY) minY = y; if (y > maxY) maxY = y;
-    }
-    if (inside) {
-      BX0 = Math.max(0, Math.floor(minX) - 1); BX1 = Math.min(W - 1, Math.ceil(maxX) + 1);
-      BY0 = Math.max(0, Math.floor(minY) - 1); BY1 = Math.min(H - 1, Math.ceil(maxY) + 1);
-    }
-  }
-  const BW = Math.max(0, BX1 - BX0 + 1), BH = Math.max(0, BY1 - BY0 + 1);
-  const depth = new Float64Array(BW * BH).fill(1);
-  const winner = new Int32Array(BW * BH).fill(-1);
-  // Per raster triangle that won a pixel, what its perspective-correct weights there come
-  // from: the fragment stage recomputes them for the winning triangle alone (weightsAt), with
-  // the very expressions of the visibility pass, instead of storing two doubles for every pixel.
-  let triData = new Float64Array(TRI * 1024);
-  const rasterTris = []; // [v0, v1, v2, face] per raster triangle
-  const snap = Number.isFinite(subpixelBits) ? 2 ** subpixelBits : 0;
-  const snapped = (x) => (snap ? Math.round(x * snap) / snap : x);
-  const wx = [0, 0, 0], wy = [0, 0, 0], wz = [0, 0, 0], iw = [0, 0, 0], sx = [0, 0, 0], sy = [0, 0, 0];
-  const tri = new Float64Array(T_SIZE);
-  const frontCCW = frame.frontFace === 'ccw';
-
-  function drawTriangle(i0, i1, i2, face) {
-    const D = store.data;
-    for (let k = 0; k < 3; k++) {
-      const o = (k === 0 ? i0 : k === 1 ? i1 : i2) * S;
-      const w = D[o + 3];
-      wx[k] = ((D[o] / w + 1) * W) / 2;
-      wy[k] = ((D[o + 1] / w + 1) * H) / 2;
-      wz[k] = (D[o + 2] / w + 1) / 2;
-      iw[k] = 1 / w;
-      sx[k] = snapped(wx[k]); sy[k] = snapped(wy[k]);
-    }
-    const area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sy[1] - sy[0]) * (sx[2] - sx[0]);
-    if (area === 0) return;
-    if (frame.cull && (area > 0) !== frontCCW) return; // a back face of a closed mesh
-    // Make the triangle counter-clockwise, so one inside test and one tie rule serve both sides.
-    const B = area < 0 ? 2 : 1, C = area < 0 ? 1 : 2;
-    const ex0 = sx[0], ex1 = sx[B], ex2 = sx[C], ey0 = sy[0], ey1 = sy[B], ey2 = sy[C];
-    const ux0 = wx[0], ux1 = wx[B], ux2 = wx[C], uy0 = wy[0], uy1 = wy[B], uy2 = wy[C];
-    const x0 = Math.max(BX0, Math.floor(Math.min(ex0, ex1, ex2) - 0.5)), x1 = Math.min(BX1, Math.ceil(Math.max(ex0, ex1, ex2) - 0.5));
-    const y0 = Math.max(BY0, Math.floor(Math.min(ey0, ey1, ey2) - 0.5)), y1 = Math.min(BY1, Math.ceil(Math.max(ey0, ey1, ey2) - 0.5));
-    if (x0 > x1 || y0 > y1) return;
-    // Edge k runs from vertex k to vertex k + 1; it owns its tie pixels when the triangle lies
-    // to its right in x (dy < 0), or above it (dy == 0, dx > 0): left and bottom edges.
-    const dx0 = ex1 - ex0, dy0 = ey1 - ey0, dx1 = ex2 - ex1, dy1 = ey2 - ey1, dx2 = ex0 - ex2, dy2 = ey0 - ey2;
-    tri[T_EX] = ex0; tri[T_EX + 1] = ex1; tri[T_EX + 2] = ex2; tri[T_EY] = ey0; tri[T_EY + 1] = ey1; tri[T_EY + 2] = ey2;
-    tri[T_DX] = dx0; tri[T_DX + 1] = dx1; tri[T_DX + 2] = dx2; tri[T_DY] = dy0; tri[T_DY + 1] = dy1; tri[T_DY + 2] = dy2;
-    tri[T_OWN] = dy0 < 0 || (dy0 === 0 && dx0 > 0) ? 1 : 0;
-    tri[T_OWN + 1] = dy1 < 0 || (dy1 === 0 && dx1 > 0) ? 1 : 0;
-    tri[T_OWN + 2] = dy2 < 0 || (dy2 === 0 && dx2 > 0) ? 1 : 0;
-    const uarea = (ux1 - ux0) * (uy2 - uy0) - (uy1 - uy0) * (ux2 - ux0);
-    const bx0 = ux2 - ux1, by0 = uy2 - uy1, bx1 = ux0 - ux2, by1 = uy0 - uy2;
-    tri[T_BX0] = bx0; tri[T_BY0] = by0; tri[T_BX1] = bx1; tri[T_BY1] = by1;
-    tri[T_UX1] = ux1; tri[T_UX2] = ux2; tri[T_UY1] = uy1; tri[T_UY2] = uy2; tri[T_UAREA] = uarea;
-    tri[T_Z] = wz[0]; tri[T_Z + 1] = wz[B]; tri[T_Z + 2] = wz[C];
-    const record = rasterTris.length / 4;
-    if (!coverRows(tri, x0, x1, y0, y1, BX0, BY1, BW, depth, winner, record)) return;
-    rasterTris.push(i0, B === 1 ? i1 : i2, B === 1 ? i2 : i1, face);
-    if ((record + 1) * TRI > triData.length) { const bigger = new Float64Array(triData.length * 2); bigger.set(triData); triData = bigger; }
-    const o = record * TRI;
-    triData[o] = bx0; triData[o + 1] = by0; triData[o + 2] = bx1; triData[o + 3] = by1;
-    triData[o + 4] = ux1; triData[o + 5] = ux2; triData[o + 6] = uy1; triData[o + 7] = uy2;
-    triData[o + 8] = uarea; triData[o + 9] = iw[0]; triData[o + 10] = iw[B]; triData[o + 11] = iw[C];
-  }
-
-  for (let f = 0; f < F; f++) {
-    const i0 = mode === 'flat' ? f * 3 : cells[f * 3], i1 = mode === 'flat' ? f * 3 + 1 : cells[f * 3 + 1], i2 = mode === 'flat' ? f * 3 + 2 : cells[f * 3 + 2];
-    const D = store.data;
-    const o0 = i0 * S, o1 = i1 * S, o2 = i2 * S;
-    const inside = D[o0 + 2] >= -D[o0 + 3] && D[o0 + 2] <= D[o0 + 3] && D[o1 + 2] >= -D[o1 + 3] && D[o1 + 2] <= D[o1 + 3] && D[o2 + 2] >= -D[o2 + 3] && D[o2 + 2] <= D[o2 + 3];
-    if (inside) { drawTriangle(i0, i1, i2, f); continue; }
-    let poly = clipPolygon([i0, i1, i2], store, nearDist);
-    if (poly.length >= 3) poly = clipPolygon(poly, store, farDist);
-    for (let k = 1; k + 1 < poly.length; k++) drawTriangle(poly[0], poly[k], poly[k + 1], f);
-  }
-
-  // The fragment stage, once per visible pixel. The per-light varyings, by scene light index
-  // (what lighting.js's lightingVaryings reads), are views into one scratch buffer.
-  const varyings = Hv || noRenormalize ? { halfways: null, lightDirs: null, view: null } : null;
-  const slots = new Float64Array(3 * (2 * srcLights.length + 1));
-  const vec = (k) => slots.subarray(3 * k, 3 * k + 3);
-  if (Hv) { varyings.halfways = scene.lights.map(() => null); for (let j = 0; j < Hv; j++) varyings.halfways[srcLights[j].index] = vec(j); }
-  if (noRenormalize) {
-    varyings.view = vec(2 * srcLights.length);
-    if (Ld) { varyings.lightDirs = scene.lights.map(() => null); for (let j = 0; j < Ld; j++) varyings.lightDirs[srcLights[j].index] = vec(srcLights.length + j); }
-  }
-  const D = store.data;
-  const lw = [0, 0];
-  const image = shadeBox({ mode, winner, BX0, BY1, BW, BH, W, H, tris: rasterTris, triData, D, S, K, Hv, nSrc: srcLights.length, faceColor, Rf, vs, fs, varyings, slots, lw, p, n, c }, blankImage(W, H, scene.background));
-  // For a pixel probe: what the fragment stage received at pixel (px, py), row 0 at the top.
-  image.fragmentAt = (px, py) => {
-    const bx = px - BX0, by = py - (H - 1 - BY1);
-    if (bx < 0 || by < 0 || bx >= BW || by >= BH) return null;
-    const pix = by * BW + bx;
-    const r = winner[pix];
-    if (r < 0) return null;
-    const t = r * 4;
-    const face = rasterTris[t + 3];
-    if (mode === 'flat') return { face, color: Array.from(faceColor.subarray(face * 3, face * 3 + 3)) };
-    weightsAt(triData, r, px, H - 1 - py, lw);
-    const l1 = lw[0], l2 = lw[1], l0 = 1 - l1 - l2;
-    const o = [rasterTris[t] * S + 4, rasterTris[t + 1] * S + 4, rasterTris[t + 2] * S + 4];
-    const all = Array.from({ length: K }, (_, j) => l0 * D[o[0] + j] + l1 * D[o[1] + j] + l2 * D[o[2] + j]);
-    return mode === 'gouraud'
-      ? { face, weights: [l0, l1, l2], color: all }
-      : { face, weights: [l0, l1, l2], p: all.slice(0, 3), n: all.slice(3, 6), halfways: Hv ? scene.lights.map((L, k) => { const j = srcLights.findIndex((X) => X.index === k); return j >= 0 && j < Hv ? all.slice(6 + 3 * j, 9 + 3 * j) : null; }) : null };
-  };
+  const F = mesh.cells.length / 3;
+  const store = vertexStore(mode === 'flat' ? 3 * F : mesh.positions.length / 3, vc.K);
+  const faceColor = vertexStage(vc, mesh, faceNormals(mesh.positions, mesh.cells), store);
+  const rs = rasterState(store, width, height, subpixelBits, frame.cull, frame.frontFace === 'ccw');
+  rasterStage(rs, mesh.cells, mode === 'flat');
+  const image = fragmentStage(fc, rs, faceColor, blankImage(width, height, scene.background));
+  image.fragmentAt = fragmentAtOf(rs, vc, fc, faceColor, scene.lights);
   return image;
 }

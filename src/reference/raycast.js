@@ -23,7 +23,7 @@ import { blankImage, putPixel } from './reference-image.js';
 // The object-space shapes, by scene mesh name: each takes the scene's mesh entry and returns
 // { intersect(o, d): the entering t or NaN, normal(p, out): the outward normal (any length) }.
 // `fit` (fitUnitSphere: the farthest point at distance 1) is applied here as a scale.
-export const ANALYTIC_SHAPES = {
+const ANALYTIC_SHAPES = {
   sphere: (spec) => sphereShape(spec.fit ? 1 : (spec.radius ?? 1)),
   // src/mesh/ellipsoid.js and torus.js, with their parameter names and defaults: radii
   // (x, y, z); a torus about the y axis, `radius` to the tube's centre circle, `tube` its radius.

@@ -20,7 +20,7 @@ import { analyticShape, raycast } from './raycast.js';
 import { rasterize } from './rasterize.js';
 import { NO_PITFALLS } from '../shading/program-features.js';
 
-export const REFERENCE_MODES = Object.freeze(['exact', 'flat', 'gouraud', 'phong', 'blinn-phong']);
+const REFERENCE_MODES = Object.freeze(['exact', 'flat', 'gouraud', 'phong', 'blinn-phong']);
 
 // The tessellated mesh of an analytic shape, made from its mesh entry with the generators'
 // own defaults (synchronously; loadMesh is async).

@@ -18,7 +18,7 @@ function roundValue(v, round) {
 }
 
 /** A light or material with every number rounded by `round` (a uniform at that precision). */
-export function roundValues(obj, round) {
+function roundValues(obj, round) {
   const out = {};
   for (const [k, v] of Object.entries(obj)) out[k] = k === 'cutoff' || k === 'index' ? v : roundValue(v, round);
   return out;
