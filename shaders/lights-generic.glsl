@@ -2,7 +2,7 @@
 // decided per light at run time from uniforms. It computes what the scene may need, not what it
 // needs (attenuation always, both specular models behind a branch, a loop that runs to the
 // light count). It exists to be measured against the specialized program. MAX_LIGHTS comes
-// from the generator (src/program-features.js), the one place the lab's light limit is set.
+// from the generator (src/shading/program-features.js), the one place the lab's light limit is set.
 
 #define LIGHT_AMBIENT 0
 #define LIGHT_POINT 1

@@ -1,6 +1,6 @@
 // The Phong reflection model (Angel & Shreiner, ch. 6): the one copy of the equation, included
 // (through lights.glsl) by every shading mode. Gouraud and flat evaluate it per vertex, Phong
-// per fragment. Its JavaScript twin, with the same names, is src/lighting.js.
+// per fragment. Its JavaScript twin, with the same names, is src/shading/lighting.js.
 //
 // Every vector here is in eye space: the camera is at the origin, so the view vector at a
 // surface point p is v = normalize(-p). The lecture mixes spaces (an object-space position

@@ -1,7 +1,7 @@
 // The model transform of a scene: M_model = T * Rz * Ry * Rx * S. A point is scaled first,
 // then rotated about x, then y, then z (degrees, right-handed), then translated. gl-matrix does
 // the products; the modelview is view * model, and normals use the inverse transpose of the
-// whole modelview (camera.js: normalMatrix), which is what makes a non-uniform scale correct.
+// whole modelview (src/camera/camera.js: normalMatrix), which is what makes a non-uniform scale correct.
 import { mat4 } from 'gl-matrix';
 
 const DEG = Math.PI / 180;

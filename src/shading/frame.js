@@ -1,12 +1,12 @@
 // One frame: every value a draw needs, computed once, as plain data. The GPU upload
-// (renderer.js: applyFrame), the JS reference (src/reference), the pixel probe (probe.js) and
-// the grader read the same frame, so they cannot drift apart:
+// (src/gpu/renderer.js), the JS reference (src/reference), the pixel probe
+// (src/reference/probe.js) and the grader read the same frame, so they cannot drift apart:
 //
 //   const frame = frameOf(scene, { width, height, mode, pitfalls, closed });
 //
 //   modelView, projection   Float32Array(16), column-major: what u_modelView / u_projection get
-//   normalMatrix            Float32Array(9): M^-T of the modelview's 3x3 (camera.js), or M's own
-//                           3x3 under the "normals by M" pitfall
+//   normalMatrix            Float32Array(9): M^-T of the modelview's 3x3
+//                           (src/camera/camera.js), or M's own 3x3 under the "normals by M" pitfall
 //   model, view             Float32Array(16): the model transform and the look-at matrix
 //                           (Float64Array in a frame made by createFrame(Float64Array))
 //   frontFace, cull         'ccw', or 'cw' under a mirroring model transform (a negative
