@@ -1,26 +1,8 @@
 // Crease splitting: give a welded mesh hard edges where its faces meet at a sharp angle (the
-// cube's edges, the teapot's rim), and keep it smooth elsewhere.
-//
-// Welding shares one vertex among all the faces at a point, so its vertex normal averages them
-// all: a cube corner gets the diagonal, and Gouraud and Phong shading round every edge off.
-// Here each vertex is split into one copy per "smooth fan": its faces, grouped so that two
-// faces sharing an edge at the vertex are in one group when their normals are at most
-// `angle` degrees apart. Each copy then averages only its own fan.
-//
-// O(F) expected, typed arrays only:
-//  1. unit face normals (float64);
-//  2. edges: every corner c = 3f + k starts the edge (cells[c], cells[next(c)]); an
-//     open-addressing hash table on the unordered pair finds the first corner of each edge;
-//  3. a union-find over corners: for an edge shared by faces f and g with n_f . n_g >=
-//     cos(angle), the corner of each of its two vertices in f joins the one in g (an edge with
-//     three or more faces compares each with the edge's first face);
-//  4. each corner group becomes a vertex: the first group found for vertex v keeps index v,
-//     each further group appends a copy of v's position.
-// Faces with no area (a zero normal) join nothing: their corners keep the original vertex.
-//
-// Returns { positions, cells, split, creases, origin }: `split` vertices were added,
-// `creases` edges (shared by two or more faces) were found sharp, and origin[w] is the input
-// vertex that output vertex w copies (the identity for the first V).
+// cube's edges, the teapot's rim), and keep it smooth elsewhere. Each vertex becomes one copy
+// per smooth fan of its faces (neighbours across an edge at most `angle` degrees apart), found
+// by a union-find over corners in O(F) expected time with typed arrays. Returns { positions,
+// cells, split, creases, origin }; the steps and the counts are in docs/meshes.md.
 import { faceNormals } from './normals.js';
 
 export const CREASE_ANGLE = 30;

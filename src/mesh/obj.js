@@ -1,37 +1,9 @@
 // A Wavefront OBJ reader for polygon meshes: text in, { positions, cells } out, indexed and
 // welded, every problem either an OBJError (the file is wrong: nothing is returned half-read)
-// or a warning (the file is odd but readable).
-//
-// Read: `v x y z [w | r g b]` (extra numbers ignored), `f` with every index form (v, v/vt,
-// v//vn, v/vt/vn), negative indices (counting back from the last element read so far),
-// polygons (fan-triangulated: v0 v1 v2, v0 v2 v3, ..., which is exact for planar convex
-// polygons; one warning counts the strongly non-planar ones and names the worst, a warning
-// names each concave one that the fan folds), `vt` (checked and counted, so their indices can
-// be checked), `vn` (kept: `fileNormals` below), `#` comments, blank lines, `\` at the end of a
-// line (continues the statement on the next line; a comment runs to the end of the continued
-// statement too), LF, CRLF and lone CR line ends. `g`, `o`, `s`,
-// `usemtl`, `mtllib` (and the other grouping and display statements) are accepted and ignored.
-// `l`, `p`, free-form geometry and unknown statements are ignored with one warning per keyword.
-//
-// Welded: faces index positions, not (position, uv, normal) triples, so vertices are shared
-// across uv seams and normal creases, and `v` lines that repeat a position exactly are merged
-// (`welded` counts them; opts.weld: false keeps the file's list, opts.tolerance welds closer
-// vertices, relative to the bounding-box diagonal as in weld.js). The file's normals ride
-// beside the cells, one per corner: fileNormals = { values (3 floats per `vn` line, as
-// written), corners (for each entry of `cells`, the 0-based `vn` it names) }, present only when
-// every face vertex names a normal. src/mesh/prepare.js splits the vertices whose corners name
-// different normals (a cube with one `vn` per face stays hard); computed normals ignore them.
-// A face vertex that names a `vn` the file never defines (tinyobjloader's
-// catmark_torus_creases0.obj: `f 1//1` and no `vn` at all) does not stop the reading: the file
-// has no usable normals, `normalsIssue` names the first such line (one warning, when the scene
-// asks for the file's normals), and normals are computed.
-//
-// Speed and safety: one left-to-right scan of the string with charCodeAt, no split, no regular
-// expression, numbers parsed in place (Clinger's fast path: a mantissa of at most 15 digits and
-// a power of ten up to 22 are exact doubles, so one multiplication or division rounds
-// correctly; anything else goes to Number() on the token, so every value equals Number()'s).
-// Output grows in typed arrays by doubling. Time is linear in the text; the warnings kept are
-// capped.
+// or a warning (the file is odd but readable). The file's normals ride beside the cells
+// (fileNormals); src/mesh/prepare.js decides what is drawn. One left-to-right scan with
+// charCodeAt, numbers parsed in place, linear time: what it reads, warns about and rejects,
+// and why it is written this way, are in docs/meshes.md ("OBJ").
 import { weld as weldMesh, weldMap } from './weld.js';
 
 /** Default largest text parseOBJ reads, in characters (64 MiB: about 2M triangles). */
@@ -296,8 +268,9 @@ function readFace(s, i, ctx) {
 
 /**
  * Parse OBJ text into { positions: Float32Array, cells: Uint32Array, fileNormals (null, or
- * { values: Float32Array, corners: Uint32Array } as above), normalsIssue (null, or { line,
- * reason }: why the file's normals cannot be used), warnings, warningCount, welded,
+ * { values: 3 floats per `vn` line as written, corners: for each entry of `cells` the 0-based
+ * `vn` it names }, present only when every face vertex names one), normalsIssue (null, or
+ * { line, reason }: why the file's normals cannot be used), warnings, warningCount, welded,
  * normalCount (the `vn` lines) }.
  * opts.source: a name for messages. opts.limit: the largest text read, in characters
  * (OBJ_SIZE_LIMIT). opts.weld: merge repeated positions (default true). opts.tolerance:
@@ -334,6 +307,8 @@ export function parseOBJ(text, { source = null, limit = OBJ_SIZE_LIMIT, weld = t
   };
 
   let i = s.charCodeAt(0) === 0xfeff ? 1 : 0; // a UTF-8 byte-order mark, decoded
+  // The parser's hot loop, one statement per turn, kept in one body: its growing arrays (P, C,
+  // N, CN) are locals the loop reassigns, which a split into functions would have to return.
   while (i < n) {
     let c = s.charCodeAt(i);
     if (c === 10 || c === 13) { i++; continue; } // a CRLF is two line ends here; the LF's line is empty

@@ -1,30 +1,8 @@
 // The Utah teapot at any tessellation, from Newell's 32 bicubic Bézier patches
-// (models/teapot-patches.json: public-domain data, its provenance in the file).
-//
-// Each patch is P(u, v) = sum_r sum_c B_r(v) B_c(u) K[4r + c] over its 4 x 4 control points K,
-// with the cubic Bernstein polynomials B_0..B_3 = (1-t)^3, 3t(1-t)^2, 3t^2(1-t), t^3. It is
-// sampled on an (n+1) x (n+1) grid of (u, v) and each grid square becomes two triangles,
-// counter-clockwise in (u, v): for every patch of this data set dP/du x dP/dv points out of the
-// pot, so the triangles face outward (the test checks the volume's sign).
-//
-// The patches meet along shared boundary control points, so neighbouring grids meet along the
-// same curve; they are welded (relative tolerance, weld.js), since the same boundary point
-// evaluated from either patch can differ in the last bits.
-//
-// Degenerate patches: the lid's four top patches and the four bottom patches have a whole row
-// of control points at one point (the knob's apex, the bottom's centre), so their v = 0 edge
-// is a single point and dP/du = 0 there: an analytic normal from the derivatives would be
-// 0 x dP/dv, undefined. Here no derivative is taken. Welding merges that row's n + 1 samples
-// into one vertex, which turns the row's n triangles that had an edge along it into
-// triangles with a repeated vertex; those are dropped, and so is any other triangle of exactly
-// zero area (`dropped` counts them). The apex then
-// sits at the tip of a fan of ordinary triangles, whose vertex normal is well defined (it points
-// straight up the axis, or down for the bottom, by symmetry), and vertexNormals never sees a
-// zero-area triangle from the teapot at all.
-//
-// Newell's data is z up; the mesh is y up (x, y, z) -> (x, z, -y), a rotation, so the
-// triangles keep their orientation. Units are the data's (the body's radius is 2, the pot
-// 3.15 tall); the app fits models into the unit sphere.
+// (models/teapot-patches.json: public-domain data, its provenance in the file). Each patch is
+// sampled on an (n+1) x (n+1) grid of its Bernstein form, two outward triangles per square,
+// turned y up and welded; the degenerate rows at the knob's apex and the bottom's centre leave
+// zero-area triangles, which are dropped. Why, and what is tested: docs/meshes.md ("The teapot").
 import TEAPOT from '../../models/teapot-patches.json' with { type: 'json' };
 import { weldMap, WELD_TOLERANCE } from './weld.js';
 

@@ -1,21 +1,8 @@
 // The textbook's sphere (Angel & Shreiner, Interactive Computer Graphics, ch. 6: the shaded
 // sphere demos): a regular tetrahedron inscribed in the unit sphere, each face cut into four
 // at its edge midpoints, `subdivisions` times, every new midpoint pushed out to the sphere.
-//
-// Built as the book builds it: the same four corners (one at -z, three at z = 1/3), the same
-// four faces in the same order, each face cut into (a, ab, ac), (ab, b, bc), (bc, c, ac),
-// (ab, bc, ac) depth first, so the triangles come out in the book's order. Two differences,
-// both on purpose:
-//  - the corners are exact (0, 2 sqrt 2 / 3, 1 / 3), ..., where the book prints 6 digits
-//    (0.942809, ...), so every vertex is on the unit sphere to float32 rounding;
-//  - it is indexed and welded (each edge's midpoint is made once and shared by the two faces
-//    at that edge, where the book repeats it per triangle), and counter-clockwise from outside.
-//    The book's faces are clockwise from outside (signed volume < 0): its demos draw without
-//    culling, so it never shows; here it would draw the sphere inside-out.
-// Its true normal is p / |p| (analytic.js), but it is a sphere only in the limit: the flat
-// triangles are up to (1 - cos) of the radius inside it, so the ray-cast sphere is no reference
-// for it (raycast.js leaves it out).
-//
+// Built in the book's order, but with exact corners, indexed, welded and counter-clockwise
+// from outside (docs/meshes.md, "The textbook's sphere", says why).
 // subdivisions N: 4 * 4^N triangles, 2 + 2 * 4^N vertices (Euler: V - E + F = 2).
 
 /** The largest `subdivisions` accepted: 4 * 4^9 = 1,048,576 triangles. */

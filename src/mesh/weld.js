@@ -1,25 +1,8 @@
 // Welding: merge vertices that are at the same place, so faces that meet at a seam share
-// vertices and their vertex normals are averaged across it.
-//
-// "The same place" is within `tolerance` times the bounding-box diagonal, never an absolute
-// distance: a model in millimetres and the same model in metres weld alike. The default, 1e-6,
-// is about 8 float32 steps at the box's far corner: it catches the rounding of seams computed
-// twice (the teapot's patches evaluated from either side) without joining real detail.
-// tolerance 0 merges only equal positions (equal as float32 values: 0 and -0 are equal).
-//
-// Both run in O(V) expected time with typed arrays and no allocation per vertex:
-//  - exact: an open-addressing hash table over the float32 bit patterns;
-//  - with tolerance h: a grid of cells 2h wide. A vertex within h of p lies in one of the 8
-//    cells of the 2 x 2 x 2 block nearest p (p's own cell and, on each axis, the neighbour on
-//    the side of the half p is in), so 8 look-ups suffice. The first vertex of a cluster is its
-//    representative; later ones join the nearest representative within h, or found a new one.
-//    Representatives are more than h apart, so a cell holds a bounded few: linear time.
-// Vertices with a non-finite coordinate (NaN, infinity) are never merged (and never hashed, so
-// a file full of them cannot make the table degenerate into a list).
-//
-// Returns { positions, cells, welded, collapsed }: `welded` vertices were merged away, and
-// `collapsed` triangles now repeat a vertex (zero area; kept unless dropCollapsed, so the
-// triangle count stays what it was).
+// vertices and their vertex normals are averaged across it. "The same place" is within
+// `tolerance` times the bounding-box diagonal (default 1e-6), never an absolute distance.
+// O(V) expected with typed arrays: a hash of float32 bit patterns when exact, a grid of cells
+// 2h wide with a tolerance h. Why these choices: docs/meshes.md ("Welding").
 import { boundingDiagonal } from './bounds.js';
 
 export const WELD_TOLERANCE = 1e-6;

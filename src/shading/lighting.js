@@ -19,8 +19,8 @@
  * shininess 10, the presets' exponents) by repeated squaring; any other y is Math.pow's. Each
  * squaring doubles the relative error it is given, so the result is within about y ulps of
  * the exact power: at most 1.5e-14 of it at y = 128, eleven orders below one 8-bit step
- * (tests/shading/lighting.test.js holds it against exact BigInt powers). About 5 times faster than
- * Math.pow, which was 40% of a Phong fragment in the reference.
+ * (tests/shading/lighting.test.js holds it against exact BigInt powers). Why not Math.pow:
+ * docs/lighting.md, "The JavaScript twin's pow".
  */
 export const POW_BY_SQUARING_MAX = 128;
 function pow64(x, y) {
