@@ -1,5 +1,6 @@
 // The JS twin of the GLSL equation against values worked out by hand from the lecture.
 import { describe, it, expect } from 'vitest';
+import fs from 'node:fs';
 import { attenuation, halfway, phongReflection, pointLightReflection, lighting, incidence } from '../../src/index.js';
 import { FLOAT64, POW_BY_SQUARING_MAX } from '../../src/shading/lighting.js';
 import { rng } from '../helpers/rng.js';
@@ -174,6 +175,13 @@ describe('the guards the shaders have too', () => {
     const out = lighting([], [L], m, [0, 0, 0], [0, 0, 1], [0, 0, 1]);
     expect(out.every(Number.isFinite)).toBe(true);
     expect(out[0]).toBe(0.5 * 1e4); // i = n: cos theta = 1, times the cap
+  });
+
+  it('caps at the GLSL\'s own MAX_ATTENUATION (shaders/phong-reflection.glsl)', () => {
+    const glsl = fs.readFileSync(new URL('../../shaders/phong-reflection.glsl', import.meta.url), 'utf8');
+    const cap = Number(/^#define MAX_ATTENUATION (\S+)$/m.exec(glsl)[1]);
+    expect(cap).toBeGreaterThan(1);
+    expect(attenuation([0, 0, 1], 0)).toBe(cap);
   });
 });
 
