@@ -1,26 +1,6 @@
 // An exercise's description (exercises/<id>/exercise.json), checked and completed in pure code:
 // the batch grader reads it from disk, the page from its bundle, and both get the same object.
 // A bad field stops with a message that names it, as the scene reader's do.
-//
-// {
-//   "title": "The diffuse term",            shown to the student
-//   "order": 1,                             lecture order (--list sorts by it)
-//   "lecture": "Phong Reflection Model: Diffuse Reflection",   the section it practises
-//   "kind": "glsl" | "js",
-//   "files": ["phong-reflection.glsl"],     what the student writes: the lab's shaders/<file> or src/<file>
-//   "region": "diffuse",                    the region of those files the student writes (default: the id)
-//   "task": "...",                          what to write, in a few sentences
-//   "hints": ["...", { "text": "...", "mistakes": ["id"], "where": ["rim"], "unwritten": true }],
-//   "points": 10,                           split evenly over the scenes (or cases)
-//   "partialCredit": true,                  a failing scene earns its progress from the starter (src/grade/core/grade-images.js)
-//   "tolerance": { "pixel": 3, ... },       see src/grade/core/grade-images.js (GLSL) or values.js (JS)
-//   GLSL: "scenes": [{ "name", "why", "scene": { a scene file's JSON }, "width", "height" }]
-//   JS:   "function": { "name": "faceNormals", "args": "mesh" | "camera", "item": 3, "per": "triangle" },
-//         "cases": [{ "name", "why", ...see cases.js }]
-//   "mistakes": [{ "id", "name", "slide", "explain", and "pitfall": "noMax" (a pitfall program of the
-//                  renderer) and/or "variant": { "file": "mistakes/x.glsl" } (that region's body) }]
-// }
-// Beside it, stub/<file> holds the starter's body of the region (exerciseTexts below).
 import { readScene } from '../../scene/scene.js';
 import { PITFALL_NAMES } from '../../shading/program-features.js';
 import { findRegions, replaceRegion, withLabRegions } from './regions.js';
@@ -42,23 +22,51 @@ function suggest(key, allowed) {
   return allowed.find((a) => a.toLowerCase() === k || a.toLowerCase().startsWith(k.slice(0, 4))) ?? null;
 }
 
+// The checks every part of the reader shares: `fail` throws the error naming the field, `text`
+// returns a non-empty string (or '' where optional).
+function checker(source) {
+  const fail = (field, message) => { throw new ExerciseError(source, field, message); };
+  const text = (v, field, optional = false) => {
+    if (v === undefined && optional) return '';
+    if (typeof v !== 'string' || !v.trim()) fail(field, 'expected a non-empty string');
+    return v;
+  };
+  return { source, fail, text };
+}
+
+// exercise.json, as readExercise reads it:
+// {
+//   "title": "The diffuse term",            shown to the student
+//   "order": 1,                             lecture order (--list sorts by it)
+//   "lecture": "Phong Reflection Model: Diffuse Reflection",   the section it practises
+//   "kind": "glsl" | "js",
+//   "files": ["phong-reflection.glsl"],     what the student writes: the lab's shaders/<file> or src/<file>
+//   "region": "diffuse",                    the region of those files the student writes (default: the id)
+//   "task": "...",                          what to write, in a few sentences
+//   "hints": ["...", { "text": "...", "mistakes": ["id"], "where": ["rim"], "unwritten": true }],
+//   "points": 10,                           split evenly over the scenes (or cases)
+//   "partialCredit": true,                  a failing scene earns its progress from the starter (src/grade/core/grade-images.js)
+//   "tolerance": { "pixel": 3, ... },       see src/grade/core/grade-images.js (GLSL) or values.js (JS)
+//   GLSL: "scenes": [{ "name", "why", "scene": { a scene file's JSON }, "width", "height" }]
+//   JS:   "function": { "name": "faceNormals", "args": "mesh" | "camera", "item": 3, "per": "triangle" },
+//         "cases": [{ "name", "why", ...see cases.js }]
+//   "mistakes": [{ "id", "name", "slide", "explain", and "pitfall": "noMax" (a pitfall program of the
+//                  renderer) and/or "variant": { "file": "mistakes/x.glsl" } (that region's body) }]
+// }
+// Beside it, stub/<file> holds the starter's body of the region (exerciseTexts below).
 /**
  * Check and complete an exercise.json object. `id` is its folder's name. Returns a new object
  * { id, title, order, lecture, kind, files, task, hints, hintFor, points, partialCredit, tolerance,
  *   scenes | (fn, cases), mistakes }.
  */
 export function readExercise(raw, { id, source = `exercises/${id}/exercise.json` } = {}) {
-  const fail = (field, message) => { throw new ExerciseError(source, field, message); };
+  const c = checker(source);
+  const { fail, text } = c;
   if (!ID.test(id ?? '')) fail(null, `the folder name "${id}" is not an exercise id (lower-case letters, digits and -)`);
   if (raw === null || typeof raw !== 'object' || Array.isArray(raw)) fail(null, 'expected a JSON object');
   for (const key of Object.keys(raw)) {
     if (!KEYS.includes(key)) { const s = suggest(key, KEYS); fail(key, `unknown key${s ? ` (did you mean "${s}"?)` : ''}; allowed: ${KEYS.join(', ')}`); }
   }
-  const text = (v, field, optional = false) => {
-    if (v === undefined && optional) return '';
-    if (typeof v !== 'string' || !v.trim()) fail(field, 'expected a non-empty string');
-    return v;
-  };
   const kind = raw.kind;
   if (kind !== 'glsl' && kind !== 'js') fail('kind', `expected "glsl" or "js", got ${JSON.stringify(kind)}`);
   if (!Array.isArray(raw.files) || raw.files.length === 0) fail('files', 'expected a list of the file names the student writes');
@@ -78,10 +86,34 @@ export function readExercise(raw, { id, source = `exercises/${id}/exercise.json`
   }
   const region = raw.region === undefined ? id : raw.region;
   if (typeof region !== 'string' || !ID.test(region)) fail('region', `expected the id of a region of the lab's files (lower-case letters, digits and -), got ${JSON.stringify(raw.region)}`);
-  // A hint is its text, or { text, mistakes, where, unwritten, blank }: shown with a failing
-  // verdict whose answer is nearest one of `mistakes`, wrong mostly `where` (silhouette, rim,
-  // interior), still the starter's (`unwritten`), or one that gives nothing (`blank`: the region
-  // at 0, src/grade/core/grade.js blankFiles); a plain hint is shown when no linked one fits.
+  const { hints, hintFor } = readHints(raw, c);
+
+  const out = {
+    id,
+    title: text(raw.title, 'title'),
+    order,
+    lecture: text(raw.lecture, 'lecture'),
+    kind,
+    files: [...raw.files],
+    region,
+    task: text(raw.task, 'task'),
+    hints,
+    hintFor,
+    points,
+    partialCredit: raw.partialCredit === undefined ? true : Boolean(raw.partialCredit),
+    tolerance: { ...tolerance },
+  };
+  if (kind === 'glsl') out.scenes = readScenes(raw.scenes, c);
+  else Object.assign(out, readFunction(raw, c));
+  out.mistakes = readMistakes(raw.mistakes ?? [], kind, out.files, c);
+  return out;
+}
+
+// A hint is its text, or { text, mistakes, where, unwritten, blank }: shown with a failing
+// verdict whose answer is nearest one of `mistakes`, wrong mostly `where` (silhouette, rim,
+// interior), still the starter's (`unwritten`), or one that gives nothing (`blank`: the region
+// at 0, src/grade/core/grade.js blankFiles); a plain hint is shown when no linked one fits.
+function readHints(raw, { fail, text }) {
   const rawHints = raw.hints ?? [];
   if (!Array.isArray(rawHints)) fail('hints', 'expected a list of hints (strings, or { "text", "mistakes", "where", "unwritten", "blank" })');
   const mistakeIds = Array.isArray(raw.mistakes) ? raw.mistakes.map((m) => m?.id) : [];
@@ -108,72 +140,62 @@ export function readExercise(raw, { id, source = `exercises/${id}/exercise.json`
     }
     return out;
   });
-  const hints = rawHints.map((h) => (typeof h === 'string' ? h : h.text));
+  return { hints: rawHints.map((h) => (typeof h === 'string' ? h : h.text)), hintFor };
+}
 
-  const out = {
-    id,
-    title: text(raw.title, 'title'),
-    order,
-    lecture: text(raw.lecture, 'lecture'),
-    kind,
-    files: [...raw.files],
-    region,
-    task: text(raw.task, 'task'),
-    hints,
-    hintFor,
-    points,
-    partialCredit: raw.partialCredit === undefined ? true : Boolean(raw.partialCredit),
-    tolerance: { ...tolerance },
-  };
+// A GLSL exercise's scenes, each read by the scene reader and named once.
+function readScenes(scenes, { source, fail, text }) {
+  if (!Array.isArray(scenes) || scenes.length < 1) fail('scenes', 'expected a list of the scenes the exercise is graded on');
+  const names = new Set();
+  return scenes.map((s, k) => {
+    const f = `scenes[${k}]`;
+    if (s === null || typeof s !== 'object') fail(f, 'expected an object');
+    for (const key of Object.keys(s)) if (!['name', 'why', 'scene', 'width', 'height'].includes(key)) fail(`${f}.${key}`, 'unknown key; allowed: name, why, scene, width, height');
+    const name = text(s.name, `${f}.name`);
+    if (names.has(name)) fail(`${f}.name`, `"${name}" is used twice`);
+    names.add(name);
+    let scene;
+    try {
+      scene = readScene(s.scene, { source: `${source}: ${f}.scene` });
+    } catch (err) {
+      throw new ExerciseError(source, `${f}.scene`, err.reason ? `${err.field}: ${err.reason}` : err.message);
+    }
+    if (scene.mesh.obj) fail(`${f}.scene.mesh`, 'exercise scenes use the lab\'s shapes (sphere, cube, torus, ellipsoid, teapot), not OBJ files');
+    const size = (v, field) => {
+      if (v === undefined) return 96;
+      if (!Number.isInteger(v) || v < 8 || v > 1024) fail(field, `expected an integer from 8 to 1024, got ${JSON.stringify(v)}`);
+      return v;
+    };
+    return { name, why: text(s.why, `${f}.why`, true), scene, width: size(s.width, `${f}.width`), height: size(s.height, `${f}.height`) };
+  });
+}
 
-  if (kind === 'glsl') {
-    if (!Array.isArray(raw.scenes) || raw.scenes.length < 1) fail('scenes', 'expected a list of the scenes the exercise is graded on');
-    const names = new Set();
-    out.scenes = raw.scenes.map((s, k) => {
-      const f = `scenes[${k}]`;
-      if (s === null || typeof s !== 'object') fail(f, 'expected an object');
-      for (const key of Object.keys(s)) if (!['name', 'why', 'scene', 'width', 'height'].includes(key)) fail(`${f}.${key}`, 'unknown key; allowed: name, why, scene, width, height');
-      const name = text(s.name, `${f}.name`);
-      if (names.has(name)) fail(`${f}.name`, `"${name}" is used twice`);
-      names.add(name);
-      let scene;
-      try {
-        scene = readScene(s.scene, { source: `${source}: ${f}.scene` });
-      } catch (err) {
-        throw new ExerciseError(source, `${f}.scene`, err.reason ? `${err.field}: ${err.reason}` : err.message);
-      }
-      if (scene.mesh.obj) fail(`${f}.scene.mesh`, 'exercise scenes use the lab\'s shapes (sphere, cube, torus, ellipsoid, teapot), not OBJ files');
-      const size = (v, field) => {
-        if (v === undefined) return 96;
-        if (!Number.isInteger(v) || v < 8 || v > 1024) fail(field, `expected an integer from 8 to 1024, got ${JSON.stringify(v)}`);
-        return v;
-      };
-      return { name, why: text(s.why, `${f}.why`, true), scene, width: size(s.width, `${f}.width`), height: size(s.height, `${f}.height`) };
-    });
-  } else {
-    const fn = raw.function;
-    if (!fn || typeof fn !== 'object') fail('function', 'expected { "name", "args": "mesh" | "camera", "item", "per" }');
-    if (typeof fn.name !== 'string' || !/^[A-Za-z_$][\w$]*$/.test(fn.name)) fail('function.name', 'expected the exported function\'s name');
-    if (!['mesh', 'camera'].includes(fn.args)) fail('function.args', `expected "mesh" (called with positions, cells) or "camera" (eye, at, up), got ${JSON.stringify(fn.args)}`);
-    if (!Number.isInteger(fn.item) || fn.item < 1) fail('function.item', 'expected how many numbers make one result (3 for a normal, 16 for a matrix)');
-    out.fn = { name: fn.name, args: fn.args, item: fn.item, per: typeof fn.per === 'string' ? fn.per : 'result' };
-    if (!Array.isArray(raw.cases) || raw.cases.length < 1) fail('cases', 'expected a list of cases');
-    const names = new Set();
-    out.cases = raw.cases.map((c, k) => {
-      const f = `cases[${k}]`;
-      if (c === null || typeof c !== 'object') fail(f, 'expected an object');
-      const name = text(c.name, `${f}.name`);
-      if (names.has(name)) fail(`${f}.name`, `"${name}" is used twice`);
-      names.add(name);
-      if (c.expect !== undefined && c.expect !== 'throws') fail(`${f}.expect`, 'the only expectation to write down is "throws"');
-      return { ...c, why: c.why ?? '' };
-    });
-  }
+// A JS exercise's function and cases: { fn, cases }.
+function readFunction(raw, { fail, text }) {
+  const fn = raw.function;
+  if (!fn || typeof fn !== 'object') fail('function', 'expected { "name", "args": "mesh" | "camera", "item", "per" }');
+  if (typeof fn.name !== 'string' || !/^[A-Za-z_$][\w$]*$/.test(fn.name)) fail('function.name', 'expected the exported function\'s name');
+  if (!['mesh', 'camera'].includes(fn.args)) fail('function.args', `expected "mesh" (called with positions, cells) or "camera" (eye, at, up), got ${JSON.stringify(fn.args)}`);
+  if (!Number.isInteger(fn.item) || fn.item < 1) fail('function.item', 'expected how many numbers make one result (3 for a normal, 16 for a matrix)');
+  if (!Array.isArray(raw.cases) || raw.cases.length < 1) fail('cases', 'expected a list of cases');
+  const names = new Set();
+  const cases = raw.cases.map((c, k) => {
+    const f = `cases[${k}]`;
+    if (c === null || typeof c !== 'object') fail(f, 'expected an object');
+    const name = text(c.name, `${f}.name`);
+    if (names.has(name)) fail(`${f}.name`, `"${name}" is used twice`);
+    names.add(name);
+    if (c.expect !== undefined && c.expect !== 'throws') fail(`${f}.expect`, 'the only expectation to write down is "throws"');
+    return { ...c, why: c.why ?? '' };
+  });
+  return { fn: { name: fn.name, args: fn.args, item: fn.item, per: typeof fn.per === 'string' ? fn.per : 'result' }, cases };
+}
 
-  const mistakes = raw.mistakes ?? [];
-  if (!Array.isArray(mistakes)) fail('mistakes', 'expected a list');
+// The known mistakes, each drawn by a pitfall program (GLSL) and/or a variant of the region.
+function readMistakes(raw, kind, files, { fail, text }) {
+  if (!Array.isArray(raw)) fail('mistakes', 'expected a list');
   const ids = new Set();
-  out.mistakes = mistakes.map((m, k) => {
+  return raw.map((m, k) => {
     const f = `mistakes[${k}]`;
     if (m === null || typeof m !== 'object') fail(f, 'expected an object');
     for (const key of Object.keys(m)) if (!['id', 'name', 'slide', 'explain', 'pitfall', 'variant'].includes(key)) fail(`${f}.${key}`, 'unknown key; allowed: id, name, slide, explain, pitfall, variant');
@@ -187,14 +209,13 @@ export function readExercise(raw, { id, source = `exercises/${id}/exercise.json`
     if (m.variant !== undefined) {
       if (typeof m.variant !== 'object' || Array.isArray(m.variant) || !Object.keys(m.variant).length) fail(`${f}.variant`, 'expected { "<file the student writes>": "mistakes/<file>" }');
       for (const [file, body] of Object.entries(m.variant)) {
-        if (!out.files.includes(file)) fail(`${f}.variant`, `"${file}" is not one of the exercise's files (${out.files.join(', ')})`);
+        if (!files.includes(file)) fail(`${f}.variant`, `"${file}" is not one of the exercise's files (${files.join(', ')})`);
         if (typeof body !== 'string' || !/^mistakes\/[A-Za-z0-9._-]+$/.test(body)) fail(`${f}.variant.${file}`, 'expected a path "mistakes/<file>"');
       }
     }
     if (m.pitfall === undefined && m.variant === undefined) fail(f, 'a mistake needs a "pitfall" or a "variant" that draws it');
     return { id: m.id, name: text(m.name, `${f}.name`), slide: text(m.slide, `${f}.slide`, true), explain: text(m.explain, `${f}.explain`, true), pitfall: m.pitfall ?? null, variant: m.variant ? { ...m.variant } : null };
   });
-  return out;
 }
 
 /** Points of each scene (or case): the exercise's points split evenly, in hundredths. */
