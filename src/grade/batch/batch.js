@@ -26,7 +26,7 @@ const hash = (x) => createHash('sha256').update(JSON.stringify(x)).digest('hex')
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..', '..');
 /** Where the references are kept between runs (a Gradescope image can carry them warm). */
-export const CACHE_DIR = path.join(ROOT, 'node_modules', '.cache', 'shading-lab-grade');
+const CACHE_DIR = path.join(ROOT, 'node_modules', '.cache', 'shading-lab-grade');
 const CACHE_FORMAT = 2;
 
 // Everything the lab draws with: its shaders and its code (the app's aside). A reference kept on

@@ -1,35 +1,13 @@
 // The grading rule for pictures, in pure code (no gl, no Node): the batch grader and the page
-// make the same call.
-//
-//   gradeImages(student, reference, mistakes, { tolerance }) -> verdict
-//
-// Images are { width, height, data } with RGBA bytes, row 0 at the top (src/gpu/pixels.js). The
-// reference has `coverage` (1 where the surface is); the student's image may have `coverage`
-// too (the Node runner draws it over two backgrounds: a pixel that changes with the background
-// was not drawn) and `nonFinite` (pixels whose colour was NaN or infinite before it became 8
-// bits, read from a float render target) with `firstNonFinite` [x, y].
-//
-// The rule. Δ of a pixel is the largest |student - reference| over R, G, B in 8-bit units
-// (src/reference/errors.js: pixelDelta). A pixel of the surface is *wrong* when Δ exceeds
-// tolerance.pixel, or when one image covers it and the other does not. The surface is split
-// as errors.js splits it: the silhouette (the reference's one-pixel outline, and any pixel
-// only one image covers) and the interior (the rest). A scene passes when at most
-// tolerance.interior of the interior pixels and tolerance.silhouette of the silhouette pixels
-// are wrong; a passing scene scores 1. A failing one scores the progress from the starter
-// (options.starter, the picture the untouched starter draws): of the pixels the starter gets
-// wrong, the share the student gets right, less the pixels the student gets wrong that the
-// starter had right, floored to hundredths and held in [0, 0.99] (0 with partialCredit false);
-// without a starter, as from one that gets every pixel wrong. NaN or infinite output scores 0.
-// The verdict says whether the picture is the starter's (asStarter) or options.blank's (asBlank:
-// the starter's stub with its numbers at 0, the region contributing nothing) within tolerance.match.
-//
-// A mistake is { id, name, slide, explain, image }: the picture a known mistake draws (the
-// lab's pitfall programs, or a mistake variant of the solution). A failing student image that
-// is within tolerance.match of a mistake's image is diagnosed as that mistake.
+// make the same call, gradeImages(student, reference, mistakes, { tolerance }) -> verdict. The
+// rule (wrong pixels, silhouette and interior, progress from the starter, a mistake named when
+// the picture is within tolerance.match of its) is written out in docs/exercises.md, "The
+// grading rule". Images are { width, height, data } RGBA bytes, row 0 at the top
+// (src/gpu/pixels.js), with `coverage`, `nonFinite` and `firstNonFinite` where drawn.
 import { pixelDelta, silhouetteMask } from '../../reference/errors.js';
 import { withDiagnosis, progressScore } from './diagnosis.js';
 
-export const DEFAULT_TOLERANCE = Object.freeze({
+const DEFAULT_TOLERANCE = Object.freeze({
   pixel: 3,          // 8-bit levels a pixel may be off: float rounding, operation order, interpolation
   neighbourhood: 1,  // 1: or off by more, but within `pixel` of a value the reference takes half a pixel away
   interior: 0.005,   // fraction of the interior that may be wrong
@@ -40,7 +18,7 @@ export const DEFAULT_TOLERANCE = Object.freeze({
 });
 
 /** The tolerance with `t`'s fields over the defaults (match merged too). */
-export function toleranceOf(t = {}) {
+function toleranceOf(t = {}) {
   return { ...DEFAULT_TOLERANCE, ...t, match: { ...DEFAULT_TOLERANCE.match, ...(t.match ?? {}) } };
 }
 

@@ -13,7 +13,7 @@
 
 import { withDiagnosis, progressScore } from './diagnosis.js';
 
-export const DEFAULT_VALUE_TOLERANCE = Object.freeze({ abs: 1e-5, rel: 1e-5, items: 0 });
+const DEFAULT_VALUE_TOLERANCE = Object.freeze({ abs: 1e-5, rel: 1e-5, items: 0 });
 
 const close = (a, b, t) => (Number.isNaN(b) ? Number.isNaN(a) : Math.abs(a - b) <= t.abs + t.rel * Math.abs(b));
 

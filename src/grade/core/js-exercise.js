@@ -9,7 +9,7 @@ import { outcomeOf } from './outcome.js';
 import { gradeValues, sameValues } from './grade-values.js';
 
 /** The lab's own implementations: what a JS exercise's results are held against. */
-export const LAB_FUNCTIONS = Object.freeze({ faceNormals, vertexNormals, lookAtInverse });
+const LAB_FUNCTIONS = Object.freeze({ faceNormals, vertexNormals, lookAtInverse });
 
 /** The most bytes a submitted JavaScript file may have. */
 export const JS_SIZE_LIMIT = 256 * 1024;
@@ -22,7 +22,7 @@ export function concatOutcomes(outcomes) {
 }
 
 /** How a verdict names item k of a case: "camera 3 (eye (...), at (...), up (...))" or "face 3". */
-export function labelOf(ex, spec) {
+function labelOf(ex, spec) {
   const per = ex.fn.per;
   if (ex.fn.args === 'camera') {
     const calls = caseCalls(spec, { args: 'camera' }).calls;

@@ -1,24 +1,15 @@
-// A student's JavaScript in a real isolate: QuickJS compiled to WebAssembly (quickjs-emscripten),
-// the same engine in the batch's sandbox thread (src/grade/batch/js-child.js) and in the page's
-// worker (src/grade/page/js-worker.js). Inside there is the language and nothing else: no process,
-// require, import of anything, file system, network, timers or host objects; a `console` whose
-// methods print nothing, so a debugging line costs no marks. A fresh runtime per run, with a
-// memory cap and a deadline that QuickJS's interrupt handler enforces (an uncatchable stop).
-// Each run has a WebAssembly instance and linear memory of its own, dropped when it ends: no
-// two students' code ever shares a heap, and the memory's maximum caps what QuickJS's own limit
-// does not count (typed arrays' bytes).
-//
-// Results cross only as numbers the grader reads itself: a harness, evaluated in the isolate
-// before the student's code, keeps the intrinsics it needs (so later changes to globals and
-// prototypes do not reach it), calls the student's function and copies each number it returned
-// into a Float64Array; the host reads that buffer's bytes from the WebAssembly memory. NaN stays
-// NaN, and no toJSON, Number.isFinite or Array.prototype of the student's is ever called by us.
+// A student's JavaScript in a real isolate: QuickJS compiled to WebAssembly, the same engine in
+// the batch's sandbox thread (src/grade/batch/js-child.js) and the page's worker
+// (src/grade/page/js-worker.js); a fresh runtime and memory per run, a memory cap and a deadline
+// (docs/exercises.md, "Untrusted submissions"). Results cross only as numbers the host reads
+// from a Float64Array in the isolate's memory: no toJSON, Number.isFinite or prototype of the
+// student's is ever called by us.
 //
 //   await runIsolated(wasmModule, { file: source }, [{ file, name, args }], { timeoutMs, memoryMb })
 //     -> { outcomes: [outcome | null per call], failure: null | { kind, message, call, loading } }
 //
-// An outcome is { values } | { type } | { error, code?, structural? } (src/grade/core/grade-values.js).
-// `failure` is a run that stopped: 'timeout', 'memory' or 'crash', in call `call` (null: while
+// An outcome is { values } | { type } | { error, code?, structural? } (src/grade/core/grade-values.js);
+// `failure` is a run that stopped ('timeout', 'memory', 'crash') in call `call` (null: while
 // loading module `loading`); the calls from there on have no outcome.
 import { newQuickJSWASMModuleFromVariant, newVariant } from 'quickjs-emscripten-core';
 import RELEASE_SYNC from '@jitl/quickjs-wasmfile-release-sync';

@@ -14,7 +14,7 @@ const STARTUP_MS = 15_000;
  * Run `modules` ({ file: text }) on `calls` in a fresh worker. Resolves { outcomes (per call,
  * undefined where it did not run), failure: null | { kind, message, call } }.
  */
-export function runInWorker(modules, calls, { limitMs = 2000 } = {}) {
+function runInWorker(modules, calls, { limitMs = 2000 } = {}) {
   return new Promise((resolve) => {
     const worker = new Worker(new URL('./js-worker.js', import.meta.url), { type: 'module' });
     const nonce = `${Math.random().toString(36).slice(2)}${Date.now().toString(36)}`;

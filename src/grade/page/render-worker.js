@@ -1,33 +1,9 @@
-// The Practice page's GPU worker: draws programs made of shader files (a student's, the lab's,
-// a known mistake's) on an exercise's scenes, in a WebGL context of its own on an
-// OffscreenCanvas, and sends the pictures back. It judges nothing (the page grades with
-// src/grade, the pure core, as the batch does) — the same job as src/grade/batch/glsl-worker.js, in a
-// browser.
-//
-// A student's shader is a stranger's code, and a WebGL draw cannot be interrupted: a loop of
-// 10^7 iterations per pixel keeps the browser's GPU process busy for minutes (measured: 130 s
-// for one 64x64 draw on SwiftShader), and terminating this worker does not stop a draw already
-// submitted. So a draw is never submitted blind: each scene is first drawn in growing pieces
-// (one triangle on one pixel, a few triangles, the whole mesh on 2x2, 6x6, 16x16 pixels), each
-// piece read back (which waits for it), and the next piece is drawn only while the time the
-// last one took, scaled by how much more work the next one is, fits in the time left. A program
-// that would run past the limit is stopped after a piece that took about as long as the limit
-// allows, and answers { error: { kind: 'timeout' } }. The page still terminates this worker when
-// it does not answer in time (a compile that hangs, or a shader whose cost the pieces misjudge:
-// one that is slow only where gl_FragCoord is large, say; its last draw then keeps the GPU
-// process busy until it ends, while the page itself stays responsive).
-//
-// Pictures are drawn into a float render target, so a colour that is NaN or infinite before it
-// becomes 8 bits can be seen and named (src/gpu/float-target.js, the batch's worker's too).
-//
-// The files arrive as the student wrote them and are made plain, checked and tagged here
-// (src/grade/core/glsl-text.js prepareFiles), off the page's main thread, as in the batch's worker.
-//
-// Protocol: in { id, files, scenes: [{ scene, width, height, mode, pitfalls, coverage }],
-// limitMs }; out { id, images: [{ width, height, data, nonFinite, firstNonFinite, coverage?,
-// background? }], ms } or { id, error: { kind: 'rejected' (file, line, message) | 'compile'
-// (stage, file, log, source, lineOffset, names) | 'preprocess' | 'timeout' | 'draw' |
-// 'context', ... } }. On start: { ready: true } or { ready: false, error }.
+// The Practice page's GPU worker: draws programs made of shader files (a student's, the lab's, a
+// known mistake's) on an exercise's scenes in a WebGL context of its own (OffscreenCanvas), into
+// float targets so NaN output can be named, and sends the pictures back; the page grades them
+// with the pure core, as the batch does with src/grade/batch/glsl-worker.js. A WebGL draw cannot
+// be interrupted, so each scene is drawn first in growing pieces and whole only while the time
+// so far says it fits the limit (docs/exercises.md, "What a student sees").
 import { createRenderer } from '../../gpu/renderer.js';
 import { SHADER_FILES } from '../../gpu/shaders.js';
 import { prepareFiles } from '../core/glsl-text.js';
@@ -70,7 +46,12 @@ function timedDraw(renderer, gpu, scene, opts) {
 class TimeLimit extends Error {}
 
 /**
- * Draw `scene` at full size only when the pieces say it fits in the time left (see the top).
+ * Draw `scene` at full size only when the pieces say it fits in the time left. Each piece (one
+ * triangle on one pixel, a few triangles, the whole mesh on 2x2, 6x6, 16x16 pixels) is read back,
+ * which waits for it, and the next is drawn only while the last one's time, scaled by how much
+ * more work the next is, fits: terminating a worker does not stop a draw already submitted, so
+ * none is submitted blind. The page still terminates a worker that does not answer in time (a
+ * compile that hangs, or a cost the pieces misjudge, slow only where gl_FragCoord is large).
  * `budget` is { deadline } (performance.now() ms), shared by a job's scenes.
  */
 function guardedDraw(renderer, m, scene, opts, budget) {
@@ -133,6 +114,11 @@ async function run(job) {
   }
 }
 
+// In { id, files (as the student wrote them: made plain, checked and tagged here by prepareFiles),
+// scenes: [{ scene, width, height, mode, pitfalls, coverage }], limitMs }; out { id, images:
+// [{ width, height, data, nonFinite, firstNonFinite, coverage?, background? }], ms } or { id,
+// error: { kind: 'rejected' | 'compile' | 'preprocess' | 'timeout' | 'draw' | 'context', ... } }.
+// On start: { ready: true } or { ready: false, error }.
 self.onmessage = async ({ data: job }) => {
   const result = await run(job);
   const transfer = result.images ? result.images.flatMap((i) => [i.data.buffer, ...(i.coverage ? [i.coverage.buffer] : [])]) : [];
