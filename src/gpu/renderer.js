@@ -1,7 +1,7 @@
 // The renderer: one WebGLRenderingContext (a browser canvas or headless-gl), buffers uploaded
 // once per mesh, programs generated per (mode, scene features) and cached, and a draw that
-// uploads one frame (src/shading/frame.js) and makes the draw call, so the app, the CLI and the tests
-// make the same call:
+// uploads one frame (src/shading/frame.js) and makes the draw call, so the app, the CLI and
+// the tests make the same call:
 //
 //   const renderer = createRenderer(gl);
 //   const gpuMesh = renderer.upload(mesh);          // { positions, cells } (+ normals)

@@ -2,23 +2,7 @@
 // (src/gpu/renderer.js), the JS reference (src/reference), the pixel probe
 // (src/reference/probe.js) and the grader read the same frame, so they cannot drift apart:
 //
-//   const frame = frameOf(scene, { width, height, mode, pitfalls, closed });
-//
-//   modelView, projection   Float32Array(16), column-major: what u_modelView / u_projection get
-//   normalMatrix            Float32Array(9): M^-T of the modelview's 3x3
-//                           (src/camera/camera.js), or M's own 3x3 under the "normals by M" pitfall
-//   model, view             Float32Array(16): the model transform and the look-at matrix
-//                           (Float64Array in a frame made by createFrame(Float64Array))
-//   frontFace, cull         'ccw', or 'cw' under a mirroring model transform (a negative
-//                           determinant turns counter-clockwise triangles clockwise on screen);
-//                           cull: back faces are culled (a closed mesh never shows them)
-//   lights                  the scene's lights in eye space (positions by the view matrix,
-//                           directions by its rotation, normalized), in scene order (`list`)
-//                           and grouped as the program consumes them (point, spot, directional,
-//                           the summed ambient), and `sources`: per lit light in program order,
-//                           xyz = eye position (w = 1) or the direction towards it (w = 0), what
-//                           phong.vert's u_halfwayLights / u_lightDirSources read
-//   program                 program-features.js programOf: mode, signature, defines, files
+//   const frame = frameOf(scene, { width, height, mode, pitfalls, closed }); // see createFrame
 //
 // Pure: no `gl`, no shader text; runs in Node, in the browser and in a Web Worker. frameOf
 // fills `out` (createFrame()) and allocates nothing once the frame's program has been seen.
@@ -43,6 +27,24 @@ function lightSlot(F) {
 }
 
 /**
+ * The frame's fields:
+ *
+ *   modelView, projection   Float32Array(16), column-major: what u_modelView / u_projection get
+ *   normalMatrix            Float32Array(9): M^-T of the modelview's 3x3
+ *                           (src/camera/camera.js), or M's own 3x3 under the "normals by M" pitfall
+ *   model, view             Float32Array(16): the model transform and the look-at matrix
+ *                           (Float64Array in a frame made by createFrame(Float64Array))
+ *   frontFace, cull         'ccw', or 'cw' under a mirroring model transform (a negative
+ *                           determinant turns counter-clockwise triangles clockwise on screen);
+ *                           cull: back faces are culled (a closed mesh never shows them)
+ *   lights                  the scene's lights in eye space (positions by the view matrix,
+ *                           directions by its rotation, normalized), in scene order (`list`)
+ *                           and grouped as the program consumes them (point, spot, directional,
+ *                           the summed ambient), and `sources`: per lit light in program order,
+ *                           xyz = eye position (w = 1) or the direction towards it (w = 0), what
+ *                           phong.vert's u_halfwayLights / u_lightDirSources read
+ *   program                 program-features.js programOf: mode, signature, defines, files
+ *
  * An empty frame with room for every light: pass it to frameOf as `out`. Its numbers are
  * stored as `F`: Float32Array (the default) is what the GPU's uniforms hold; the reference's
  * exact (float64) image uses Float64Array, so the transforms it is measured against are exact.
