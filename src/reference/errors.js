@@ -1,27 +1,7 @@
 // How far an image is from a reference, in 8-bit units (1 = one step of 1/255), over the pixels
-// the reference's surface covers. Pixels on the silhouette are counted apart: there coverage
-// itself differs (a triangle's edge is not the curve, the pixel centre falls either side), and
-// one such pixel jumps from background to surface, a full-scale error that says nothing about
-// shading.
-//
-//   Δ           per pixel, the largest |a - b| over R, G, B, on the 8-bit values both images
-//               hold (so an image against itself is exactly 0 everywhere)
-//   covered     by the reference: its `coverage`; by `actual`: its `coverage` when it has one
-//               (the JS images do), else (a GPU image) every pixel that is not the reference's
-//               background colour, give or take one level (how a clear colour becomes 8 bits,
-//               rounded or truncated, is the implementation's choice)
-//   silhouette  a pixel either image covers, that lies on the reference's outline (its 3x3
-//               neighbourhood in the reference holds both covered and uncovered pixels) or
-//               that only one of the two images covers (a coarse mesh's polygon falls inside
-//               the true circle by more than a pixel at high resolution)
-//   interior    a pixel both cover, off the silhouette: where the shading is compared
-//   max, mean, p99
-//               over the interior (and, apart, the silhouette): the largest Δ, the mean Δ, and
-//               the 99th percentile (the smallest d such that at least 99% of the pixels have
-//               Δ <= d; nearest rank, exact since Δ is an integer)
-//   peak ratio  the brightest covered pixel of `actual` over the reference's, brightness being
-//               the mean of R, G, B. On a scene whose only light is specular (ka = kd = 0) it
-//               is the specular peak ratio: how much of the highlight a mode keeps.
+// the reference's surface covers, with the silhouette counted apart (there coverage itself
+// differs, and a pixel jumping to background says nothing about shading). The measures (Δ,
+// covered, silhouette, interior, max/mean/p99, peak ratio) are defined in docs/accuracy.md, §3.
 
 /** Δ per pixel (Uint8Array, row 0 at the top) between two RGBA images of one size. */
 export function pixelDelta(a, b) {

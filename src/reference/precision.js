@@ -1,24 +1,8 @@
 // The arithmetics the reference renderer can evaluate the lighting in, for src/shading/lighting.js's
 // last argument: each is { name, round, length3, pow }, and round(x) is applied to the result
-// of every operation, so "float32" means what a shader computing in highp float32 gets at best
-// (every step correctly rounded to 24 significant bits).
-//
-//   float64  JavaScript's own numbers: the exact image, to within 1e-15 (lighting.js's FLOAT64:
-//            whole powers by repeated squaring, within about y ulps of x^y).
-//   float32  Math.fround after each step: highp in GLSL ES 1.00 (and every desktop GPU).
-//   mediump  The least GLSL ES 1.00 promises for mediump (section 4.5.2): a relative precision
-//            of 2^-10 (10 stored mantissa bits, 11 significant, like IEEE half) and magnitudes
-//            in [2^-14, 2^14]. Here: round to nearest (ties to even) on 11 significant bits;
-//            |x| >= 2^14 becomes +-Infinity (past the range the spec promises nothing, and a
-//            value that stays finite would hide the overflow: d^2 at d = 128 already reaches
-//            2^14); |x| < 2^-14 is flushed to a signed zero (the spec promises no denormals).
-//   fp16     IEEE 754 binary16, what most phone GPUs really run mediump as: the same 11 bits,
-//            but up to 65504 (larger rounds to Infinity) and gradual underflow down to 2^-24.
-//
-// What this does not model: a GPU is allowed to be less accurate than "correctly rounded per
-// operation" (reciprocals and inverse square roots from tables, pow as exp2(y * log2(x)) whose
-// error grows with y, fused multiply-adds that round once for two operations). The emulation is
-// the best a device at that precision can do, so the errors it shows are a lower bound.
+// of every operation: float64, float32 (highp), mediump (the GLSL ES 1.00 minimum) and fp16
+// (IEEE binary16), and which of them each program stage runs at. What each models, and what it
+// does not (a GPU may round worse than once per operation), is docs/accuracy.md, §2.
 
 import { FLOAT64 } from '../shading/lighting.js';
 
@@ -41,7 +25,10 @@ const HALF_MIN_NORMAL = 2 ** -14;
 // unit in the last place), ties to even: binary16's subnormal spacing.
 const HALF_SUBNORMAL = 1.5 * 2 ** 28;
 
-/** x rounded to the GLSL ES 1.00 mediump minimum (see above). */
+/**
+ * x rounded to the GLSL ES 1.00 mediump minimum: 11 significant bits, ties to even; +-Infinity
+ * from 2^14 (past the promised range, so an overflow shows); below 2^-14 a signed zero.
+ */
 export function roundMediump(x) {
   if (!(Math.abs(x) < MEDIUMP_MAX)) return Number.isNaN(x) ? x : x > 0 ? Infinity : -Infinity;
   const r = round11(x);

@@ -335,7 +335,7 @@ function fragmentAtOf(rs, vc, fc, faceColor, lights) {
  *   halfway       'varyings' (default): h interpolated where the GPU's program does it
  *                 (HALFWAY_VARYINGS); 'fragment': h from i and v per fragment (the exact evaluation)
  *   subpixelBits  the snapping of vertices for coverage (default 8; Infinity: none)
- * Returns an image (image.js) with row 0 at the top, and image.fragmentAt(px, py): what the
+ * Returns an image (reference-image.js) with row 0 at the top, and image.fragmentAt(px, py): what the
  * fragment stage got there (null on the background): { face, color } in flat; { face, weights,
  * color } in Gouraud; { face, weights, p, n, halfways } in Phong (eye space, n not normalized,
  * as phong.frag receives them; halfways by scene light index, or null).

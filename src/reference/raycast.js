@@ -2,14 +2,6 @@
 // intersected with the surface in object space, where it has a closed form, so each pixel gets
 // the true point and the true normal, not a triangle's interpolation of them. The lighting is
 // then the shaders' (shade.js), in the precision asked for.
-//
-// Rays are built in eye space from the inverse projection (so perspective and orthographic
-// cameras are one code path) and moved to object space by the inverse modelview; the same
-// parameter t then names the same point in both spaces, because the map is affine. A ray runs
-// from the near plane (t = 0) to the far plane (t = 1): a hit outside is clipped, as the GPU
-// clips it. Only the ray's entering hit counts: the surfaces are closed and the renderer culls
-// their back faces, so where the near plane cuts into a shape the GPU shows background, and so
-// does this.
 import { vec3 } from 'gl-matrix';
 import { ELLIPSOID_RADII } from '../mesh/ellipsoid.js';
 import { frameOf, createFrame } from '../shading/frame.js';
@@ -132,10 +124,16 @@ export function rayCaster(frame) {
 }
 
 /**
- * The surface seen at pixel (px, py) (row 0 at the top): { t, p, n } with p the eye-space point
- * and n the eye-space normal (not unit length: the object normal by the frame's normal matrix,
- * so the "normals by M" pitfall is honoured), or null where the ray misses or the hit is
- * clipped. caster: rayCaster(frame); shape: from analyticShape.
+ * The surface seen at pixel (px, py) (row 0 at the top). The ray is built in eye space from the
+ * inverse projection (perspective and orthographic cameras alike) and moved to object space by
+ * the inverse modelview; t names the same point in both, the map being affine. It runs from the
+ * near plane (t = 0) to the far plane (t = 1): a hit outside is clipped, as the GPU clips it.
+ * Only the entering hit counts: the surfaces are closed and the renderer culls back faces, so
+ * where the near plane cuts into a shape the GPU shows background, and so does this.
+ * Returns { t, p, n } with p the eye-space point and n the eye-space normal (not unit length:
+ * the object normal by the frame's normal matrix, so the "normals by M" pitfall is honoured),
+ * or null where the ray misses or the hit is clipped. caster: rayCaster(frame); shape: from
+ * analyticShape.
  */
 export function surfaceAt(caster, shape, px, py, out = { t: 0, p: [0, 0, 0], n: [0, 0, 0] }) {
   const { frame, o, d, q, no } = caster;
@@ -166,7 +164,7 @@ export function surfaceAt(caster, shape, px, py, out = { t: 0, p: [0, 0, 0], n: 
  * Ray-cast `scene`'s analytic shape at width x height: the exact image of the surface, lit in
  * the fragment stage's arithmetic of `precision` (precision.js), with `pitfalls` honoured as
  * the frame and the program have them (no max, no guard, normals by M; no renormalization has
- * nothing to act on: the exact normal is unit). Returns an image (image.js).
+ * nothing to act on: the exact normal is unit). Returns an image (reference-image.js).
  */
 export function raycast(scene, { width, height, precision = 'float64', shape = analyticShape(scene.mesh), pitfalls = scene.pitfalls ?? NO_PITFALLS } = {}) {
   if (!shape) throw new Error(`raycast: the mesh ${JSON.stringify(scene.mesh)} has no analytic surface`);

@@ -1,17 +1,8 @@
-// referenceImage: the image a renderer should produce for a scene, and the images the GPU's
-// shading modes produce, computed in JavaScript.
-//
-//   mode 'exact' (default)  the surface itself, lit per pixel: ray-cast where the scene's mesh
-//                           entry is an analytic shape (raycast.js), otherwise the mesh
-//                           rasterized (rasterize.js) with per-fragment lighting and Blinn-
-//                           Phong's h formed per fragment (nothing interpolated but the
-//                           position and the normal, which a mesh defines no better)
-//   'flat', 'gouraud', 'phong'
-//                           the GPU pipeline's mode, emulated on the mesh (rasterize.js)
-//   'blinn-phong'           'phong' with the material's specular set to Blinn-Phong (its h
-//                           interpolated from the vertices, as shaders/phong.vert does)
-//
-// precision: 'float64', 'float32', 'mediump' or 'fp16' (precision.js).
+// referenceImage: the image a renderer should produce for a scene ('exact': ray-cast where the
+// mesh entry is an analytic shape, else the mesh rasterized with per-fragment lighting and h
+// formed per fragment, nothing interpolated but what a mesh defines no better: position and
+// normal), and the images the GPU's modes produce ('flat', 'gouraud', 'phong', 'blinn-phong':
+// Phong interpolating h, as phong.vert does), computed in JavaScript (docs/accuracy.md, §1).
 import { sphere } from '../mesh/sphere.js';
 import { ellipsoid } from '../mesh/ellipsoid.js';
 import { torus } from '../mesh/torus.js';
@@ -39,7 +30,7 @@ function meshOf(spec) {
 /**
  * The reference image of `scene` at width x height (see above), with `mesh` the scene's mesh
  * ({ positions, cells }, as loadMesh gives it; may be null for an analytic shape). Returns an
- * image { width, height, data, color, coverage } (image.js) and `method`: 'raycast' or
+ * image { width, height, data, color, coverage } (reference-image.js) and `method`: 'raycast' or
  * 'rasterize'. `pitfalls` (program-features.js) are honoured as the GPU's program has them.
  */
 export function referenceImage(scene, mesh, { width, height, mode = 'exact', precision = 'float64', subpixelBits, pitfalls = scene.pitfalls ?? NO_PITFALLS } = {}) {
