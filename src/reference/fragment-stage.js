@@ -36,16 +36,24 @@ export function fragmentContext(frame, vctx, fs) {
  * D[o0 + 4], D[o1 + 4], D[o2 + 4] (Gouraud or Phong), into out.
  */
 export function fragmentColor(ctx, out, D, o0, o1, o2, l0, l1, l2) {
+  return ctx.mode === 'gouraud' ? gouraudColor(ctx, out, D, o0, o1, o2, l0, l1, l2) : phongColor(ctx, out, D, o0, o1, o2, l0, l1, l2);
+}
+
+/** fragmentColor in Gouraud: interpolated-color.frag. Apart from Phong's, so each is small enough to inline. */
+export function gouraudColor(ctx, out, D, o0, o1, o2, l0, l1, l2) {
   const Rf = ctx.Rf;
   const a = o0 + 4, b = o1 + 4, d = o2 + 4;
-  if (ctx.mode === 'gouraud') {
-    out[0] = Rf(l0 * D[a] + l1 * D[b] + l2 * D[d]);
-    out[1] = Rf(l0 * D[a + 1] + l1 * D[b + 1] + l2 * D[d + 1]);
-    out[2] = Rf(l0 * D[a + 2] + l1 * D[b + 2] + l2 * D[d + 2]);
-    // Unclamped corners (CLAMP_VERTEX_COLOR 0): the framebuffer clamps the blend.
-    return ctx.vs.clamp ? out : clamp01(out, out);
-  }
-  const { p, n, slots, Hv, nSrc } = ctx;
+  out[0] = Rf(l0 * D[a] + l1 * D[b] + l2 * D[d]);
+  out[1] = Rf(l0 * D[a + 1] + l1 * D[b + 1] + l2 * D[d + 1]);
+  out[2] = Rf(l0 * D[a + 2] + l1 * D[b + 2] + l2 * D[d + 2]);
+  // Unclamped corners (CLAMP_VERTEX_COLOR 0): the framebuffer clamps the blend.
+  return ctx.vs.clamp ? out : clamp01(out, out);
+}
+
+/** fragmentColor in Phong: phong.frag. */
+export function phongColor(ctx, out, D, o0, o1, o2, l0, l1, l2) {
+  const { Rf, p, n, slots, Hv, nSrc } = ctx;
+  const a = o0 + 4, b = o1 + 4, d = o2 + 4;
   for (let j = 0; j < 3; j++) {
     p[j] = Rf(l0 * D[a + j] + l1 * D[b + j] + l2 * D[d + j]);
     n[j] = Rf(l0 * D[a + 3 + j] + l1 * D[b + 3 + j] + l2 * D[d + 3 + j]);

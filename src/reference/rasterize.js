@@ -12,7 +12,7 @@ import { shaderStage } from './shade.js';
 import { precisionStages } from './precision.js';
 import { blankImage, putPixel } from './reference-image.js';
 import { vertexContext, vertexStage } from './vertex-stage.js';
-import { fragmentContext, fragmentColor } from './fragment-stage.js';
+import { fragmentContext, gouraudColor, phongColor } from './fragment-stage.js';
 
 // The hot loops are module functions of plain numbers and typed arrays, not closures made per
 // render, so the engine optimizes them once (docs/accuracy.md, "The reference's speed").
@@ -280,7 +280,7 @@ function rasterStage(rs, cells, flat) {
  */
 function fragmentStage(fc, rs, faceColor, image) {
   const { winner, BX0, BY1, BW, BH, W, H, tris, triData } = rs;
-  const D = rs.store.data, S = rs.store.S, Rf = fc.Rf, flat = fc.mode === 'flat';
+  const D = rs.store.data, S = rs.store.S, Rf = fc.Rf, flat = fc.mode === 'flat', gouraud = fc.mode === 'gouraud';
   const lw = [0, 0], c = [0, 0, 0];
   for (let local = 0, lr = 0; lr < BH; lr++) {
     for (let lc = 0; lc < BW; lc++, local++) {
@@ -294,7 +294,9 @@ function fragmentStage(fc, rs, faceColor, image) {
       } else {
         weightsAt(triData, r, BX0 + lc, BY1 - lr, lw);
         const l1 = lw[0], l2 = lw[1];
-        fragmentColor(fc, c, D, tris[t] * S, tris[t + 1] * S, tris[t + 2] * S, 1 - l1 - l2, l1, l2);
+        const o0 = tris[t] * S, o1 = tris[t + 1] * S, o2 = tris[t + 2] * S;
+        if (gouraud) gouraudColor(fc, c, D, o0, o1, o2, 1 - l1 - l2, l1, l2);
+        else phongColor(fc, c, D, o0, o1, o2, 1 - l1 - l2, l1, l2);
       }
       putPixel(image, pix, c);
     }
