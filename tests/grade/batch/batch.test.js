@@ -1,13 +1,14 @@
-// The references are drawn once per exercise scene and kept on disk: a later run (the next
-// Gradescope submission) reads them back instead of drawing them, with the same verdicts, and
-// any change to what they depend on (a scene, a mistake, the lab's shaders) draws them anew.
+// The batch grader's references (src/grade/batch/batch.js) are drawn once per exercise scene
+// and kept on disk: a later run (the next Gradescope submission) reads them back instead of
+// drawing them, with the same verdicts, and any change to what they depend on (a scene, a
+// mistake, the lab's shaders) draws them anew.
 import { describe, it, expect } from 'vitest';
 import { mkdtempSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { loadExercises } from '../../src/grade/batch/exercise-files.js';
-import { createGrader } from '../../src/grade/batch/batch.js';
-import { writeSubmission } from './hostile-submissions.js';
+import { loadExercises } from '../../../src/grade/batch/exercise-files.js';
+import { createGrader } from '../../../src/grade/batch/batch.js';
+import { writeSubmission } from '../hostile-submissions.js';
 
 const exercises = (await loadExercises()).filter((e) => e.id === 'diffuse');
 const tmp = mkdtempSync(path.join(tmpdir(), 'shading-lab-cache-'));
