@@ -52,13 +52,21 @@ export function gouraudColor(ctx, out, D, o0, o1, o2, l0, l1, l2) {
 
 /** fragmentColor in Phong: phong.frag. */
 export function phongColor(ctx, out, D, o0, o1, o2, l0, l1, l2) {
-  const { Rf, p, n, slots, Hv, nSrc } = ctx;
+  const { Rf, p, n } = ctx;
   const a = o0 + 4, b = o1 + 4, d = o2 + 4;
   for (let j = 0; j < 3; j++) {
     p[j] = Rf(l0 * D[a + j] + l1 * D[b + j] + l2 * D[d + j]);
     n[j] = Rf(l0 * D[a + 3 + j] + l1 * D[b + 3 + j] + l2 * D[d + 3 + j]);
   }
-  // h per light, then v and i per light: read in the order they were stored.
+  // Apart, so that phongColor stays small enough to inline with the loop's other calls.
+  if (ctx.K > 6) perLightVaryings(ctx, D, a, b, d, l0, l1, l2);
+  return shade(out, ctx.fs, p, n, ctx.varyings);
+}
+
+// The per-light varyings into ctx.slots: h per light, then v and i per light, read in the
+// order vertexOut stored them.
+function perLightVaryings(ctx, D, a, b, d, l0, l1, l2) {
+  const { Rf, slots, Hv, nSrc } = ctx;
   for (let e = 0, K = ctx.K; e < K - 6; e++) {
     const val = Rf(l0 * D[a + 6 + e] + l1 * D[b + 6 + e] + l2 * D[d + 6 + e]);
     const j = Math.floor(e / 3), comp = e % 3;
@@ -66,5 +74,4 @@ export function phongColor(ctx, out, D, o0, o1, o2, l0, l1, l2) {
     else if (j === Hv) slots[3 * 2 * nSrc + comp] = val;
     else slots[3 * (nSrc + j - Hv - 1) + comp] = val;
   }
-  return shade(out, ctx.fs, p, n, ctx.varyings);
 }

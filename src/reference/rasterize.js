@@ -3,7 +3,7 @@
 // per fragment) to be the reference for a mesh with no analytic surface. Its stages:
 // vertexStage (vertex-stage.js), then setup and depth-tested coverage into a visibility buffer
 // (rasterStage, drawTriangle, coverRows), then fragmentStage once per visible pixel
-// (fragmentColor of fragment-stage.js).
+// (gouraudColor or phongColor of fragment-stage.js).
 import { faceNormals } from '../mesh/normals.js';
 import { isClosed } from '../mesh/closed.js';
 import { frameOf, createFrame } from '../shading/frame.js';
@@ -275,7 +275,8 @@ function rasterStage(rs, cells, flat) {
 
 /**
  * The fragment stage, once per pixel of the visibility box that a raster triangle won, into
- * image: flat's face colour, or fragmentColor with the winner's weights there. One loop over
+ * image: flat's face colour, or gouraudColor / phongColor with the winner's weights there (apart,
+ * so V8 inlines the one in use: see docs/accuracy.md, "The reference's speed"). One loop over
  * the box, not a call per pixel from outside, so the engine optimizes it as one hot loop.
  */
 function fragmentStage(fc, rs, faceColor, image) {
