@@ -146,7 +146,7 @@ async function gradeJsExercises(exs, files, refs, run) {
 }
 
 /**
- * Set up grading for `exercises` (loaded by grade-exercises.js): starts the GLSL workers and
+ * Set up grading for `exercises` (loaded by exercise-files.js): starts the GLSL workers and
  * draws every GLSL exercise's references, starter and mistakes once (src/grade/core/grade.js). options:
  * workers (default: the CPU count, at most 4), timeoutMs (per GLSL job and per JS submission,
  * default 10 s), driver ('softpipe' | 'llvmpipe'), memoryMb (the JS sandbox's heap).

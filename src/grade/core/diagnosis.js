@@ -1,4 +1,4 @@
-// Naming a known mistake, for pictures (images.js) and for a JS exercise's numbers (values.js)
+// Naming a known mistake, for pictures (grade-images.js) and for a JS exercise's numbers (grade-values.js)
 // alike. A verdict that failed carries `matches`, the mistakes whose output the student's
 // matches on that scene (or case), and `what`, the description of where it is wrong; the
 // diagnosis is the best match that is consistent with every scene of the exercise.

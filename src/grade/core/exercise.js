@@ -46,10 +46,10 @@ function checker(source) {
 //   "hints": ["...", { "text": "...", "mistakes": ["id"], "where": ["rim"], "unwritten": true }],
 //   "points": 10,                           split evenly over the scenes (or cases)
 //   "partialCredit": true,                  a failing scene earns its progress from the starter (src/grade/core/grade-images.js)
-//   "tolerance": { "pixel": 3, ... },       see src/grade/core/grade-images.js (GLSL) or values.js (JS)
+//   "tolerance": { "pixel": 3, ... },       see src/grade/core/grade-images.js (GLSL) or grade-values.js (JS)
 //   GLSL: "scenes": [{ "name", "why", "scene": { a scene file's JSON }, "width", "height" }]
 //   JS:   "function": { "name": "faceNormals", "args": "mesh" | "camera", "item": 3, "per": "triangle" },
-//         "cases": [{ "name", "why", ...see cases.js }]
+//         "cases": [{ "name", "why", ...see js-cases.js }]
 //   "mistakes": [{ "id", "name", "slide", "explain", and "pitfall": "noMax" (a pitfall program of the
 //                  renderer) and/or "variant": { "file": "mistakes/x.glsl" } (that region's body) }]
 // }

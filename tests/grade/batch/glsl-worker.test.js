@@ -1,4 +1,4 @@
-// The GLSL grade workers (src/grade/batch/process-pool.js, grade-worker.js) given a student's raw files:
+// The GLSL grade workers (src/grade/batch/process-pool.js, glsl-worker.js) given a student's raw files:
 // the text an editor writes is normalized in the worker (a BOM, CRLF, tabs, comments holding
 // any characters) and draws the same picture as the clean file; what must not reach the driver
 // is refused there with the file, the line and the reason; a worker has a memory cap as well
