@@ -1,18 +1,8 @@
 // The GLSL grader's child process: draws programs made of a submission's shader files on an
-// exercise's scenes, in headless-gl, and sends the pictures back. It judges nothing (the parent
-// grades with src/grade, the pure core) and reads no submission from disk: the files arrive in
-// the job, as the student wrote them, and are made plain, checked and tagged here
-// (src/grade/core/glsl-text.js prepareFiles), under the job's time limit and the worker's memory cap, not
-// in the grader. One worker serves many jobs; the parent kills it when a job runs past its time
-// limit (a student's loop can hang the draw itself) and starts another.
-//
-// Pictures are drawn into a float render target, so a colour that is NaN or infinite before it
-// becomes 8 bits can be seen and named (src/gpu/float-target.js, the page's GPU worker's too).
-//
-// Protocol (process.send, 'advanced' serialization): in { id, files, scenes: [{ scene, width,
-// height, mode, pitfalls, coverage }] }; out { id, images: [{ width, height, data, nonFinite,
-// firstNonFinite, coverage? }] } or { id, error: { kind: 'rejected' (file, line, message) |
-// 'compile' (stage, file, log, source, lineOffset, names) | 'preprocess' | 'draw', ... } }.
+// exercise's scenes in headless-gl, into a float target so NaN output can be named, and sends
+// the pictures back; it judges nothing (the parent grades with the pure core). The files arrive
+// in the job as the student wrote them and are made plain, checked and tagged here, under the
+// job's time limit and the worker's memory cap (src/grade/batch/process-pool.js), not in the grader.
 import { createHeadlessContext } from '../../headless/headless-gl.js';
 import { createRenderer } from '../../gpu/renderer.js';
 import { SHADER_FILES } from '../../gpu/shaders.js';
@@ -87,6 +77,10 @@ async function run(job) {
   }
 }
 
+// Protocol (process.send, 'advanced' serialization): in { id, files, scenes: [{ scene, width,
+// height, mode, pitfalls, coverage }] }; out { id, images: [{ width, height, data, nonFinite,
+// firstNonFinite, coverage? }] } or { id, error: { kind: 'rejected' (file, line, message) |
+// 'compile' (stage, file, log, source, lineOffset, names) | 'preprocess' | 'draw', ... } }; on start { ready: true, gl }.
 process.on('message', async (job) => {
   const result = await run(job);
   process.send({ id: job.id, ...result });

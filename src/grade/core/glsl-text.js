@@ -1,19 +1,6 @@
-// A student's shader file before it reaches the GPU, and the GPU's complaints about it after.
-//
-// Before (prepareFiles, run inside the GPU workers under their time limit): the text an editor
-// writes is made plain (a BOM dropped, CRLF and CR made LF, comments removed with their line
-// ends kept, runs of spaces, tabs and form feeds made one space), then read by a GLSL tokenizer
-// (glsl-tokenizer) for what the driver must not see: #extension or #version however spaced or
-// continued over lines, characters that are not GLSL, loops WebGL 1 refuses, a stage with no
-// main or output. Only the plain text is drawn, so the check sees what the driver compiles.
-//
-// After: the program the GPU compiles is pasted together from several files (src/gpu/shaders.js:
-// the preprocessor expands #include and drops the lab's switched-off code), so the GPU's line
-// numbers are lines of the pasted program. To say "phong-reflection.glsl line 12" instead, every
-// line of every file is tagged before pasting with a comment `//@@F.L` (file F, line L): a
-// comment changes nothing the compiler sees, survives the pasting, and names its line in the
-// pasted source. Comments are removed before tagging, so the tag is the line's only comment.
-// The tags are stripped from anything shown to a student.
+// A student's shader file before it reaches the GPU (prepareShaderFile, prepareFiles: made plain
+// and checked inside the GPU workers) and the GPU's complaints about it after (tagFiles,
+// explainLog: the compiler's line numbers mapped back to the student's files and lines).
 import tokenize from 'glsl-tokenizer/string.js';
 
 /** The most bytes a submitted shader file may have (the lab's largest file is about 7 KB). */
@@ -24,6 +11,13 @@ const TAGS = /[ \t]*\/\/@@\d+\.\d+$/gm;
 // The line after `// @unroll` must end in `{` for the preprocessor: it is left untagged.
 const UNROLL_MARK = /^[ \t]*\/\/ @unroll\b/;
 
+// The GPU's line numbers: the program it compiles is pasted together from several files
+// (src/gpu/shaders.js: the preprocessor expands #include and drops the lab's switched-off code), so
+// the GPU's line numbers are lines of the pasted program. To say "phong-reflection.glsl line 12"
+// instead, every line of every file is tagged before pasting with a comment `//@@F.L` (file F, line
+// L): a comment changes nothing the compiler sees, survives the pasting, and names its line in the
+// pasted source. Comments are removed before tagging, so the tag is the line's only comment. The
+// tags are stripped from anything shown to a student.
 /**
  * Tag every line of every file: returns { files: name -> tagged text, names: [name by index] }.
  * `lineNumbers[name][k]`, where given, is the number line k+1 is tagged with (a spliced file's
@@ -235,8 +229,14 @@ function loopProblem(tokens) {
   return braces === 0 ? changed : null;
 }
 
+// Made plain and checked (inside the GPU workers, under their time limit): the text an editor
+// writes is made plain (a BOM dropped, CRLF and CR made LF, comments removed with their line
+// ends kept, runs of spaces, tabs and form feeds made one space), then read by a GLSL tokenizer
+// (glsl-tokenizer) for what the driver must not see: #extension or #version however spaced or
+// continued over lines, characters that are not GLSL, loops WebGL 1 refuses, a stage with no
+// main or output. Only the plain text is drawn, so the check sees what the driver compiles.
 /**
- * One submitted file made plain and checked, by the rules at the top. Returns { code } (what
+ * One submitted file made plain and checked, by the rules above. Returns { code } (what
  * the driver may compile, lines where the student wrote them) or { reason, line } with line
  * 1-based or null. `stage` is 'vertex', 'fragment' or null (a chunk such as
  * phong-reflection.glsl, included by both).
