@@ -4,9 +4,10 @@
 // failure shows what went wrong and commits nothing, so nothing the user had is lost.
 import { readScene } from '../scene/scene.js';
 import { OBJ_SIZE_LIMIT } from '../mesh/obj.js';
-import { MAX_LIGHTS } from '../shading/program-features.js';
 import { lookAtInverse } from '../camera/camera.js';
-import { VIEW_DEFAULTS, LINK_VIEW_KEYS, NO_PITFALL_SET, drawnScene, withScenePitfalls, modeChange, sceneView, isPresetScene, aimChange } from './state.js';
+import { UI_META } from './ui-state.js';
+import { lightActions } from './light-actions.js';
+import { VIEW_DEFAULTS, LINK_VIEW_KEYS, drawnScene, withScenePitfalls, modeChange, sceneView, isPresetScene } from './state.js';
 import { stateFromHash } from './url-state.js';
 import { presetById } from './presets.js';
 import { frameCamera, worldBounds } from './navigate.js';
@@ -18,66 +19,81 @@ import { probeOf, pngName } from './views.js';
 export const SCENE_FILE_LIMIT = 2 * OBJ_SIZE_LIMIT + 1048576;
 
 /** The world point of an eye-space point `p` seen by `camera`. */
-export function eyeToWorld(camera, p) {
+function eyeToWorld(camera, p) {
   const M = lookAtInverse(camera.eye, camera.at, camera.up, new Float64Array(16));
   return [0, 1, 2].map((i) => M[i] * p[0] + M[4 + i] * p[1] + M[8 + i] * p[2] + M[12 + i]);
 }
 
-// Lights added from the panel: saturated hues that tell their highlights and markers apart,
-// placed around the view direction.
-const TINTS = [[1, 0.55, 0.15], [0.25, 0.55, 1], [0.3, 1, 0.35], [1, 0.3, 0.85], [1, 0.9, 0.2], [0.2, 0.95, 1], [1, 0.25, 0.25], [0.65, 0.4, 1]];
+function download(blob, name) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
 
-/**
- * How bright a new light is: what the lights already there leave of the picture's range (the
- * sum of their strongest Id), between 0.25 and 0.6 — so the fourth light added to a lit sphere
- * does not wash it out white, and a light added to an empty scene still lights it.
- */
-export function newLightStrength(scene) {
-  const used = scene.lights.filter((L) => L.type !== 'ambient' && L.Id).reduce((s, L) => s + Math.max(...L.Id), 0);
-  return Math.min(0.6, Math.max(0.25, 1 - used));
+// Auto: the cheapest mode (and, for a sphere, tessellation) within the error budget, measured
+// and switched to; its table is shown until closed.
+async function runAuto({ store, meshes, glc, picture, changeMesh }) {
+  store.commit({ view: { autoResult: 'Measuring…' } }, UI_META);
+  const mesh = meshes.current;
+  const scene = drawnScene(store.state.scene, store.state.view);
+  const result = await chooseCheapest({ gl: glc.gl, renderer: glc.renderer, scene, current: glc.gpuFor(mesh), mesh, budget: store.state.view.budget });
+  if (result.choice) {
+    const c = result.choice;
+    if (c.segments) {
+      await changeMesh({ shape: 'sphere', segments: c.segments, rings: c.segments / 2, radius: scene.mesh.radius, fit: false }, { frame: false });
+    }
+    store.commit(modeChange(store.state, c.mode), { source: 'auto' });
+  }
+  const table = result.rows.map((r) => `${r.mode.padEnd(8)}${r.segments ? String(r.segments).padStart(4) : '   -'}  ${r.ms.toFixed(2).padStart(7)} ms  p99 ${String(r.p99).padStart(3)}  max ${String(r.max).padStart(3)}`);
+  store.commit({ view: { autoResult: `Auto: ${result.reason}\n\nmode   segs     frame   error (/255, at 160²)\n${table.join('\n')}` } }, UI_META);
+  picture.request();
+  return result;
 }
 
 /**
- * A new light of `type` for `scene`: in view (three quarters of the way to the edge of the
- * field of view, seen from the eye), between the camera and the mesh, at an angle around the
- * view axis that differs for each light already there, so each marker is seen and each
- * highlight falls in its own place; in its own tint. `wb`: the mesh's world bounding sphere.
+ * The scene file of the current scene, the CLI's format: every light, switched off or not, the
+ * pitfalls drawn, the view it is shown in, the OBJ the user opened (its text: the file needs
+ * no other), and the description only while the scene is still `origin`, the one it describes.
  */
-export function newLight(type, scene, wb) {
-  const k = scene.lights.filter((L) => L.type !== 'ambient').length;
-  const strength = newLightStrength(scene);
-  const tint = TINTS[k % TINTS.length].map((x) => Number((strength * x).toFixed(3)));
-  if (type === 'ambient') return { type, Ia: [0.1, 0.1, 0.1] };
-  const cam = scene.camera;
-  const unit = (v) => { const l = Math.hypot(...v); return v.map((x) => x / l); };
-  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-  const n = unit(cam.eye.map((x, i) => x - cam.at[i])); // towards the eye
-  const right = unit(cross(cam.up, n));
-  const up = cross(n, right);
-  const toCentre = Math.hypot(...cam.eye.map((x, i) => x - wb.center[i]));
-  const halfFov = cam.projection.type === 'perspective' ? (cam.projection.fovy * Math.PI) / 360 : 0.35;
-  const beta = 0.75 * halfFov;
-  const fromEye = Math.max(0.3 * toCentre, toCentre - 1.8 * wb.radius);
-  const place = (j) => {
-    const angle = ((45 + 90 * j + 22.5 * Math.floor(j / 4)) * Math.PI) / 180;
-    const d = [0, 1, 2].map((i) => -n[i] * Math.cos(beta) + Math.sin(beta) * (Math.cos(angle) * right[i] + Math.sin(angle) * up[i]));
-    return cam.eye.map((e, i) => e + fromEye * d[i]);
-  };
-  // The first free place: no light of the scene within half a radius of it. When every place
-  // around the view axis is taken (the ring holds about four), the one farthest from the lights
-  // there, never one on top of another.
-  const nearest = (q) => Math.min(Infinity, ...scene.lights.filter((L) => L.position).map((L) => Math.hypot(...L.position.map((x, i) => x - q[i]))));
-  let p = place(k), far = nearest(p);
-  for (let j = k + 1; far < 0.5 * wb.radius && j < k + 16; j++) {
-    const q = place(j), d = nearest(q);
-    if (d > far) { p = q; far = d; }
+function sceneFileOf(state, origin, userFiles) {
+  const { scene, view } = state;
+  const { description, ...rest } = scene;
+  const out = { ...(description !== undefined && isPresetScene(origin, scene) ? { description } : {}), ...rest };
+  const text = scene.mesh.obj !== undefined ? userFiles.get(scene.mesh.obj) : undefined;
+  if (text !== undefined) out.mesh = { ...scene.mesh, text };
+  out.pitfalls = { ...view.pitfalls };
+  out.view = sceneView(view);
+  return `${JSON.stringify(out, null, 2)}\n`;
+}
+
+/** The world point under the probe, or null: no probe, or no surface under it. */
+function probedPointOf(state, mesh, size) {
+  if (!state.view.probe) return null;
+  const p = probeOf(state, mesh, size);
+  const point = p?.result?.point;
+  return point ? eyeToWorld(state.scene.camera, point).map((x) => Number(x.toFixed(4))) : null;
+}
+
+// Opening and dropping files: read as text (never into the DOM) and parsed like any other; a
+// bad file says which line or field and why, and the scene on screen stays.
+async function openFile(file, { showMessage, openSceneText, openObj }) {
+  if (!file) return;
+  if (/\.json$/i.test(file.name)) {
+    if (file.size > SCENE_FILE_LIMIT) { showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; a scene file is a few hundred bytes of JSON, or as large as the OBJ file it carries (the lab reads up to ${SCENE_FILE_LIMIT / 1048576} MB).`)); return; }
+    await openSceneText(await file.text(), file.name);
+    return;
   }
-  const position = p.map((x) => Number(x.toFixed(3)));
-  const toMesh = wb.center.map((c, i) => Number((c - position[i]).toFixed(3)));
-  if (type === 'directional') return { type, direction: toMesh, Id: tint, Is: tint };
-  const base = { position, Ia: [0, 0, 0], Id: tint, Is: tint, attenuation: [1, 0, 0] };
-  if (type === 'spot') return { type, position, direction: toMesh, exponent: 8, cutoff: 20, Ia: base.Ia, Id: tint, Is: tint, attenuation: base.attenuation };
-  return { type: 'point', ...base };
+  if (file.size > OBJ_SIZE_LIMIT) {
+    showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; the largest OBJ file the lab reads is ${OBJ_SIZE_LIMIT / 1048576} MB.`));
+    return;
+  }
+  if (!/\.obj$/i.test(file.name)) {
+    showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is neither an .obj file (Wavefront OBJ: v and f lines) nor a .json scene file.`));
+    return;
+  }
+  await openObj(file.name, await file.text());
 }
 
 export function createActions({ store, meshes, glc, picture, showMessage, hideMessage, getPanel, userFiles, files }) {
@@ -136,7 +152,7 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
    */
   function applyScene(read, view = {}, meta = {}, preset = null) {
     const { view: own, ...scene } = read;
-    if (own) view = { ...own, pitfalls: NO_PITFALL_SET };
+    if (own) view = { ...own, pitfalls: VIEW_DEFAULTS.pitfalls };
     const { text, ...mesh } = scene.mesh;
     scene.mesh = mesh;
     return track((async () => {
@@ -165,7 +181,7 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
   async function loadPreset(id, { pitfalls = {} } = {}) {
     const p = presetById(id);
     const scene = readScene(p.scene, { source: p.name });
-    const ok = await applyScene(scene, { ...p.view, pitfalls: { ...NO_PITFALL_SET, ...p.view.pitfalls, ...pitfalls } }, { source: `preset:${id}` }, p);
+    const ok = await applyScene(scene, { ...p.view, pitfalls: { ...VIEW_DEFAULTS.pitfalls, ...p.view.pitfalls, ...pitfalls } }, { source: `preset:${id}` }, p);
     if (ok) { getPanel()?.setPresetNote(p); hideMessage(); }
   }
 
@@ -195,126 +211,37 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
     return applyScene(scene, store.state.view, { source: `file:${name}` });
   }
 
-  // Opening and dropping files: read as text (never into the DOM) and parsed like any other; a
-  // bad file says which line or field and why, and the scene on screen stays.
-  async function openFile(file) {
-    if (!file) return;
-    if (/\.json$/i.test(file.name)) {
-      if (file.size > SCENE_FILE_LIMIT) { showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; a scene file is a few hundred bytes of JSON, or as large as the OBJ file it carries (the lab reads up to ${SCENE_FILE_LIMIT / 1048576} MB).`)); return; }
-      await openSceneText(await file.text(), file.name);
-      return;
-    }
-    if (file.size > OBJ_SIZE_LIMIT) {
-      showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is ${(file.size / 1048576).toFixed(1)} MB; the largest OBJ file the lab reads is ${OBJ_SIZE_LIMIT / 1048576} MB.`));
-      return;
-    }
-    if (!/\.obj$/i.test(file.name)) {
-      showMessage(`Cannot open ${file.name}`, new Error(`${file.name} is neither an .obj file (Wavefront OBJ: v and f lines) nor a .json scene file.`));
-      return;
-    }
-    const had = userFiles.get(file.name);
-    keepFile(file.name, await file.text());
+  // An OBJ file's text, kept under its name and loaded; one that does not load gives the old text back.
+  async function openObj(name, text) {
+    const had = userFiles.get(name);
+    keepFile(name, text);
     const before = store.state.scene.mesh;
-    await changeMesh({ obj: file.name, fit: true }, { frame: true });
-    if (store.state.scene.mesh === before) await restoreFile(file.name, had);
+    await changeMesh({ obj: name, fit: true }, { frame: true });
+    if (store.state.scene.mesh === before) await restoreFile(name, had);
   }
 
-  function download(blob, name) {
-    const a = document.createElement('a');
-    a.href = URL.createObjectURL(blob);
-    a.download = name;
-    a.click();
-    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
-  }
+  /** The scene file of the current scene (sceneFileOf). */
+  const sceneFileText = () => sceneFileOf(store.state, origin.scene, userFiles);
 
-  /**
-   * The scene file of the current scene, the CLI's format: every light, switched off or not, the
-   * pitfalls drawn, the view it is shown in, the OBJ the user opened (its text: the file needs
-   * no other), and the description only while the scene is still the one it describes.
-   */
-  function sceneFileText() {
-    const { scene, view } = store.state;
-    const { description, ...rest } = scene;
-    const out = { ...(description !== undefined && isPresetScene(origin.scene, scene) ? { description } : {}), ...rest };
-    const text = scene.mesh.obj !== undefined ? userFiles.get(scene.mesh.obj) : undefined;
-    if (text !== undefined) out.mesh = { ...scene.mesh, text };
-    out.pitfalls = { ...view.pitfalls };
-    out.view = sceneView(view);
-    return `${JSON.stringify(out, null, 2)}\n`;
-  }
-
-  /** The world point under the probe, or null: no probe, or no surface under it. */
-  function probedPoint() {
-    if (!store.state.view.probe) return null;
-    const p = probeOf(store.state, meshes.current, picture.size);
-    const point = p?.result?.point;
-    return point ? eyeToWorld(store.state.scene.camera, point).map((x) => Number(x.toFixed(4))) : null;
-  }
-
-  async function runAuto() {
-    const box = document.getElementById('auto-result');
-    const text = document.getElementById('auto-text');
-    text.textContent = 'Measuring…';
-    box.hidden = false;
-    const mesh = meshes.current;
-    const scene = drawnScene(store.state.scene, store.state.view);
-    const result = await chooseCheapest({ gl: glc.gl, renderer: glc.renderer, scene, current: glc.gpuFor(mesh), mesh, budget: store.state.view.budget });
-    if (result.choice) {
-      const c = result.choice;
-      if (c.segments) {
-        await changeMesh({ shape: 'sphere', segments: c.segments, rings: c.segments / 2, radius: scene.mesh.radius, fit: false }, { frame: false });
-      }
-      store.commit(modeChange(store.state, c.mode), { source: 'auto' });
-    }
-    const table = result.rows.map((r) => `${r.mode.padEnd(8)}${r.segments ? String(r.segments).padStart(4) : '   -'}  ${r.ms.toFixed(2).padStart(7)} ms  p99 ${String(r.p99).padStart(3)}  max ${String(r.max).padStart(3)}`);
-    text.textContent = `Auto: ${result.reason}\n\nmode   segs     frame   error (/255, at 160²)\n${table.join('\n')}`;
-    picture.request();
-    return result;
-  }
+  const probedPoint = () => probedPointOf(store.state, meshes.current, picture.size);
 
   return {
     changeMesh,
     applyScene,
     applyLink,
     loadPreset,
-    openFile,
+    openFile: (file) => openFile(file, { showMessage, openSceneText, openObj }),
     openSceneText,
     pickSceneFile: () => files.scene.click(),
     pickObjFile: () => files.obj.click(),
     sceneFileText,
     saveSceneFile() { download(new Blob([sceneFileText()], { type: 'application/json' }), `shading-lab-${store.state.scene.mesh.obj ?? store.state.scene.mesh.shape}.json`); },
-    addLight(type) {
-      const scene = store.state.scene;
-      if (scene.lights.length >= MAX_LIGHTS) return;
-      const L = newLight(type, scene, boundsFor(scene));
-      store.commit((d) => { d.scene.lights.push(L); d.view.selectedLight = d.scene.lights.length - 1; }, { source: 'add-light' });
-    },
-    removeLight(k) {
-      store.commit((d) => {
-        d.scene.lights.splice(k, 1);
-        d.view.lightsOff = d.view.lightsOff.filter((j) => j !== k).map((j) => (j > k ? j - 1 : j));
-        d.view.selectedLight = Math.min(d.view.selectedLight, Math.max(0, d.scene.lights.length - 1));
-      }, { source: 'remove-light' });
-    },
-    switchLight(k, on) {
-      store.commit((d) => {
-        const off = new Set(d.view.lightsOff);
-        if (on) off.delete(k); else off.add(k);
-        d.view.lightsOff = [...off].sort((a, b) => a - b);
-      }, { source: `switch-light${k}` });
-    },
-    /** Aim spot `k` at "center", at the probed point ("probe"), or nowhere (null: its axis stays). */
-    aimLight(k, aim) {
-      const at = aim === 'probe' ? probedPoint() : aim;
-      if (aim === 'probe' && !at) return false;
-      store.commit(aimChange(k, at), { source: `panel:light${k}.aim` });
-      return true;
-    },
+    ...lightActions({ store, boundsFor, probedPoint }),
     probedPoint,
     /** Whether the scene on screen is still the preset `p` opened (its note holds). */
     isPreset: (p) => origin.preset === p && isPresetScene(origin.scene, store.state.scene),
     resetCamera() { store.commit({ scene: { camera: structuredClone(home) } }, { source: 'reset-camera' }); },
-    runAuto,
+    runAuto: () => runAuto({ store, meshes, glc, picture, changeMesh }),
     screenshot() {
       picture.now();
       const name = pngName(store.state);

@@ -1,6 +1,6 @@
 // The canvas's drawing buffer follows its CSS size times devicePixelRatio, unless a fixed size
 // was asked for (tests and screenshots), in which case it is exactly that many pixels.
-export function fitCanvas(out, canvas, fixed) {
+export function fitCanvas(canvas, fixed, out = { width: 0, height: 0 }) {
   if (fixed) {
     if (canvas.width !== fixed.width || canvas.height !== fixed.height) {
       canvas.width = fixed.width;

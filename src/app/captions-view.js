@@ -20,7 +20,45 @@ function el(tag, cls, text) {
   return e;
 }
 
-export function createCaptionsView({ store }) {
+/**
+ * What the captions say: one { name, label, short, formula } per pane, or one for the difference
+ * map (`what`: what its pixels measure, '…' while it is computed).
+ */
+export function captionList(state, what) {
+  const { view } = state;
+  if (view.difference === 'off') return panesOf(state).map((p) => ({ name: `${p.caption.name}:`, label: p.caption.name, short: p.caption.short, formula: p.caption.formula }));
+  const exact = view.difference === 'mode vs exact reference';
+  return [{
+    name: 'Difference map:',
+    label: `Difference map: ${view.difference}`,
+    short: `${what} per pixel, the largest of |ΔR|, |ΔG|, |ΔB|${exact ? ' (exact: the lecture\'s equation on the true surface)' : ''}`,
+    formula: `${view.difference} — ${what} per pixel, the largest of |ΔR|, |ΔG|, |ΔB| in 1/255 steps (${view.layout === 'single' ? '' : `the ${view.layout} layout returns when the map is off; `}d switches it off)` +
+      (exact ? `. ${EXACT}` : ''),
+  }];
+}
+
+// The difference map's legend: its numbers, the colour bar's ticks, its progress.
+function legend(state, difference) {
+  const on = state.view.difference !== 'off';
+  const L = $('heat-legend');
+  L.hidden = !on;
+  if (!on) return;
+  const heat = difference.heat;
+  const text = $('heat-text');
+  if (difference.error) text.textContent = difference.error;
+  else if (!heat) text.textContent = 'Computing the difference map…';
+  else text.textContent = `${heat.what}: max ${heat.max}/255, mean ${heat.mean.toFixed(2)}/255, ${count(heat.differing, 'pixel differs', 'pixels differ')}${difference.pending ? ' (updating…)' : ''}`;
+  const s = heat?.scale ?? 1;
+  const ticks = $('heat-ticks');
+  const values = [0, s / 3, (2 * s) / 3, s].map((v) => `${Number(v.toFixed(v < 10 ? 1 : 0))}`);
+  if (ticks.dataset.scale !== String(s)) {
+    ticks.dataset.scale = String(s);
+    ticks.replaceChildren(...values.map((v, k) => el('span', '', k === 3 ? `${v}/255` : v)));
+  }
+  $('heat-progress').hidden = !difference.pending;
+}
+
+export function createCaptionsView() {
   const box = $('captions');
   let shown = '';
   // The mesh's vertices in world space, for the glare note (made again when the mesh or its transform changes).
@@ -44,21 +82,7 @@ export function createCaptionsView({ store }) {
   const formulas = $('formulas-list');
   const labels = $('pane-labels');
   function paneCaptions(state, difference) {
-    const { view } = state;
-    let list;
-    if (view.difference !== 'off') {
-      const what = difference.heat?.what ?? '…';
-      const exact = view.difference === 'mode vs exact reference';
-      list = [{
-        name: 'Difference map:',
-        label: `Difference map: ${view.difference}`,
-        short: `${what} per pixel, the largest of |ΔR|, |ΔG|, |ΔB|${exact ? ' (exact: the lecture\'s equation on the true surface)' : ''}`,
-        formula: `${view.difference} — ${what} per pixel, the largest of |ΔR|, |ΔG|, |ΔB| in 1/255 steps (${view.layout === 'single' ? '' : `the ${view.layout} layout returns when the map is off; `}d switches it off)` +
-          (exact ? `. ${EXACT}` : ''),
-      }];
-    } else {
-      list = panesOf(state).map((p) => ({ name: `${p.caption.name}:`, label: p.caption.name, short: p.caption.short, formula: p.caption.formula }));
-    }
+    const list = captionList(state, difference.heat?.what ?? '…');
     const key = JSON.stringify(list);
     if (key === shown) return;
     shown = key;
@@ -89,26 +113,6 @@ export function createCaptionsView({ store }) {
       p.append(el('strong', '', c.name), ' ', el('span', 'pane-formula', c.formula));
       return p;
     }));
-  }
-
-  function legend(state, difference) {
-    const on = state.view.difference !== 'off';
-    const L = $('heat-legend');
-    L.hidden = !on;
-    if (!on) return;
-    const heat = difference.heat;
-    const text = $('heat-text');
-    if (difference.error) text.textContent = difference.error;
-    else if (!heat) text.textContent = 'Computing the difference map…';
-    else text.textContent = `${heat.what}: max ${heat.max}/255, mean ${heat.mean.toFixed(2)}/255, ${count(heat.differing, 'pixel differs', 'pixels differ')}${difference.pending ? ' (updating…)' : ''}`;
-    const s = heat?.scale ?? 1;
-    const ticks = $('heat-ticks');
-    const values = [0, s / 3, (2 * s) / 3, s].map((v) => `${Number(v.toFixed(v < 10 ? 1 : 0))}`);
-    if (ticks.dataset.scale !== String(s)) {
-      ticks.dataset.scale = String(s);
-      ticks.replaceChildren(...values.map((v, k) => el('span', '', k === 3 ? `${v}/255` : v)));
-    }
-    $('heat-progress').hidden = !difference.pending;
   }
 
   return {

@@ -21,7 +21,7 @@ const fmt = (x) => String(Number(x.toPrecision(4)));
 const list = (ks) => (ks.length === 1 ? `light ${ks[0]}` : `lights ${ks.slice(0, -1).join(', ')} and ${ks[ks.length - 1]}`);
 
 /** Does a light fall off with distance (an attenuation other than 1/(1 + 0·d + 0·d²))? */
-export const fallsOff = (L) => Boolean(L.attenuation) && !(L.attenuation[0] === 1 && L.attenuation[1] === 0 && L.attenuation[2] === 0);
+const fallsOff = (L) => Boolean(L.attenuation) && !(L.attenuation[0] === 1 && L.attenuation[1] === 0 && L.attenuation[2] === 0);
 
 /**
  * How Gouraud treats its corners' colours: clamped to [0, 1] and then interpolated (the lab's
@@ -99,7 +99,7 @@ const SHORT_WHERE = {
 };
 
 // Each pitfall in a word or two, for the short caption.
-export const PITFALL_SHORT = Object.freeze({
+const PITFALL_SHORT = Object.freeze({
   noRenormalize: 'n not renormalized',
   modelMatrixNormals: 'normals by M, not M^-T',
   noMax: 'no max(…, 0)',

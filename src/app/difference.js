@@ -1,13 +1,48 @@
 // The difference map, off the main thread: the pictures to compare are read back from the GPU
-// here (a few milliseconds), and the exact reference (a ray cast or a float64 rasterization,
-// up to a second) and the |A - B| heat map are computed in a Web Worker
-// (reference-worker.js). Buffers are transferred, not copied; while the worker computes, newer
-// requests wait here and only the newest is read back and sent when it is free (the readback
-// is the map's only main-thread work, and the worker would drop all but the newest anyway); an
-// answer that is not for the latest request is dropped; while one is being computed the legend
-// says so and how long it has taken.
+// here; the exact reference and the |A - B| heat map are computed in a Web Worker
+// (reference-worker.js), buffers transferred. While it computes, only the newest request waits
+// to be read back and sent; an answer for an older request is dropped.
 import { readImage } from '../gpu/pixels.js';
-import { DIFFERENCE_PAIRS, drawnScene, drawPitfalls, anyPitfall, NO_PITFALL_SET, fitView } from './state.js';
+import { NO_PITFALLS } from '../shading/program-features.js';
+import { DIFFERENCE_PAIRS, drawnScene, drawPitfalls, anyPitfall, fitView } from './state.js';
+
+/**
+ * What the map of `state` at `size` compares: the drawn scene, modes A and B, A's pitfalls,
+ * whether B is the exact reference, what its pixels measure, and the request's key.
+ */
+export function differenceRequest(state, size, meshId) {
+  const { view } = state;
+  const scene = drawnScene(state.scene, view);
+  const exact = view.difference === 'mode vs exact reference';
+  const pair = DIFFERENCE_PAIRS[view.difference];
+  const [a, b] = pair ?? [scene.shading, scene.shading];
+  // A pair of modes is compared without the pitfalls; "with pitfalls vs without" and the exact
+  // reference compare the scene's own mode with them.
+  const pitA = pair ? NO_PITFALLS : drawPitfalls(view.pitfalls);
+  const withPit = anyPitfall(view.pitfalls) ? ' with pitfalls' : '';
+  const what = exact ? `|${scene.shading}${withPit} − exact|` : `|${a}${pair ? '' : withPit} − ${b}|`;
+  const key = JSON.stringify([view.difference, scene, view.pitfalls, size.width, size.height, meshId]);
+  return { scene, a, b, pitA, exact, what, key };
+}
+
+// The mesh as the worker takes it: copies of its arrays, whose buffers are transferred.
+function meshMessage(mesh) {
+  const copy = { positions: mesh.positions.slice(), cells: mesh.cells.slice(), normals: mesh.normals.slice(), closed: mesh.closed };
+  return [{ type: 'mesh', id: mesh.id, mesh: copy }, [copy.positions.buffer, copy.cells.buffer, copy.normals.buffer]];
+}
+
+// The request as the worker takes it, with the pictures' buffers transferred. The reference
+// is of the scene as the pane draws it (an orthographic box widened to the canvas, a tall
+// canvas's field of view), or it would compare another picture.
+function differenceMessage({ job, key, what, size, imgA, imgB, reference }) {
+  const transfer = [imgA.data.buffer];
+  if (imgB) transfer.push(imgB.data.buffer);
+  return [{
+    type: 'difference', job, key, what, width: size.width, height: size.height,
+    a: imgA.data.buffer, b: imgB ? imgB.data.buffer : null,
+    reference: reference ? { scene: fitView(reference.scene, size.width / size.height), meshId: reference.meshId } : null,
+  }, transfer];
+}
 
 export function createDifference({ onResult, onProgress, onStale }) {
   const worker = new Worker(new URL('./reference-worker.js', import.meta.url), { type: 'module' });
@@ -59,8 +94,7 @@ export function createDifference({ onResult, onProgress, onStale }) {
   function sendMesh(mesh) {
     if (sentMesh === mesh.id) return;
     sentMesh = mesh.id;
-    const copy = { positions: mesh.positions.slice(), cells: mesh.cells.slice(), normals: mesh.normals.slice(), closed: mesh.closed };
-    worker.postMessage({ type: 'mesh', id: mesh.id, mesh: copy }, [copy.positions.buffer, copy.cells.buffer, copy.normals.buffer]);
+    worker.postMessage(...meshMessage(mesh));
   }
 
   /**
@@ -72,18 +106,7 @@ export function createDifference({ onResult, onProgress, onStale }) {
    * whether it drew. `draw(scene, mode, pitfalls)` draws one full-size picture.
    */
   function update(state, size, mesh, draw, gl, { always = false } = {}) {
-    const { view } = state;
-    const scene = drawnScene(state.scene, view);
-    const pit = drawPitfalls(view.pitfalls);
-    const exact = view.difference === 'mode vs exact reference';
-    const pair = DIFFERENCE_PAIRS[view.difference];
-    const [a, b] = pair ?? [scene.shading, scene.shading];
-    // A pair of modes is compared without the pitfalls; "with pitfalls vs without" and the exact
-    // reference compare the scene's own mode with them.
-    const pitA = pair ? drawPitfalls(NO_PITFALL_SET) : pit;
-    const withPit = anyPitfall(view.pitfalls) ? ' with pitfalls' : '';
-    const what = exact ? `|${scene.shading}${withPit} − exact|` : `|${a}${pair ? '' : withPit} − ${b}|`;
-    const key = JSON.stringify([view.difference, scene, view.pitfalls, size.width, size.height, mesh?.id]);
+    const { scene, a, b, pitA, exact, what, key } = differenceRequest(state, size, mesh?.id);
     // With no map on screen and none coming (an error, no mesh), the canvas shows picture A.
     const show = always || (heat === null && pendingKey === null);
     if (key === shownKey || key === pendingKey || !mesh) {
@@ -101,22 +124,14 @@ export function createDifference({ onResult, onProgress, onStale }) {
     }
     wantedKey = null;
     let imgB = null;
-    if (!exact) { draw(scene, b, drawPitfalls(NO_PITFALL_SET)); imgB = readImage(gl); }
+    if (!exact) { draw(scene, b, NO_PITFALLS); imgB = readImage(gl); }
     draw(scene, a, pitA);
     const imgA = readImage(gl);
     sendMesh(mesh);
     job++;
     pendingKey = key;
     started = performance.now();
-    const transfer = [imgA.data.buffer];
-    if (imgB) transfer.push(imgB.data.buffer);
-    worker.postMessage({
-      type: 'difference', job, key, what, width: size.width, height: size.height,
-      a: imgA.data.buffer, b: imgB ? imgB.data.buffer : null,
-      // The reference of the scene as the pane draws it (an orthographic box widened to the
-      // canvas, a tall canvas's field of view), or it would compare another picture.
-      reference: exact ? { scene: fitView(scene, size.width / size.height), meshId: mesh.id } : null,
-    }, transfer);
+    worker.postMessage(...differenceMessage({ job, key, what, size, imgA, imgB, reference: exact ? { scene, meshId: mesh.id } : null }));
     onProgress?.({ stage: exact ? 'reference' : 'map', started });
     return true;
   }

@@ -1,44 +1,47 @@
 // Does a pitfall that is switched on change any pixel of the current scene, as it is drawn? Each
-// pane is drawn at its own size on screen, with the pitfall and without it, into an offscreen
-// framebuffer and read back and compared; a pitfall under which no pixel moves by more than
-// 1/255 (rounding) is reported as changing nothing, so the panel can say so and offer a scene
-// where it shows. The framebuffer has no multisampling, the canvas does: at a silhouette the
-// canvas shades a pixel whose centre is off the triangle with extrapolated varyings, so there a
-// pitfall can move a pixel by a few 1/255 that this does not see (the default teapot's missing
-// guard: two edge pixels by 2/255 at 959 × 711); the panel says so.
-// The panes are drawn band by band, rows of BAND pixels at a time, each band a short task of its
-// own, after the picture settles (a short idle), never while dragging; a new commit starts over.
+// pane is drawn with the pitfall and without it into an offscreen framebuffer, band by band
+// after the picture settles, and compared: no pixel moved by more than 1/255 (rounding) is
+// "changes nothing", so the panel can say so and offer a scene where it shows. The framebuffer
+// has no multisampling, the canvas does: a silhouette pixel may differ there unseen (the panel says so).
 import { PITFALL_NAMES } from '../shading/program-features.js';
 import { panes as panesOf } from './state.js';
 
 const BAND = 64;       // rows drawn and compared per step
 const IDLE_MS = 250;
 
+// The framebuffer one band is drawn into: made again when the band's size changes or the
+// context lost it.
+function bandTarget(gl) {
+  let fbo = null, tex = null, depth = null, fw = 0, fh = 0;
+  return {
+    fbo(w, h) {
+      if (fbo && gl.isFramebuffer(fbo) && fw === w && fh === h) return fbo;
+      if (fbo) { gl.deleteFramebuffer(fbo); gl.deleteTexture(tex); gl.deleteRenderbuffer(depth); }
+      fw = w; fh = h;
+      tex = gl.createTexture();
+      gl.bindTexture(gl.TEXTURE_2D, tex);
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, w, h, 0, gl.RGBA, gl.UNSIGNED_BYTE, null);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      depth = gl.createRenderbuffer();
+      gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT16, w, h);
+      fbo = gl.createFramebuffer();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      return fbo;
+    },
+    forget() { fbo = null; },
+  };
+}
+
 export function createExplainer({ store, glc, meshes, onEffects }) {
   const gl = glc.gl;
-  let fbo = null, tex = null, depth = null, fw = 0, fh = 0;
+  const band = bandTarget(gl);
   let timer = 0;
   let last = '';
   let running = null; // the measurement under way, one band per task
-
-  function target(w, h) {
-    if (fbo && gl.isFramebuffer(fbo) && fw === w && fh === h) return fbo;
-    if (fbo) { gl.deleteFramebuffer(fbo); gl.deleteTexture(tex); gl.deleteRenderbuffer(depth); }
-    fw = w; fh = h;
-    tex = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, tex);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, w, h, 0, gl.RGBA, gl.UNSIGNED_BYTE, null);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    depth = gl.createRenderbuffer();
-    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT16, w, h);
-    fbo = gl.createFramebuffer();
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    return fbo;
-  }
 
   /**
    * The measurement of the current state, as steps: each call of next() draws one band of one
@@ -67,7 +70,7 @@ export function createExplainer({ store, glc, meshes, onEffects }) {
           // The whole pane's frame, W × H, with its viewport moved down so that rows y0 ..
           // y0 + rows land in the band's framebuffer: only they are rasterized.
           const view = { x: 0, y: -y0, width: W, height: H, mode: p.mode };
-          gl.bindFramebuffer(gl.FRAMEBUFFER, target(W, rows));
+          gl.bindFramebuffer(gl.FRAMEBUFFER, band.fbo(W, rows));
           try {
             const gpu = glc.gpuFor(mesh);
             glc.renderer.draw(gpu, p.scene, { ...view, pitfalls: p.pitfalls });
@@ -112,10 +115,11 @@ export function createExplainer({ store, glc, meshes, onEffects }) {
     if (r.done) { running = null; report(r.value); } else setTimeout(step, 0);
   }
 
-  store.subscribe(() => {
+  store.subscribe((s, p, meta) => {
+    if (meta.ui) return; // a message or a notice changes no pixel
     clearTimeout(timer);
     running = null;
     timer = setTimeout(() => { running = measurement(); step(); }, IDLE_MS);
   });
-  return { measure, reset() { last = ''; fbo = null; running = null; } };
+  return { measure, reset() { last = ''; band.forget(); running = null; } };
 }

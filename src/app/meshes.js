@@ -19,7 +19,7 @@ const key = (spec) => JSON.stringify(spec);
  * shape's normal at the same point, over the centroid and the edge midpoints of every triangle
  * (the vertices are normalError's; the caption reports the larger of the two).
  */
-export function faceNormalError(positions, cells, normals, normalAt) {
+function faceNormalError(positions, cells, normals, normalAt) {
   const SAMPLES = [[1 / 3, 1 / 3, 1 / 3], [0.5, 0.5, 0], [0, 0.5, 0.5], [0.5, 0, 0.5]];
   const t = [0, 0, 0];
   let max = 0;

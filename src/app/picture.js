@@ -10,6 +10,40 @@ import { fitCanvas } from './canvas.js';
 import { panes as panesOf, drawnScene, fitView, markerLights } from './state.js';
 import { createOverlay2d } from './overlay2d.js';
 
+// The overlay canvases lie exactly over the GL canvas (which a fixed size may make smaller).
+function placeOverlays(canvas, layers) {
+  for (const c of layers) {
+    c.style.left = `${canvas.offsetLeft}px`;
+    c.style.top = `${canvas.offsetTop}px`;
+    c.style.width = `${canvas.clientWidth}px`;
+    c.style.height = `${canvas.clientHeight}px`;
+  }
+}
+
+function markerLines(glc, scene, view, mesh) {
+  const r = mesh ? mesh.bounds.radius * Math.max(...scene.transform.scale.map(Math.abs)) : 1;
+  // Each light in its own colour; switched-off lights keep a grey marker, so they can be
+  // found and switched on again.
+  const lights = markerLights(scene, view);
+  glc.overlayLines('markers', JSON.stringify([lights, r]), () => lightMarkers(lights, { size: 0.04 * r, coneLength: 0.7 * r }));
+}
+
+// The panes side by side in one frame, each with its light markers and normal lines.
+function drawPanes(glc, state, size, mesh, gpu) {
+  const { view } = state;
+  const ps = panesOf(state, size);
+  const rects = ps.map((p) => p.rect);
+  if (view.markers) markerLines(glc, state.scene, view, mesh);
+  if (view.normalLines !== 'none' && mesh) glc.overlayLines('normals', `${mesh.id}|${JSON.stringify(state.scene.transform)}|${view.normalLines}`, () => normalLines(mesh, state.scene.transform, view.normalLines));
+  ps.forEach((p, k) => {
+    const vp = { x: rects[k].x, y: 0, width: rects[k].width, height: size.height };
+    glc.renderer.draw(gpu, p.scene, { ...vp, mode: p.mode, pitfalls: p.pitfalls });
+    if (view.normalLines !== 'none' && mesh) glc.normals.draw(p.scene, vp);
+    if (view.markers) glc.markers.draw(state.scene, vp);
+  });
+  return { ps, rects };
+}
+
 export function createPicture({ store, glc, meshes, difference, canvas, heatCanvas, overlayCanvas, onFrame, onError, onResize }) {
   const gl = glc.gl;
   const overlay2d = createOverlay2d(overlayCanvas);
@@ -20,39 +54,6 @@ export function createPicture({ store, glc, meshes, difference, canvas, heatCanv
   let lastFrameMs = 0;
   let heatShownFor = null;
   let wireframeDrawn = false;
-
-  // The overlay canvases lie exactly over the GL canvas (which a fixed size may make smaller).
-  function placeOverlays() {
-    for (const c of [heatCanvas, overlayCanvas]) {
-      c.style.left = `${canvas.offsetLeft}px`;
-      c.style.top = `${canvas.offsetTop}px`;
-      c.style.width = `${canvas.clientWidth}px`;
-      c.style.height = `${canvas.clientHeight}px`;
-    }
-  }
-
-  function markerLines(scene, view, mesh) {
-    const r = mesh ? mesh.bounds.radius * Math.max(...scene.transform.scale.map(Math.abs)) : 1;
-    // Each light in its own colour; switched-off lights keep a grey marker, so they can be
-    // found and switched on again.
-    const lights = markerLights(scene, view);
-    glc.overlayLines('markers', JSON.stringify([lights, r]), () => lightMarkers(lights, { size: 0.04 * r, coneLength: 0.7 * r }));
-  }
-
-  function drawPanes(state, mesh, gpu) {
-    const { view } = state;
-    const ps = panesOf(state, size);
-    const rects = ps.map((p) => p.rect);
-    if (view.markers) markerLines(state.scene, view, mesh);
-    if (view.normalLines !== 'none' && mesh) glc.overlayLines('normals', `${mesh.id}|${JSON.stringify(state.scene.transform)}|${view.normalLines}`, () => normalLines(mesh, state.scene.transform, view.normalLines));
-    ps.forEach((p, k) => {
-      const vp = { x: rects[k].x, y: 0, width: rects[k].width, height: size.height };
-      glc.renderer.draw(gpu, p.scene, { ...vp, mode: p.mode, pitfalls: p.pitfalls });
-      if (view.normalLines !== 'none' && mesh) glc.normals.draw(p.scene, vp);
-      if (view.markers) glc.markers.draw(state.scene, vp);
-    });
-    return { ps, rects };
-  }
 
   function paintHeat() {
     const heat = difference.heat;
@@ -68,8 +69,8 @@ export function createPicture({ store, glc, meshes, difference, canvas, heatCanv
     pending = false;
     if (glc.lost) return;
     const w0 = size.width, h0 = size.height;
-    fitCanvas(size, canvas, fixedSize);
-    placeOverlays();
+    fitCanvas(canvas, fixedSize, size);
+    placeOverlays(canvas, [heatCanvas, overlayCanvas]);
     // A new size first goes to whoever keeps something in place on the picture (the probe on
     // its surface point), which may commit; this frame draws the state after that.
     if (size.width !== w0 || size.height !== h0) onResize?.({ ...size });
@@ -93,7 +94,7 @@ export function createPicture({ store, glc, meshes, difference, canvas, heatCanv
         paintHeat();
       } else {
         difference.reset();
-        layout = drawPanes(state, mesh, gpu);
+        layout = drawPanes(glc, state, size, mesh, gpu);
       }
       if (drew) {
         gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, onePixel);
@@ -122,7 +123,7 @@ export function createPicture({ store, glc, meshes, difference, canvas, heatCanv
     requestAnimationFrame(() => frame(false));
   }
 
-  store.subscribe(() => request());
+  store.subscribe((s, p, meta) => { if (!meta.ui) request(); }); // a message or a notice draws nothing
 
   return {
     request,

@@ -23,7 +23,7 @@ export const SHORTCUTS = Object.freeze([
 const TEXT_INPUTS = new Set(['text', 'number', 'search', 'email', 'password', 'url', 'tel']);
 
 /** Does typing into `el` produce text (so its keys are not shortcuts)? */
-export function takesText(el) {
+function takesText(el) {
   if (!el) return false;
   if (el.isContentEditable) return true;
   if (el.tagName === 'TEXTAREA') return true;

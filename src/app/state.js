@@ -24,14 +24,12 @@ export const DIFFERENCE_PAIRS = Object.freeze({
   'Gouraud vs Phong': ['gouraud', 'phong'], 'flat vs Phong': ['flat', 'phong'], 'flat vs Gouraud': ['flat', 'gouraud'],
 });
 
-export const NO_PITFALL_SET = Object.freeze(Object.fromEntries(PITFALL_NAMES.map((p) => [p, false])));
-
 // The view state. Everything above the line changes the picture and goes into the link (and,
 // but for the pitfalls, which are the scene's own there, into a saved scene's `view`).
 export const VIEW_DEFAULTS = Object.freeze({
   layout: SCENE_VIEW_DEFAULTS.layout,
   difference: SCENE_VIEW_DEFAULTS.difference,
-  pitfalls: NO_PITFALL_SET,
+  pitfalls: Object.freeze(Object.fromEntries(PITFALL_NAMES.map((p) => [p, NO_PITFALLS[p]]))), // NO_PITFALLS' switches (all off)
   lightsOff: SCENE_VIEW_DEFAULTS.lightsOff,
   markers: SCENE_VIEW_DEFAULTS.markers,
   wireframe: SCENE_VIEW_DEFAULTS.wireframe,
@@ -46,10 +44,15 @@ export const VIEW_DEFAULTS = Object.freeze({
   chrome: true,         // false: everything but the picture hidden (projecting in a lecture)
   help: false,
   budget: 2,
+  // ---- what is shown around the picture (ui-state.js): committed with UI_META
+  message: null,        // { title, text, from }: the message box, and what showed it
+  notice: null,         // a zoom limit's note, shown for a moment
+  autoResult: null,     // Auto's table (its text), while open
+  probeAnchor: null,    // { key, size, point }: the surface point the probe last read, and under what
 });
 export const LINK_VIEW_KEYS = Object.freeze(['layout', 'difference', 'pitfalls', 'lightsOff', 'markers', 'wireframe', 'normalLines']);
 /** The view keys a scene file's `view` holds: the link's, less the pitfalls. */
-export const SCENE_VIEW_KEYS = Object.freeze(LINK_VIEW_KEYS.filter((k) => k !== 'pitfalls'));
+const SCENE_VIEW_KEYS = Object.freeze(LINK_VIEW_KEYS.filter((k) => k !== 'pitfalls'));
 
 /** A scene file's `view` of the state's view: every key, so the file opens in this view whatever is on screen. */
 export function sceneView(view) {
@@ -141,9 +144,9 @@ export function anyPitfall(pitfalls) {
 export function withScenePitfalls(scene, view) {
   const on = PITFALL_NAMES.filter((p) => scene.pitfalls?.[p]);
   if (!on.length) return { scene, view };
-  const pitfalls = { ...NO_PITFALL_SET, ...view.pitfalls };
+  const pitfalls = { ...VIEW_DEFAULTS.pitfalls, ...view.pitfalls };
   for (const p of on) pitfalls[p] = true;
-  return { scene: { ...scene, pitfalls: { ...NO_PITFALL_SET } }, view: { ...view, pitfalls } };
+  return { scene: { ...scene, pitfalls: { ...VIEW_DEFAULTS.pitfalls } }, view: { ...view, pitfalls } };
 }
 
 /** The scene that is drawn: the state's scene less the lights that are switched off. */
@@ -216,7 +219,7 @@ export function panes(state, size = null) {
     let s = drawn, mode = drawn.shading, pitfalls = pit;
     if (kind === 'phong-specular') s = { ...drawn, material: { ...m, specular: 'phong' } };
     else if (kind === 'blinn-specular') s = { ...drawn, material: { ...m, specular: 'blinn-phong', alpha: 4 * m.alpha } };
-    else if (kind === 'correct') pitfalls = drawPitfalls(NO_PITFALL_SET);
+    else if (kind === 'correct') pitfalls = NO_PITFALLS;
     else if (kind !== 'scene') mode = kind;
     const pane = { kind, scene: s, mode, pitfalls };
     const name = MODE_CAPTIONS[mode].name;

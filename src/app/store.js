@@ -10,7 +10,9 @@
 //
 // `meta` travels with a commit to the subscribers: `source` names what made the change (the URL
 // view groups a drag's commits into one history entry by it), `history: 'none'` keeps the
-// change out of the history (Back and Forward themselves).
+// change out of the history (Back and Forward themselves), `ui: true` marks a change of what is
+// shown around the picture only (a message, a notice: ui-state.js), which the picture, the URL
+// and the explainer skip.
 
 function isObject(v) {
   return v !== null && typeof v === 'object' && !Array.isArray(v) && !ArrayBuffer.isView(v);

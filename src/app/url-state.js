@@ -84,7 +84,7 @@ export function readView(input, { source = 'link', lights = MAX_LIGHTS } = {}) {
   const { pitfalls: pit = [], ...rest } = isObject ? input : {};
   const out = readSceneView(isObject ? rest : input, { source, lights, allowed: LINK_VIEW_KEYS });
   if (!Array.isArray(pit)) fail('pitfalls', `expected a list of pitfall names (${PITFALL_NAMES.join(', ')})`);
-  out.pitfalls = Object.fromEntries(PITFALL_NAMES.map((p) => [p, false]));
+  out.pitfalls = { ...VIEW_DEFAULTS.pitfalls };
   for (const p of pit) {
     if (!PITFALL_NAMES.includes(p)) fail('pitfalls', `unknown pitfall ${JSON.stringify(p)}; one of ${PITFALL_NAMES.join(', ')}`);
     out.pitfalls[p] = true;

@@ -31,6 +31,7 @@ export function createUrlView({ store, onLink }) {
   }
 
   store.subscribe((state, previous, meta) => {
+    if (meta.ui) return; // what is shown around the picture is not in the link
     if (meta.history === 'none') { written = stateToHash(state.scene, state.view); return; }
     // A change the link does not hold (the probe, the panel) writes nothing.
     if (!timer && stateToHash(state.scene, state.view) === written) return;

@@ -14,7 +14,7 @@ const $ = (id) => document.getElementById(id);
 const f3 = (a) => `(${[...a].map((x) => x.toFixed(3)).join(', ')})`;
 const sum3 = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 
-/** The page's classes and the panel button: derived from view.panelOpen and view.chrome. */
+/** The page's classes, the panel button and the overlays: derived from the view alone. */
 export function layoutView(state) {
   const b = document.body.classList;
   b.toggle('panel-open', state.view.panelOpen);
@@ -29,6 +29,24 @@ export function layoutView(state) {
   $('formulas-toggle').setAttribute('aria-expanded', f);
   $('formulas-toggle').textContent = state.view.formulas ? 'Hide formulas' : 'Formulas';
   for (const c of document.querySelectorAll('#captions .pane-caption')) c.setAttribute('aria-expanded', f);
+  overlaysView(state.view);
+}
+
+// A text written only when it changes (a <pre> rewritten each commit loses a selection in it).
+function setText(el, text) {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+// The message, the notice, Auto's table and the probe's box: shown as the view says (ui-state.js).
+export function overlaysView(view) {
+  const { message, notice, autoResult } = view;
+  if (message) { setText($('message-title'), message.title); setText($('message-text'), message.text); }
+  $('message').hidden = !message;
+  if (notice) setText($('notice'), notice);
+  $('notice').hidden = !notice;
+  if (autoResult !== null) setText($('auto-text'), autoResult);
+  $('auto-result').hidden = autoResult === null;
+  $('probe').hidden = !view.probe; // its numbers follow with the next frame
 }
 
 export function fillHelp() {

@@ -1,115 +1,20 @@
-// What the user asks for that is more than one commit (src/app/actions.js): new lights placed in
-// view and apart, switching lights off and removing them, presets, links, scene files and OBJ
+// What the user asks for that is more than one commit (src/app/actions.js): lights added,
+// switched off and removed, presets, links, scene files and OBJ
 // files — each a commit, or a message and the state as it was. These run in Node with the app's
 // real store and real CPU meshes (createMeshes); the parts that need a page (the file picker,
 // the screenshot, the scene file's download, Auto's timing on the GPU) are left to tests/e2e.
 import { describe, it, expect } from 'vitest';
-import { mat4, vec4 } from 'gl-matrix';
-import { newLight, createActions, SCENE_FILE_LIMIT } from '../../src/app/actions.js';
+import { createActions, SCENE_FILE_LIMIT } from '../../src/app/actions.js';
 import { createStore } from '../../src/app/store.js';
 import { createMeshes } from '../../src/app/meshes.js';
-import { VIEW_DEFAULTS, NO_PITFALL_SET, LINK_VIEW_KEYS, drawnScene, panes } from '../../src/app/state.js';
+import { VIEW_DEFAULTS, LINK_VIEW_KEYS, drawnScene, panes } from '../../src/app/state.js';
 import { stateToHash, sceneToHash } from '../../src/app/url-state.js';
 import { presetById } from '../../src/app/presets.js';
 import { worldBounds } from '../../src/app/navigate.js';
 import { readScene, defaultScene } from '../../src/scene/scene.js';
 import { MAX_LIGHTS } from '../../src/shading/program-features.js';
 
-const rad = (d) => (d * Math.PI) / 180;
 const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-
-/** Where world point p falls in the camera's view (gl-matrix): normalized device x, y, and the eye-space depth. */
-function ndc(camera, p, aspect = 1) {
-  const V = mat4.lookAt([], camera.eye, camera.at, camera.up);
-  const pr = camera.projection;
-  const P = pr.type === 'perspective' ? mat4.perspective([], rad(pr.fovy), aspect, pr.near, pr.far) : mat4.ortho([], pr.left, pr.right, pr.bottom, pr.top, pr.near, pr.far);
-  const e = vec4.transformMat4([], [...p, 1], V);
-  const c = vec4.transformMat4([], e, P);
-  return { x: c[0] / c[3], y: c[1] / c[3], depth: -e[2] };
-}
-
-/** Is p hidden from the eye behind the sphere wb? */
-function hiddenBehind(eye, p, wb) {
-  const d = dist(eye, p), u = p.map((x, k) => (x - eye[k]) / d);
-  const w = eye.map((x, k) => x - wb.center[k]);
-  const b = u[0] * w[0] + u[1] * w[1] + u[2] * w[2], c = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] - wb.radius * wb.radius;
-  const disc = b * b - c;
-  return disc > 0 && -b - Math.sqrt(disc) < d;
-}
-
-describe('newLight', () => {
-  const cameras = [
-    { eye: [0, 0, 3], at: [0, 0, 0], up: [0, 1, 0] },
-    { eye: [4, 3, -5], at: [0.5, 0, 0], up: [0, 1, 0] },
-    { eye: [0, 0.35, 1.5], at: [0, 0, -1], up: [0, 1, 0] }, // the teapot's: close to the mesh
-    { eye: [0, 0, 40], at: [0, 0, 0], up: [0, 1, 0], projection: { type: 'perspective', fovy: 10, near: 1, far: 100 } },
-  ];
-
-  it('places each new light in view, in front of the eye, outside the mesh and not hidden by it', () => {
-    for (const camera of cameras) {
-      for (const wb of [{ center: [0, 0, 0], radius: 1 }, { center: [0, 0, -1], radius: 1 }]) {
-        let scene = readScene({ camera, lights: [] });
-        if (dist(camera.eye, wb.center) < 1.2 * wb.radius) continue;
-        for (let k = 0; k < MAX_LIGHTS; k++) {
-          const type = ['point', 'spot', 'directional'][k % 3];
-          const L = newLight(type, scene, wb);
-          scene = readScene({ ...scene, lights: [...scene.lights, L] }); // a light the reader accepts
-          const label = `${JSON.stringify(camera.eye)} light ${k} (${type})`;
-          if (type === 'directional') continue;
-          const q = ndc(scene.camera, L.position);
-          expect(Math.abs(q.x), label).toBeLessThan(0.95);
-          expect(Math.abs(q.y), label).toBeLessThan(0.95);
-          expect(q.depth, label).toBeGreaterThan(scene.camera.projection.near);
-          expect(dist(L.position, wb.center), label).toBeGreaterThan(wb.radius);
-          expect(hiddenBehind(camera.eye, L.position, wb), label).toBe(false);
-        }
-      }
-    }
-  });
-
-  it('keeps every new light apart from the lights already there, as the eye sees them, each in its own tint', () => {
-    const angle = (eye, a, b) => {
-      const u = a.map((x, k) => x - eye[k]), v = b.map((x, k) => x - eye[k]);
-      return (Math.acos(Math.min(1, (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (Math.hypot(...u) * Math.hypot(...v)))) * 180) / Math.PI;
-    };
-    for (const camera of cameras) {
-      const wb = { center: camera.at, radius: 1 };
-      let scene = readScene({ camera, lights: [{ type: 'ambient' }] });
-      const tints = [];
-      for (let k = 1; k < MAX_LIGHTS; k++) {
-        const L = newLight('point', scene, wb);
-        const others = scene.lights.filter((o) => o.position);
-        // Half a radius apart while the ring around the view axis has room (the first two, with
-        // the eye three radii away or more)...
-        if (k <= 2 && dist(camera.eye, wb.center) >= 3 * wb.radius) for (const o of others) expect(dist(L.position, o.position), `light ${k}`).toBeGreaterThanOrEqual(0.5 * wb.radius);
-        // ... and never on top of another: a tenth of the field of view apart seen from the eye.
-        for (const o of others) expect(angle(camera.eye, L.position, o.position), `${JSON.stringify(camera.eye)} light ${k}`).toBeGreaterThan(0.1 * scene.camera.projection.fovy);
-        tints.push(L.Id.join());
-        scene = { ...scene, lights: [...scene.lights, L] };
-      }
-      expect(new Set(tints).size).toBe(MAX_LIGHTS - 1);
-    }
-    // A light already standing where the first new one would go: the new one goes elsewhere.
-    const wb = { center: [0, 0, 0], radius: 1 };
-    const first = newLight('point', readScene({ lights: [] }), wb);
-    const moved = newLight('point', readScene({ lights: [{ type: 'directional', direction: [0, 0, -1] }, { type: 'point', position: first.position }] }), wb);
-    expect(dist(moved.position, first.position)).toBeGreaterThanOrEqual(0.5);
-  });
-
-  it('aims spot and directional lights at the mesh, spots with a cone that reaches it', () => {
-    const wb = { center: [0.5, -0.5, 0], radius: 1 };
-    const scene = readScene({ camera: { eye: [1, 2, 5], at: [0.5, -0.5, 0], up: [0, 1, 0] }, lights: [] });
-    const spot = newLight('spot', scene, wb);
-    const toMesh = wb.center.map((c, k) => c - spot.position[k]);
-    const cos = (a, b) => (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (Math.hypot(...a) * Math.hypot(...b));
-    expect(cos(spot.direction, toMesh)).toBeCloseTo(1, 5);
-    expect(Math.asin(wb.radius / Math.hypot(...toMesh))).toBeLessThan(rad(spot.cutoff) + rad(45)); // the cone meets the sphere
-    expect(rad(spot.cutoff)).toBeGreaterThan(0);
-    const dir = newLight('directional', scene, wb);
-    expect(cos(dir.direction, wb.center.map((c, k) => c - spot.position[k]))).toBeGreaterThan(0.9);
-    expect(newLight('ambient', scene, wb)).toEqual({ type: 'ambient', Ia: [0.1, 0.1, 0.1] });
-  });
-});
 
 // The app's actions on a real store and real meshes; messages are recorded.
 async function setup(scene = defaultScene(), view = {}) {
@@ -181,17 +86,17 @@ describe('presets, links and scene files', () => {
     const p = presetById('lost-highlight');
     expect(store.state.scene).toEqual(readScene(p.scene));
     expect(store.state.view).toMatchObject({ layout: 'Gouraud | Phong', wireframe: 'edges + vertices', difference: 'off', probe: null, selectedLight: 0, glsl: true });
-    expect(store.state.view.pitfalls).toEqual({ ...NO_PITFALL_SET, noRenormalize: true });
+    expect(store.state.view.pitfalls).toEqual({ ...VIEW_DEFAULTS.pitfalls, noRenormalize: true });
     expect(notes.at(-1)).toBe(p);
     // Another preset puts back what this one's view does not set.
     await actions.loadPreset('blinn-phong');
-    expect(store.state.view).toMatchObject({ layout: 'Phong | Blinn-Phong (4α)', wireframe: 'off', pitfalls: NO_PITFALL_SET });
+    expect(store.state.view).toMatchObject({ layout: 'Phong | Blinn-Phong (4α)', wireframe: 'off', pitfalls: VIEW_DEFAULTS.pitfalls });
   });
 
   it('opens a link\'s scene and view, outside the history', async () => {
     const { store, actions, metas } = await setup();
     const scene = readScene({ mesh: { shape: 'cube' }, shading: 'flat', lights: [{ type: 'point', position: [1, 2, 3] }, { type: 'ambient' }] });
-    const view = { ...VIEW_DEFAULTS, layout: 'flat | Gouraud', pitfalls: { ...NO_PITFALL_SET, noMax: true }, lightsOff: [1], normalLines: 'face' };
+    const view = { ...VIEW_DEFAULTS, layout: 'flat | Gouraud', pitfalls: { ...VIEW_DEFAULTS.pitfalls, noMax: true }, lightsOff: [1], normalLines: 'face' };
     await actions.applyLink(stateToHash(scene, view));
     expect(store.state.scene).toEqual(scene);
     expect(store.state.view).toMatchObject({ layout: 'flat | Gouraud', lightsOff: [1], normalLines: 'face', pitfalls: { noMax: true } });
@@ -227,7 +132,7 @@ describe('presets, links and scene files', () => {
   });
 
   it('opens a scene file\'s text, keeping the view; a bad one says which line or field and changes nothing', async () => {
-    const { store, actions, messages } = await setup(defaultScene(), { layout: 'Gouraud | Phong', pitfalls: { ...NO_PITFALL_SET, noMax: true } });
+    const { store, actions, messages } = await setup(defaultScene(), { layout: 'Gouraud | Phong', pitfalls: { ...VIEW_DEFAULTS.pitfalls, noMax: true } });
     const before = store.state;
     expect(await actions.openSceneText('{ "mesh": { "shape": "cube" }, \n "shading": "flat",, }', 'bad.json')).toBe(false);
     expect(await actions.openSceneText('{ "mesh": { "shape": "cube" }, "lights": [{ "type": "point" }] }', 'nolight.json')).toBe(false);
@@ -249,7 +154,7 @@ describe('presets, links and scene files', () => {
 
   it('reopens its scene file, in a fresh page, as it was: lights off, wireframe, markers, normals, layout', async () => {
     const lights = [{ type: 'point', position: [1, 1, 1] }, { type: 'spot', position: [0, 2, 1], aim: 'center', cutoff: 30 }, { type: 'ambient' }];
-    const view = { lightsOff: [0, 2], wireframe: 'edges + vertices', markers: false, normalLines: 'vertex', layout: 'Gouraud | Phong', pitfalls: { ...NO_PITFALL_SET, noMax: true } };
+    const view = { lightsOff: [0, 2], wireframe: 'edges + vertices', markers: false, normalLines: 'vertex', layout: 'Gouraud | Phong', pitfalls: { ...VIEW_DEFAULTS.pitfalls, noMax: true } };
     const { store, actions } = await setup(readScene({ mesh: { shape: 'cube' }, lights }), view);
     const text = actions.sceneFileText();
     // A fresh page on another scene and view: the file brings back the one it was saved from.
@@ -376,7 +281,7 @@ describe('a scene file\'s own pitfalls', () => {
   });
 
   it('are drawn when opened from a file, on top of the toggles that were on', async () => {
-    const { store, actions } = await setup(defaultScene(), { pitfalls: { ...NO_PITFALL_SET, noSpecularGuard: true } });
+    const { store, actions } = await setup(defaultScene(), { pitfalls: { ...VIEW_DEFAULTS.pitfalls, noSpecularGuard: true } });
     expect(await actions.openSceneText(JSON.stringify({ mesh: { shape: 'sphere' }, pitfalls: { noMax: true } }), 'nomax.json')).toBe(true);
     expect(drawn(store.state)[0]).toMatchObject({ noMax: true, noSpecularGuard: true, noRenormalize: false, modelMatrixNormals: false });
   });
@@ -394,6 +299,6 @@ describe('a scene file\'s own pitfalls', () => {
     await actions.applyLink(stateToHash(store.state.scene, store.state.view));
     expect(drawn(store.state)[0]).toMatchObject({ noRenormalize: true, noMax: true });
     // The scene file draws in the CLI what the app draws.
-    expect(readScene(actions.sceneFileText()).pitfalls).toEqual({ ...NO_PITFALL_SET, noRenormalize: true, noMax: true });
+    expect(readScene(actions.sceneFileText()).pitfalls).toEqual({ ...VIEW_DEFAULTS.pitfalls, noRenormalize: true, noMax: true });
   });
 });

@@ -17,7 +17,7 @@
 //     changes only a scene that has a specular term.
 import { describe, it, expect } from 'vitest';
 import { paneCaption, MODE_CAPTIONS, PITFALL_CAPTIONS } from '../../src/app/captions.js';
-import { panes, VIEW_DEFAULTS, NO_PITFALL_SET } from '../../src/app/state.js';
+import { panes, VIEW_DEFAULTS } from '../../src/app/state.js';
 import { readScene } from '../../src/scene/scene.js';
 import { PITFALL_NAMES, SHADING_MODES } from '../../src/shading/program-features.js';
 
@@ -115,7 +115,7 @@ describe('paneCaption', () => {
           for (const [alpha, ks] of [[32, [1, 1, 1]], [0.5, [0, 0, 0.2]], [123.456, [0, 0, 0]]]) {
             const scene = readScene({ material: { alpha, ks, specular: model }, lights, shading: mode });
             for (const on of subsets(PITFALL_NAMES)) {
-              const pitfalls = { ...NO_PITFALL_SET, debugNaN: false, ...Object.fromEntries(on.map((p) => [p, true])) };
+              const pitfalls = { ...VIEW_DEFAULTS.pitfalls, debugNaN: false, ...Object.fromEntries(on.map((p) => [p, true])) };
               const label = `${mode} ${model} α=${alpha} ks=${ks} falloff ${fname} [${on.join(', ')}]`;
               check(paneCaption({ scene, mode, pitfalls }), { mode, model, alpha, ks: Math.max(...ks), falloff: fname !== 'none', on }, label);
               n++;
@@ -129,7 +129,7 @@ describe('paneCaption', () => {
 
   it('takes the title it is given over the mode\'s name, and the pane\'s mode over the scene\'s', () => {
     const scene = readScene({ shading: 'flat' });
-    const c = paneCaption({ scene, mode: 'phong', pitfalls: NO_PITFALL_SET }, { title: 'Phong, correct' });
+    const c = paneCaption({ scene, mode: 'phong', pitfalls: VIEW_DEFAULTS.pitfalls }, { title: 'Phong, correct' });
     expect(c.name).toBe('Phong, correct');
     expect(c.formula).toMatch(/per pixel/);
     expect(c.formula).not.toContain('n_f');
@@ -147,7 +147,7 @@ describe('the captions of the panes', () => {
   it('in every layout, name each pane\'s own mode, model, α and pitfalls', () => {
     for (const model of ['phong', 'blinn-phong']) {
       for (const on of subsets(PITFALL_NAMES)) {
-        const pitfalls = { ...NO_PITFALL_SET, ...Object.fromEntries(on.map((p) => [p, true])) };
+        const pitfalls = { ...VIEW_DEFAULTS.pitfalls, ...Object.fromEntries(on.map((p) => [p, true])) };
         const s = { material: { alpha: 20, specular: model }, lights: FALLOFFS['inverse square'], shading: 'phong' };
         const ps = panes(state(s, { layout: 'flat | Gouraud | Phong', pitfalls }));
         ps.forEach((p, k) => check(p.caption, { mode: SHADING_MODES[k], model, alpha: 20, ks: 1, falloff: true, on }, `${model} pane ${k} [${on}]`));

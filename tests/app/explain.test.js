@@ -13,7 +13,7 @@ import { createRenderer } from '../../src/gpu/renderer.js';
 import { createExplainer } from '../../src/app/explain.js';
 import { createStore } from '../../src/app/store.js';
 import { createMeshes } from '../../src/app/meshes.js';
-import { VIEW_DEFAULTS, NO_PITFALL_SET } from '../../src/app/state.js';
+import { VIEW_DEFAULTS } from '../../src/app/state.js';
 import { presetById } from '../../src/app/presets.js';
 import { readScene } from '../../src/scene/scene.js';
 
@@ -35,7 +35,7 @@ async function explainer(scene, view = {}) {
     gl, renderer, lost: false,
     gpuFor(mesh) { if (gpuMesh !== mesh) { if (gpu) renderer.release(gpu); gpu = renderer.upload(mesh); gpuMesh = mesh; } return gpu; },
   };
-  const store = createStore({ scene, view: { ...VIEW_DEFAULTS, ...view, pitfalls: { ...NO_PITFALL_SET, ...view.pitfalls } } });
+  const store = createStore({ scene, view: { ...VIEW_DEFAULTS, ...view, pitfalls: { ...VIEW_DEFAULTS.pitfalls, ...view.pitfalls } } });
   const results = [];
   const ex = createExplainer({ store, glc, meshes, onEffects: (e) => results.push(e) });
   return { ex, store, glc, results };

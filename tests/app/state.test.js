@@ -2,7 +2,7 @@
 // panes of each layout (scene, mode, pitfalls, rectangle), a tall pane's field of view, glare.
 import { describe, it, expect } from 'vitest';
 import {
-  VIEW_DEFAULTS, VIEW_LAYOUTS, LINK_VIEW_KEYS, NO_PITFALL_SET, DIFFERENCES, DIFFERENCE_PAIRS,
+  VIEW_DEFAULTS, VIEW_LAYOUTS, LINK_VIEW_KEYS, DIFFERENCES, DIFFERENCE_PAIRS,
   drawPitfalls, anyPitfall, drawnScene, darkness, fitView, panes, paneRect, glare, withScenePitfalls,
   modeChange, specularChange, markerLights, aimChange, moveLight, sceneView, isPresetScene,
 } from '../../src/app/state.js';
@@ -28,9 +28,10 @@ const state = (view = {}, s = scene()) => ({ scene: s, view: { ...VIEW_DEFAULTS,
 describe('the view defaults', () => {
   it('name every link key, with every pitfall off and every light on', () => {
     for (const key of LINK_VIEW_KEYS) expect(VIEW_DEFAULTS, key).toHaveProperty(key);
-    expect(Object.keys(NO_PITFALL_SET).sort()).toEqual([...PITFALL_NAMES].sort());
+    expect(Object.keys(VIEW_DEFAULTS.pitfalls).sort()).toEqual([...PITFALL_NAMES].sort());
     expect(Object.values(VIEW_DEFAULTS.pitfalls).every((v) => v === false)).toBe(true);
     expect(VIEW_DEFAULTS.lightsOff).toEqual([]);
+    expect(Object.isFrozen(VIEW_DEFAULTS.pitfalls)).toBe(true); // every view's switches start from this one value
     expect(VIEW_DEFAULTS.layout in VIEW_LAYOUTS).toBe(true);
     expect(DIFFERENCES[0]).toBe('off');
     for (const [name, pair] of Object.entries(DIFFERENCE_PAIRS)) {
@@ -40,20 +41,20 @@ describe('the view defaults', () => {
   });
 
   it('drawPitfalls gives the renderer every pitfall, debugNaN off; anyPitfall sees each one', () => {
-    expect(drawPitfalls(NO_PITFALL_SET)).toEqual({ noRenormalize: false, modelMatrixNormals: false, noMax: false, noSpecularGuard: false, debugNaN: false });
+    expect(drawPitfalls(VIEW_DEFAULTS.pitfalls)).toEqual({ noRenormalize: false, modelMatrixNormals: false, noMax: false, noSpecularGuard: false, debugNaN: false });
     expect(drawPitfalls({ noMax: true }).noMax).toBe(true);
-    expect(anyPitfall(NO_PITFALL_SET)).toBe(false);
-    for (const p of PITFALL_NAMES) expect(anyPitfall({ ...NO_PITFALL_SET, [p]: true }), p).toBe(true);
+    expect(anyPitfall(VIEW_DEFAULTS.pitfalls)).toBe(false);
+    for (const p of PITFALL_NAMES) expect(anyPitfall({ ...VIEW_DEFAULTS.pitfalls, [p]: true }), p).toBe(true);
   });
 });
 
 describe('withScenePitfalls', () => {
   it('turns a scene file\'s pitfalls into the view\'s toggles, keeping those already on, and leaves one switch each', () => {
     const s = scene({ pitfalls: { noRenormalize: true, noMax: true } });
-    const view = { ...VIEW_DEFAULTS, pitfalls: { ...NO_PITFALL_SET, noSpecularGuard: true } };
+    const view = { ...VIEW_DEFAULTS, pitfalls: { ...VIEW_DEFAULTS.pitfalls, noSpecularGuard: true } };
     const both = withScenePitfalls(s, view);
     expect(both.view.pitfalls).toEqual({ noRenormalize: true, modelMatrixNormals: false, noMax: true, noSpecularGuard: true });
-    expect(both.scene.pitfalls).toEqual(NO_PITFALL_SET);
+    expect(both.scene.pitfalls).toEqual(VIEW_DEFAULTS.pitfalls);
     expect(both.scene.lights).toBe(s.lights);
     expect(s.pitfalls.noMax).toBe(true); // the inputs untouched
     expect(view.pitfalls.noMax).toBe(false);
@@ -165,7 +166,7 @@ describe('panes', () => {
   });
 
   it('gives every pane the view\'s pitfalls but the "correct" one, which has none', () => {
-    const on = { ...NO_PITFALL_SET, noMax: true, modelMatrixNormals: true };
+    const on = { ...VIEW_DEFAULTS.pitfalls, noMax: true, modelMatrixNormals: true };
     for (const layout of Object.keys(VIEW_LAYOUTS)) {
       for (const p of panes(state({ layout, pitfalls: on }))) {
         if (p.kind === 'correct') expect(anyPitfall(p.pitfalls), layout).toBe(false);

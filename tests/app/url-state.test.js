@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import { sceneToHash, sceneFromHash, stateToHash, stateFromHash, linkView, readView } from '../../src/app/url-state.js';
-import { VIEW_DEFAULTS, VIEW_LAYOUTS, DIFFERENCES, WIREFRAMES, NORMAL_LINES, LINK_VIEW_KEYS, NO_PITFALL_SET } from '../../src/app/state.js';
+import { VIEW_DEFAULTS, VIEW_LAYOUTS, DIFFERENCES, WIREFRAMES, NORMAL_LINES, LINK_VIEW_KEYS } from '../../src/app/state.js';
 import { PITFALL_NAMES } from '../../src/shading/program-features.js';
 import { readScene, defaultScene, SceneError } from '../../src/scene/scene.js';
 
@@ -55,7 +55,7 @@ describe('the state in the URL', () => {
     const view = {
       ...VIEW_DEFAULTS,
       layout: 'Phong | Blinn-Phong (4α)', difference: 'flat vs Gouraud',
-      pitfalls: { ...NO_PITFALL_SET, noRenormalize: true, noSpecularGuard: true },
+      pitfalls: { ...VIEW_DEFAULTS.pitfalls, noRenormalize: true, noSpecularGuard: true },
       lightsOff: [1, 3], markers: false, wireframe: 'edges + vertices', normalLines: 'both',
     };
     const back = stateFromHash(stateToHash(scene, view));
@@ -67,7 +67,7 @@ describe('the state in the URL', () => {
     const scene = richScene();
     const values = {
       layout: Object.keys(VIEW_LAYOUTS), difference: DIFFERENCES, wireframe: WIREFRAMES, normalLines: NORMAL_LINES, markers: [true, false],
-      pitfalls: PITFALL_NAMES.map((p) => ({ ...NO_PITFALL_SET, [p]: true })),
+      pitfalls: PITFALL_NAMES.map((p) => ({ ...VIEW_DEFAULTS.pitfalls, [p]: true })),
       lightsOff: [[], [0], [3], [0, 1, 2, 3]],
     };
     expect(Object.keys(values).sort()).toEqual([...LINK_VIEW_KEYS].sort());
@@ -86,7 +86,7 @@ describe('the state in the URL', () => {
     expect(plain).not.toContain('view=');
     const extras = { ...VIEW_DEFAULTS, glsl: true, plots: false, selectedLight: 0, probe: { pane: 0, u: 0.5, v: 0.5 }, panelOpen: false, chrome: false, help: true, budget: 5 };
     expect(stateToHash(scene, extras)).toBe(plain);
-    expect(linkView({ ...VIEW_DEFAULTS, markers: false, pitfalls: { ...NO_PITFALL_SET, noMax: true }, lightsOff: [0] })).toEqual({ markers: false, pitfalls: ['noMax'], lightsOff: [0] });
+    expect(linkView({ ...VIEW_DEFAULTS, markers: false, pitfalls: { ...VIEW_DEFAULTS.pitfalls, noMax: true }, lightsOff: [0] })).toEqual({ markers: false, pitfalls: ['noMax'], lightsOff: [0] });
     // A link without a view part opens with the default view.
     expect(stateFromHash(plain).view).toEqual(linkPart(VIEW_DEFAULTS));
   });
@@ -128,7 +128,7 @@ describe('the state in the URL', () => {
   it('reads a view part leniently only where it is harmless: repeated and unsorted light indices', () => {
     const back = stateFromHash(`${sceneToHash(richScene())}&view=${b64({ lightsOff: [3, 1, 3], pitfalls: ['noMax', 'noMax'] })}`);
     expect(back.view.lightsOff).toEqual([1, 3]);
-    expect(back.view.pitfalls).toEqual({ ...NO_PITFALL_SET, noMax: true });
+    expect(back.view.pitfalls).toEqual({ ...VIEW_DEFAULTS.pitfalls, noMax: true });
     expect(readView({}, { lights: 2 })).toEqual(linkPart(VIEW_DEFAULTS));
   });
 

@@ -3,11 +3,11 @@
 // and plotsView write into the page's elements and are left to tests/e2e.
 import { describe, it, expect } from 'vitest';
 import { announcement, probeOf, probeText, probeAnchor, probeRayPoint, pngName } from '../../src/app/views.js';
-import { VIEW_DEFAULTS, NO_PITFALL_SET } from '../../src/app/state.js';
+import { VIEW_DEFAULTS } from '../../src/app/state.js';
 import { createMeshes } from '../../src/app/meshes.js';
 import { readScene } from '../../src/scene/scene.js';
 
-const state = (scene = {}, view = {}) => ({ scene: readScene(scene), view: { ...VIEW_DEFAULTS, ...view, pitfalls: { ...NO_PITFALL_SET, ...view.pitfalls } } });
+const state = (scene = {}, view = {}) => ({ scene: readScene(scene), view: { ...VIEW_DEFAULTS, ...view, pitfalls: { ...VIEW_DEFAULTS.pitfalls, ...view.pitfalls } } });
 
 describe('announcement', () => {
   it('says what the picture is about when it changes', () => {

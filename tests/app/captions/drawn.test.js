@@ -6,7 +6,7 @@
 // expected words are written here from those sources, not from the caption code.
 import { describe, it, expect } from 'vitest';
 import { paneCaption } from '../../../src/app/captions.js';
-import { panes, VIEW_DEFAULTS, NO_PITFALL_SET } from '../../../src/app/state.js';
+import { panes, VIEW_DEFAULTS } from '../../../src/app/state.js';
 import { PRESETS } from '../../../src/app/presets.js';
 import { readScene } from '../../../src/scene/scene.js';
 import { SHADING_MODES, NO_PITFALLS } from '../../../src/shading/program-features.js';
@@ -40,7 +40,7 @@ describe('a spot light in the caption', () => {
 
   it('numbers each spot as the panel does, a light switched off before it keeping its number', () => {
     const s = readScene({ lights: [{ type: 'point', position: [1, 1, 1] }, spot(), spot({ exponent: 9 })] });
-    const [p] = panes({ scene: s, view: { ...VIEW_DEFAULTS, lightsOff: [0], pitfalls: NO_PITFALL_SET } });
+    const [p] = panes({ scene: s, view: { ...VIEW_DEFAULTS, lightsOff: [0], pitfalls: VIEW_DEFAULTS.pitfalls } });
     expect(p.caption.formula).toMatch(/spot light 2: f × cos\^6 θ_s/);
     expect(p.caption.formula).toMatch(/spot light 3: f × cos\^9 θ_s/);
     expect(p.caption.formula).not.toMatch(/spot light 1/);
@@ -52,7 +52,7 @@ describe('a spot light in the caption', () => {
       const scene = readScene(preset.scene);
       const k = scene.lights.findIndex((L) => L.type === 'spot');
       const L = scene.lights[k];
-      for (const p of panes({ scene, view: { ...VIEW_DEFAULTS, ...preset.view, pitfalls: NO_PITFALL_SET } })) {
+      for (const p of panes({ scene, view: { ...VIEW_DEFAULTS, ...preset.view, pitfalls: VIEW_DEFAULTS.pitfalls } })) {
         expect(p.caption.formula, `${id} ${p.kind}`).toContain(`spot light ${k + 1}: f × cos^${L.exponent} θ_s`);
         expect(p.caption.formula, `${id} ${p.kind}`).toContain(`0 past ${L.cutoff}°`);
       }
@@ -97,7 +97,7 @@ describe('the rest of what is drawn', () => {
   it('each textbook preset: its eye-space light and its unclamped Gouraud corners are named', () => {
     for (const preset of PRESETS.filter((p) => p.id.startsWith('textbook-'))) {
       const scene = readScene(preset.scene);
-      const [p] = panes({ scene, view: { ...VIEW_DEFAULTS, ...preset.view, pitfalls: NO_PITFALL_SET } });
+      const [p] = panes({ scene, view: { ...VIEW_DEFAULTS, ...preset.view, pitfalls: VIEW_DEFAULTS.pitfalls } });
       const f = p.caption.formula;
       if (scene.lights.some((L) => L.space === 'eye' && L.type !== 'ambient')) expect(f, preset.id).toMatch(/fixed to the camera/);
       if (p.mode === 'gouraud') expect(f, preset.id).toMatch(scene.gouraud.clampVertexColor ? /clamped to \[0, 1\]/ : /interpolated unclamped/);
@@ -106,7 +106,7 @@ describe('the rest of what is drawn', () => {
   });
 
   it('the Phong | Blinn-Phong panes say which is the shading and which the specular model', () => {
-    const [a, b] = panes({ scene: readScene({ shading: 'phong' }), view: { ...VIEW_DEFAULTS, layout: 'Phong | Blinn-Phong (4α)', pitfalls: NO_PITFALL_SET } });
+    const [a, b] = panes({ scene: readScene({ shading: 'phong' }), view: { ...VIEW_DEFAULTS, layout: 'Phong | Blinn-Phong (4α)', pitfalls: VIEW_DEFAULTS.pitfalls } });
     expect(a.caption.name).toBe('Phong shading, specular r·v (Phong)');
     expect(b.caption.name).toBe('Phong shading, specular n·h (Blinn-Phong, 4α)');
   });

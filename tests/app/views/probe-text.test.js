@@ -3,13 +3,13 @@
 // leaves [0, 1] and the scene clamps it (gouraud.clampVertexColor), run on a real CPU mesh.
 import { describe, it, expect } from 'vitest';
 import { probeOf, probeText } from '../../../src/app/views.js';
-import { VIEW_DEFAULTS, NO_PITFALL_SET } from '../../../src/app/state.js';
+import { VIEW_DEFAULTS } from '../../../src/app/state.js';
 import { createMeshes } from '../../../src/app/meshes.js';
 import { readScene } from '../../../src/scene/scene.js';
 
 const size = { width: 160, height: 120 };
 async function probeTextOf(scene, view = {}) {
-  const s = { scene: readScene(scene), view: { ...VIEW_DEFAULTS, probe: { pane: 0, u: 0.5, v: 0.5 }, ...view, pitfalls: NO_PITFALL_SET } };
+  const s = { scene: readScene(scene), view: { ...VIEW_DEFAULTS, probe: { pane: 0, u: 0.5, v: 0.5 }, ...view, pitfalls: VIEW_DEFAULTS.pitfalls } };
   const meshes = createMeshes({ readText: async () => { throw new Error('no files'); } });
   await meshes.load(s.scene.mesh);
   const p = probeOf(s, meshes.prepared(s.scene), size);
