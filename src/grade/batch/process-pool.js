@@ -20,6 +20,7 @@ const OUT_OF_MEMORY = /bad_alloc|out of memory|Cannot allocate memory|allocation
 // (headless-gl reserves over 1 GB, untouched, to report one link error); one is set as well, at
 // the cap plus ADDRESS_ROOM_MB (prlimit --data), for a growth too fast for the reading.
 const MEMORY_POLL_MS = 50;
+const MAX_START_FAILURES = 3;
 const ADDRESS_ROOM_MB = 3072;
 
 // util-linux's, on every Linux the grader runs on (Debian, Ubuntu, Gradescope's images).
@@ -55,6 +56,30 @@ const memoryError = (memoryMb) => ({ kind: 'memory', message: `drawing needed mo
 const crashError = (stderr, code, signal) => ({ kind: 'crash', message: `the renderer process died (${death(code, signal)})${stderr ? `: ${lastLines(stderr, 3, ' / ')}` : ''}` });
 const startError = (worker, stderr, code, signal) => new Error(`the GLSL grader's worker ${worker} could not start (${death(code, signal)}):\n${lastLines(stderr, 8, '\n') || '(nothing on stderr)'}`);
 
+// How a job ends that its worker did not finish, each kind counted in `stats`: `stopped` answers
+// it with the error of its kind; `lostJob` (its worker died under it) calls it out of memory, or
+// queues it once more for a fresh worker, then a crash.
+function endings(stats, queue, { timeoutMs, memoryMb }) {
+  function stopped(job, kind, error = kind === 'timeout' ? timeoutError(timeoutMs) : memoryError(memoryMb)) {
+    stats[{ timeout: 'timeouts', memory: 'memory', crash: 'crashes' }[kind]]++;
+    job.resolve({ id: job.id, error });
+  }
+  function lostJob(job, stderr, code, signal) {
+    if (OUT_OF_MEMORY.test(stderr)) stopped(job, 'memory');
+    else if (!job.retried) { job.retried = true; queue.unshift(job); } else stopped(job, 'crash', crashError(stderr, code, signal));
+  }
+  return { stopped, lostJob };
+}
+
+// A promise and its two ends. Whoever awaits it sees a failure; one nobody awaits must not end
+// the process.
+function settled() {
+  const s = {};
+  s.promise = new Promise((resolve, reject) => { s.resolve = resolve; s.reject = reject; });
+  s.promise.catch(() => {});
+  return s;
+}
+
 // The worker's job, its watch stopped.
 function release(w) {
   clearTimeout(w.timer);
@@ -65,13 +90,12 @@ function release(w) {
 }
 
 // Watches `job` on worker `w`: past `timeoutMs`, or once its resident set passes `memoryMb`,
-// `stop(kind)` answers the job and the worker is killed.
+// `stop(kind)` answers the job and kills the worker.
 function guard(w, job, { timeoutMs, memoryMb }, stop) {
   w.timer = setTimeout(() => {
     if (job.killed) return;
     job.killed = true;
     stop('timeout');
-    w.child.kill('SIGKILL');
   }, timeoutMs);
   w.memory = setInterval(async () => {
     const status = await readFile(`/proc/${w.child.pid}/status`, 'utf8').catch(() => '');
@@ -79,7 +103,6 @@ function guard(w, job, { timeoutMs, memoryMb }, stop) {
     if (w.job !== job || job.killed || kb <= memoryMb * 1024) return;
     job.killed = true;
     stop('memory');
-    w.child.kill('SIGKILL');
   }, MEMORY_POLL_MS);
 }
 
@@ -96,10 +119,11 @@ export function createPool({ size = 2, timeoutMs = 10_000, memoryMb = 1024, driv
   let nextId = 1;
   const stats = { jobs: 0, timeouts: 0, crashes: 0, memory: 0, restarts: 0 };
   const launch = launcher({ worker, memoryMb, driver, env });
-  let saidGl, noGl;
-  const glInfo = new Promise((resolve, reject) => { saidGl = resolve; noGl = reject; });
-  // Whoever awaits glInfo sees a failure; one nobody awaits must not end the process.
-  glInfo.catch(() => {});
+  const gl = settled();
+  const { stopped, lostJob } = endings(stats, queue, { timeoutMs, memoryMb });
+  // A worker that dies before it is ready is a broken setup when none has ever started; after
+  // one has, it is retried a few times in a row before the pool gives up.
+  let everReady = false, startFailures = 0;
 
   function spawn() {
     const w = { child: launch(), ready: false, job: null, timer: null, memory: null, stderr: '' };
@@ -111,7 +135,7 @@ export function createPool({ size = 2, timeoutMs = 10_000, memoryMb = 1024, driv
   }
 
   function answered(w, m) {
-    if (m.ready) { w.ready = true; saidGl(m.gl); pump(); return; }
+    if (m.ready) { w.ready = true; everReady = true; startFailures = 0; gl.resolve(m.gl); pump(); return; }
     if (!w.job || m.id !== w.job.id) return;
     const job = release(w);
     stats.jobs++;
@@ -120,32 +144,37 @@ export function createPool({ size = 2, timeoutMs = 10_000, memoryMb = 1024, driv
   }
 
   function died(w, code, signal) {
+    if (w.replaced) return;
     const i = workers.indexOf(w);
     if (i >= 0) workers.splice(i, 1);
     const job = release(w);
     if (job && !job.killed) lostJob(job, w.stderr, code, signal);
     if (closed) return;
     // Died before it could serve: a broken setup (a wrong path, no display, no headless-gl).
-    if (!w.ready) return fail(startError(worker, w.stderr, code, signal));
+    if (!w.ready && (!everReady || ++startFailures > MAX_START_FAILURES)) return fail(startError(worker, w.stderr, code, signal));
+    respawn();
+  }
+
+  function respawn() {
     stats.restarts++;
     workers.push(spawn());
     pump();
   }
 
-  // A job whose worker died under it: out of memory, or once more in a fresh worker, then a crash.
-  function lostJob(job, stderr, code, signal) {
-    if (OUT_OF_MEMORY.test(stderr)) stopped(job, 'memory');
-    else if (!job.retried) { job.retried = true; queue.unshift(job); } else stopped(job, 'crash', crashError(stderr, code, signal));
-  }
-
-  function stopped(job, kind, error = kind === 'timeout' ? timeoutError(timeoutMs) : memoryError(memoryMb)) {
-    stats[{ timeout: 'timeouts', memory: 'memory', crash: 'crashes' }[kind]]++;
-    job.resolve({ id: job.id, error });
+  // A job past its limits: answered now, and its worker killed and replaced at once (not when
+  // it closes), so the count of restarts is current when the last job is answered.
+  function replace(w, job, kind) {
+    release(w);
+    stopped(job, kind);
+    w.replaced = true;
+    workers.splice(workers.indexOf(w), 1);
+    w.child.kill('SIGKILL');
+    if (!closed) respawn();
   }
 
   function fail(err) {
     broken ??= err;
-    noGl(broken);
+    gl.reject(broken);
     for (const j of queue.splice(0)) j.reject(broken);
   }
 
@@ -154,7 +183,7 @@ export function createPool({ size = 2, timeoutMs = 10_000, memoryMb = 1024, driv
       if (!w.ready || w.job || !queue.length) continue;
       const job = queue.shift();
       w.job = job;
-      guard(w, job, { timeoutMs, memoryMb }, (kind) => stopped(job, kind));
+      guard(w, job, { timeoutMs, memoryMb }, (kind) => replace(w, job, kind));
       w.child.send({ id: job.id, files: job.files, lines: job.lines, scenes: job.scenes });
     }
   }
@@ -176,7 +205,7 @@ export function createPool({ size = 2, timeoutMs = 10_000, memoryMb = 1024, driv
     },
     stats,
     /** The workers' GL (version and renderer), once the first has started; rejects if none can. */
-    glInfo,
+    glInfo: gl.promise,
     close() {
       closed = true;
       for (const w of workers) w.child.kill('SIGKILL');

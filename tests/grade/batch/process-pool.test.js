@@ -48,3 +48,20 @@ describe('a worker that dies before it is ready', () => {
     }
   });
 });
+
+describe('a job past its time limit', () => {
+  it('is answered with a timeout, and its worker is already counted as replaced', async () => {
+    // A worker that says it is ready and never answers a job.
+    const hangs = path.join(dir, 'hangs.js');
+    writeFileSync(hangs, "process.send({ ready: true, gl: { renderer: 'none' } });\nprocess.on('message', () => {});\n");
+    pool = createPool({ size: 1, worker: hangs, timeoutMs: 300 });
+    const answer = await within(pool.render({}, []), 10_000);
+    expect(answer.error.kind).toBe('timeout');
+    // Counted when the worker is killed, not when it has closed: a batch that ends right after
+    // its last job reads a count that is already current.
+    expect(pool.stats).toMatchObject({ timeouts: 1, restarts: 1 });
+    // The replacement serves the next job (and times out in its turn).
+    expect((await within(pool.render({}, []), 10_000)).error.kind).toBe('timeout');
+    expect(pool.stats).toMatchObject({ timeouts: 2, restarts: 2 });
+  });
+});
