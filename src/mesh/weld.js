@@ -45,6 +45,18 @@ export function weldMap(P, tolerance = WELD_TOLERANCE) {
   return { remap, source, count };
 }
 
+// Vertex v becomes output vertex `count`, its own representative; returns the new count.
+function keep(v, count, remap, source) {
+  source[count] = v; remap[v] = count;
+  return count + 1;
+}
+
+// A vertex with a NaN or infinite coordinate welds with nothing, in both welds alike: the
+// grid has no cell for it, and two infinities are not "the same place".
+function finite(x, y, z) {
+  return Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z);
+}
+
 function tableSize(n) {
   let cap = 16;
   while (cap < n * 2) cap *= 2;
@@ -69,10 +81,7 @@ function weldExact(P, n, remap, source) {
   for (let v = 0; v < n; v++) {
     const o = v * 3;
     const x = P[o], y = P[o + 1], z = P[o + 2];
-    if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) {
-      source[count] = v; remap[v] = count++;
-      continue;
-    }
+    if (!finite(x, y, z)) { count = keep(v, count, remap, source); continue; }
     // -0 and 0 compare equal, so they must hash alike: hash 0 for both.
     const bx = x === 0 ? 0 : bits[o], by = y === 0 ? 0 : bits[o + 1], bz = z === 0 ? 0 : bits[o + 2];
     let slot = mix(bx, by, bz) & mask;
@@ -80,7 +89,7 @@ function weldExact(P, n, remap, source) {
       const w = table[slot];
       if (w < 0) {
         table[slot] = count;
-        source[count] = v; remap[v] = count++;
+        count = keep(v, count, remap, source);
         break;
       }
       const s = source[w] * 3;
@@ -119,10 +128,7 @@ function weldNear(P, n, h, remap, source) {
   for (let v = 0; v < n; v++) {
     const o = v * 3;
     const x = P[o], y = P[o + 1], z = P[o + 2];
-    if (!(Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) {
-      source[count] = v; remap[v] = count++;
-      continue;
-    }
+    if (!finite(x, y, z)) { count = keep(v, count, remap, source); continue; }
     const gx = (x - x0) * inv, gy = (y - y0) * inv, gz = (z - z0) * inv;
     const ix = Math.floor(gx), iy = Math.floor(gy), iz = Math.floor(gz);
     const sx = gx - ix < 0.5 ? -1 : 1, sy = gy - iy < 0.5 ? -1 : 1, sz = gz - iz < 0.5 ? -1 : 1;
@@ -141,7 +147,7 @@ function weldNear(P, n, h, remap, source) {
     if (head[slot] < 0) { kx[slot] = ix; ky[slot] = iy; kz[slot] = iz; }
     next[count] = head[slot];
     head[slot] = count;
-    source[count] = v; remap[v] = count++;
+    count = keep(v, count, remap, source);
   }
   return count;
 }
