@@ -96,21 +96,10 @@ async function openFile(file, { showMessage, openSceneText, openObj }) {
   await openObj(file.name, await file.text());
 }
 
-export function createActions({ store, meshes, glc, picture, showMessage, hideMessage, getPanel, userFiles, files }) {
-  let home = structuredClone(store.state.scene.camera);
-  // The scene last opened as a whole (a preset, a file, a link), as read: while the state's scene
-  // is still that scene (isPresetScene), its preset's note and its description hold.
-  let origin = { scene: store.state.scene, preset: null };
-  let busy = Promise.resolve();
-  const track = (p) => { busy = busy.then(() => p, () => p); return p; };
-
-  const boundsFor = (scene) => {
-    const m = meshes.current;
-    return m ? worldBounds(m.bounds, scene.transform) : { center: scene.camera.at, radius: 1 };
-  };
-
-  // The text of the user's file `name` (undefined: none): a file opened again under the same
-  // name, or a scene file's own copy, replaces the mesh read from the old text.
+// The user's files, by name: a file opened again under the same name, or a scene file's own
+// copy, replaces the mesh read from the old text; a new text that did not load gives it back.
+function fileKeeper({ store, meshes, picture, userFiles }) {
+  // The text of the user's file `name` (undefined: none).
   function keepFile(name, text) {
     if (userFiles.get(name) === text) return;
     if (text === undefined) userFiles.delete(name); else userFiles.set(name, text);
@@ -125,6 +114,61 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
       picture.request();
     }
   }
+  return { keepFile, restoreFile };
+}
+
+// A scene opened as a whole — a preset, a link (Back, Forward), a scene file's text — each read
+// first: one that cannot be read says why and changes nothing.
+function sceneOpeners({ store, applyScene, showMessage, hideMessage, getPanel }) {
+  async function loadPreset(id, { pitfalls = {} } = {}) {
+    const p = presetById(id);
+    const scene = readScene(p.scene, { source: p.name });
+    const ok = await applyScene(scene, { ...p.view, pitfalls: { ...VIEW_DEFAULTS.pitfalls, ...p.view.pitfalls, ...pitfalls } }, { source: `preset:${id}` }, p);
+    if (ok) { getPanel()?.setPresetNote(p); hideMessage(); }
+  }
+
+  /** Back, Forward, or a link opened: its state, or a message and the state as it was. */
+  async function applyLink(hash) {
+    let link;
+    try {
+      link = stateFromHash(hash);
+    } catch (err) {
+      showMessage('This link holds a scene that cannot be read', err);
+      return;
+    }
+    if (!link) link = { scene: readScene(presetById('teapot').scene), view: {} };
+    await applyScene(link.scene, link.view, { history: 'none' });
+    getPanel()?.setPresetNote(null);
+  }
+
+  function openSceneText(text, name) {
+    let scene;
+    try {
+      scene = readScene(text, { source: name });
+    } catch (err) {
+      showMessage(`Cannot open ${name}`, err);
+      return Promise.resolve(false);
+    }
+    getPanel()?.setPresetNote(null);
+    return applyScene(scene, store.state.view, { source: `file:${name}` });
+  }
+  return { loadPreset, applyLink, openSceneText };
+}
+
+export function createActions({ store, meshes, glc, picture, showMessage, hideMessage, getPanel, userFiles, files }) {
+  let home = structuredClone(store.state.scene.camera);
+  // The scene last opened as a whole (a preset, a file, a link), as read: while the state's scene
+  // is still that scene (isPresetScene), its preset's note and its description hold.
+  let origin = { scene: store.state.scene, preset: null };
+  let busy = Promise.resolve();
+  const track = (p) => { busy = busy.then(() => p, () => p); return p; };
+
+  const boundsFor = (scene) => {
+    const m = meshes.current;
+    return m ? worldBounds(m.bounds, scene.transform) : { center: scene.camera.at, radius: 1 };
+  };
+
+  const { keepFile, restoreFile } = fileKeeper({ store, meshes, picture, userFiles });
 
   /** Load a mesh entry, then commit it (framing the camera to it when `frame`). */
   function changeMesh(spec, { frame = true } = {}) {
@@ -178,38 +222,7 @@ export function createActions({ store, meshes, glc, picture, showMessage, hideMe
     })());
   }
 
-  async function loadPreset(id, { pitfalls = {} } = {}) {
-    const p = presetById(id);
-    const scene = readScene(p.scene, { source: p.name });
-    const ok = await applyScene(scene, { ...p.view, pitfalls: { ...VIEW_DEFAULTS.pitfalls, ...p.view.pitfalls, ...pitfalls } }, { source: `preset:${id}` }, p);
-    if (ok) { getPanel()?.setPresetNote(p); hideMessage(); }
-  }
-
-  /** Back, Forward, or a link opened: its state, or a message and the state as it was. */
-  async function applyLink(hash) {
-    let link;
-    try {
-      link = stateFromHash(hash);
-    } catch (err) {
-      showMessage('This link holds a scene that cannot be read', err);
-      return;
-    }
-    if (!link) link = { scene: readScene(presetById('teapot').scene), view: {} };
-    await applyScene(link.scene, link.view, { history: 'none' });
-    getPanel()?.setPresetNote(null);
-  }
-
-  function openSceneText(text, name) {
-    let scene;
-    try {
-      scene = readScene(text, { source: name });
-    } catch (err) {
-      showMessage(`Cannot open ${name}`, err);
-      return Promise.resolve(false);
-    }
-    getPanel()?.setPresetNote(null);
-    return applyScene(scene, store.state.view, { source: `file:${name}` });
-  }
+  const { loadPreset, applyLink, openSceneText } = sceneOpeners({ store, applyScene, showMessage, hideMessage, getPanel });
 
   // An OBJ file's text, kept under its name and loaded; one that does not load gives the old text back.
   async function openObj(name, text) {
