@@ -6,7 +6,7 @@
 import { createHeadlessContext } from '../../headless/headless-gl.js';
 import { createRenderer } from '../../gpu/renderer.js';
 import { SHADER_FILES } from '../../gpu/shaders.js';
-import { prepareFiles } from '../core/glsl-text.js';
+import { runJob } from '../core/glsl-text.js';
 import { loadMesh } from '../../mesh/load.js';
 import { withNormals } from '../../mesh/prepare.js';
 import { floatTargets, floatToImage, otherBackground, addCoverage } from '../../gpu/float-target.js';
@@ -46,33 +46,29 @@ function draw(renderer, gpu, scene, { width, height, mode, pitfalls }) {
   return floatToImage(t.pixels, width, height);
 }
 
+// One scene of a job, drawn (twice on two backgrounds where its coverage is asked for).
+async function drawScene(renderer, s) {
+  const t = performance.now();
+  const gpu = await meshFor(s.scene);
+  const mode = s.mode ?? s.scene.shading;
+  const image = draw(renderer, gpu, s.scene, { ...s, mode });
+  if (s.coverage) {
+    // Where a pixel changes with the background, nothing was drawn there.
+    const other = draw(renderer, gpu, { ...s.scene, background: otherBackground(s.scene.background) }, { ...s, mode });
+    addCoverage(image, other, s.scene.background);
+  }
+  image.ms = performance.now() - t; // the first scene's includes compiling the program
+  return image;
+}
+
 async function run(job) {
-  const t0 = performance.now();
-  const program = prepareFiles(job.files, SHADER_FILES, job.lines);
-  if (program.rejected) return { error: { kind: 'rejected', ...program.rejected } };
-  const renderer = createRenderer(gl, { files: program.files });
   try {
-    const images = [];
-    for (const s of job.scenes) {
-      const t = performance.now();
-      const gpu = await meshFor(s.scene);
-      const mode = s.mode ?? s.scene.shading;
-      const image = draw(renderer, gpu, s.scene, { ...s, mode });
-      if (s.coverage) {
-        // Where a pixel changes with the background, nothing was drawn there.
-        const other = draw(renderer, gpu, { ...s.scene, background: otherBackground(s.scene.background) }, { ...s, mode });
-        addCoverage(image, other, s.scene.background);
-      }
-      image.ms = performance.now() - t; // the first scene's includes compiling the program
-      images.push(image);
-    }
-    return { images, ms: performance.now() - t0 };
-  } catch (err) {
-    if (err.name === 'ShaderError') return { error: { kind: 'compile', stage: err.stage, file: err.file, log: err.log ?? '', source: err.source ?? '', lineOffset: err.stage === 'link' ? 0 : lineOffset(err.source ?? ''), names: program.names } };
-    if (/^shader /.test(err.message)) return { error: { kind: 'preprocess', message: err.message } };
-    return { error: { kind: 'draw', message: err.message } };
+    return await runJob(job, SHADER_FILES, {
+      makeRenderer: (files) => createRenderer(gl, { files }),
+      drawScene,
+      offsetOf: (err) => (err.stage === 'link' ? 0 : lineOffset(err.source ?? '')),
+    });
   } finally {
-    renderer.dispose();
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   }
 }

@@ -302,6 +302,37 @@ function stageOf(name) {
 }
 
 /**
+ * A GPU worker's job, as both workers (the batch's and the page's) run it: the student's files
+ * made plain and checked (refused: answered at once), a renderer over them from
+ * `makeRenderer(files)`, each scene drawn by `drawScene(renderer, scene)`, the renderer disposed.
+ * What a draw throws is answered by `failed(err)` when it knows the error, else by thrownError
+ * (`offsetOf(err)`: the driver's log's line offset). Returns { images, ms } or { error }.
+ */
+export async function runJob(job, lab, { makeRenderer, drawScene, failed = () => null, offsetOf = () => 0 }) {
+  const t0 = performance.now();
+  const program = prepareFiles(job.files, lab, job.lines);
+  if (program.rejected) return { error: { kind: 'rejected', ...program.rejected } };
+  const renderer = makeRenderer(program.files);
+  try {
+    const images = [];
+    for (const s of job.scenes) images.push(await drawScene(renderer, s));
+    return { images, ms: performance.now() - t0 };
+  } catch (err) {
+    return { error: failed(err) ?? thrownError(err, program.names, offsetOf(err)) };
+  } finally {
+    renderer.dispose();
+  }
+}
+
+// What a job's program threw: a compile or link error with the driver's log (`offset`: how many
+// lines the driver's line numbers are off the source's), the preprocessor's, or a draw error.
+function thrownError(err, names, offset = 0) {
+  if (err.name === 'ShaderError') return { kind: 'compile', stage: err.stage, file: err.file, log: err.log ?? '', source: err.source ?? '', lineOffset: offset, names };
+  if (/^shader /.test(err.message)) return { kind: 'preprocess', message: err.message };
+  return { kind: 'draw', message: err.message };
+}
+
+/**
  * A program that did not draw, as a verdict the batch (src/grade/batch/batch.js) and the page
  * (src/grade/page/grade-glsl.js) word alike: `error` is the GPU worker's { kind: 'rejected' |
  * 'compile' | 'preprocess' | 'timeout' | 'memory' | ..., ... } (a compile error carries the

@@ -6,7 +6,7 @@
 // so far says it fits the limit (docs/exercises.md, "What a student sees").
 import { createRenderer } from '../../gpu/renderer.js';
 import { SHADER_FILES } from '../../gpu/shaders.js';
-import { prepareFiles } from '../core/glsl-text.js';
+import { runJob } from '../core/glsl-text.js';
 import { loadMesh } from '../../mesh/load.js';
 import { withNormals } from '../../mesh/prepare.js';
 import { floatTargets, floatToImage, otherBackground, addCoverage } from '../../gpu/float-target.js';
@@ -82,34 +82,32 @@ function guardedDraw(renderer, m, scene, opts, budget) {
   throw new Error('unreachable');
 }
 
+// One scene of a job, drawn within the job's time `budget` (twice on two backgrounds where its
+// coverage is asked for).
+async function drawScene(renderer, s, budget) {
+  const m = await meshFor(s.scene);
+  const opts = { width: s.width, height: s.height, mode: s.mode ?? s.scene.shading, pitfalls: s.pitfalls };
+  const image = floatToImage(guardedDraw(renderer, m, s.scene, opts, budget).pixels, s.width, s.height);
+  if (s.coverage) {
+    // Where a pixel changes with the background, nothing was drawn there.
+    const other = floatToImage(guardedDraw(renderer, m, { ...s.scene, background: otherBackground(s.scene.background) }, opts, budget).pixels, s.width, s.height);
+    addCoverage(image, other, s.scene.background);
+  }
+  return image;
+}
+
 async function run(job) {
-  const t0 = performance.now();
-  const budget = { deadline: t0 + job.limitMs };
-  const program = prepareFiles(job.files, SHADER_FILES, job.lines);
-  if (program.rejected) return { error: { kind: 'rejected', ...program.rejected } };
-  const renderer = createRenderer(gl, { files: program.files });
+  const budget = { deadline: performance.now() + job.limitMs };
   try {
-    const images = [];
-    for (const s of job.scenes) {
-      const m = await meshFor(s.scene);
-      const opts = { width: s.width, height: s.height, mode: s.mode ?? s.scene.shading, pitfalls: s.pitfalls };
-      const image = floatToImage(guardedDraw(renderer, m, s.scene, opts, budget).pixels, s.width, s.height);
-      if (s.coverage) {
-        // Where a pixel changes with the background, nothing was drawn there.
-        const other = floatToImage(guardedDraw(renderer, m, { ...s.scene, background: otherBackground(s.scene.background) }, opts, budget).pixels, s.width, s.height);
-        addCoverage(image, other, s.scene.background);
-      }
-      images.push(image);
-    }
-    if (gl.isContextLost()) return { error: { kind: 'context', message: 'the WebGL context was lost while drawing' } };
-    return { images, ms: performance.now() - t0 };
-  } catch (err) {
-    if (err instanceof TimeLimit) return { error: { kind: 'timeout', message: `drawing would take longer than ${(job.limitMs / 1000).toFixed(1)} s and was stopped: ${err.message}` } };
-    if (err.name === 'ShaderError') return { error: { kind: 'compile', stage: err.stage, file: err.file, log: err.log ?? '', source: err.source ?? '', lineOffset: 0, names: program.names } };
-    if (/^shader /.test(err.message)) return { error: { kind: 'preprocess', message: err.message } };
-    return { error: { kind: gl.isContextLost() ? 'context' : 'draw', message: err.message } };
+    const r = await runJob(job, SHADER_FILES, {
+      makeRenderer: (files) => createRenderer(gl, { files }),
+      drawScene: (renderer, s) => drawScene(renderer, s, budget),
+      failed: (err) => (err instanceof TimeLimit ? { kind: 'timeout', message: `drawing would take longer than ${(job.limitMs / 1000).toFixed(1)} s and was stopped: ${err.message}` } : null),
+    });
+    // A lost context draws nothing and may throw nothing: say so rather than grade a blank.
+    if (gl.isContextLost() && (r.images || r.error.kind === 'draw')) return { error: { kind: 'context', message: r.error?.message ?? 'the WebGL context was lost while drawing' } };
+    return r;
   } finally {
-    renderer.dispose();
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   }
 }

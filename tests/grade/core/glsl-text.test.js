@@ -1,7 +1,7 @@
 // A student's shader text made plain and checked before the driver sees it (src/grade/core/glsl-text.js
 // prepareShaderFile, prepareFiles): what the GPU workers run on every job.
 import { describe, it, expect } from 'vitest';
-import { prepareShaderFile, prepareFiles, explainLog } from '../../../src/grade/core/glsl-text.js';
+import { prepareShaderFile, prepareFiles, explainLog, runJob } from '../../../src/grade/core/glsl-text.js';
 import { SHADER_FILES, preprocess } from '../../../src/gpu/shaders.js';
 import { loadExercises } from '../../../src/grade/batch/exercise-files.js';
 
@@ -86,5 +86,43 @@ describe('loops, read in one pass', () => {
     const r = prepareShaderFile('a.glsl', 'void f() {\n  for (int k = 0; k < 3; k++)\n    for (int j = 0; j < 2; j++) {\n      k++;\n    }\n}\n');
     expect(r).toMatchObject({ line: 4 });
     expect(r.reason).toMatch(/loop index k is changed/);
+  });
+});
+
+describe('a GPU job as both workers run it (runJob)', () => {
+  // A renderer that records what it was made from and whether it was disposed.
+  const fake = () => {
+    const made = [];
+    return { made, makeRenderer: (files) => { const r = { files, disposed: false, dispose() { r.disposed = true; } }; made.push(r); return r; } };
+  };
+  const shaderError = Object.assign(new Error('compile'), { name: 'ShaderError', stage: 'fragment', file: 'phong.frag', log: 'ERROR: 0:7: x', source: 'src' });
+
+  it("draws every scene with a renderer over the prepared files, then disposes of it", async () => {
+    const f = fake();
+    const r = await runJob({ files: {}, scenes: ['a', 'b'] }, SHADER_FILES, { makeRenderer: f.makeRenderer, drawScene: async (renderer, s) => `${s} drawn` });
+    expect(r.images).toEqual(['a drawn', 'b drawn']);
+    expect(typeof r.ms).toBe('number');
+    expect(f.made).toHaveLength(1);
+    expect(f.made[0].files['phong.frag']).toBeTypeOf('string');
+    expect(f.made[0].disposed).toBe(true);
+  });
+
+  it('refuses a file before any renderer is made', async () => {
+    const f = fake();
+    const r = await runJob({ files: { 'phong.frag': '#extension GL_EXT_frag_depth : enable\nvoid main() {}\n' }, scenes: ['a'] }, SHADER_FILES, { makeRenderer: f.makeRenderer, drawScene: async () => 'x' });
+    expect(r.error.kind).toBe('rejected');
+    expect(r.error.file).toBe('phong.frag');
+    expect(f.made).toHaveLength(0);
+  });
+
+  it("answers a compile error with the driver's log and the given line offset, a known error by `failed`", async () => {
+    const f = fake();
+    const compile = await runJob({ files: {}, scenes: ['a'] }, SHADER_FILES, { makeRenderer: f.makeRenderer, drawScene: async () => { throw shaderError; }, offsetOf: () => 2 });
+    expect(compile.error).toMatchObject({ kind: 'compile', stage: 'fragment', file: 'phong.frag', log: 'ERROR: 0:7: x', lineOffset: 2 });
+    expect(f.made[0].disposed).toBe(true);
+    const other = await runJob({ files: {}, scenes: ['a'] }, SHADER_FILES, { makeRenderer: f.makeRenderer, drawScene: async () => { throw new Error('out of luck'); } });
+    expect(other.error).toEqual({ kind: 'draw', message: 'out of luck' });
+    const known = await runJob({ files: {}, scenes: ['a'] }, SHADER_FILES, { makeRenderer: f.makeRenderer, drawScene: async () => { throw new Error('late'); }, failed: (err) => ({ kind: 'timeout', message: err.message }) });
+    expect(known.error).toEqual({ kind: 'timeout', message: 'late' });
   });
 });
