@@ -4,15 +4,8 @@
 // the batch's own reason and line.
 import { describe, it, expect, beforeAll, afterAll } from 'vitest';
 import { startApp } from '../helpers/app-page.js';
-import { loadExercises } from '../../src/grade/batch/exercise-files.js';
+import { file, solution, scenes, ANCHOR, at } from '../helpers/diffuse-job.js';
 
-const exercises = await loadExercises();
-const ex = exercises.find((e) => e.id === 'diffuse');
-const file = ex.files[0];
-const solution = ex.solution[file];
-const scenes = ex.scenes.map((s) => ({ scene: s.scene, width: s.width, height: s.height }));
-const ANCHOR = 'float costheta = dot(i, n);';
-const at = (text) => solution.replace(ANCHOR, text);
 
 let app;
 beforeAll(async () => {

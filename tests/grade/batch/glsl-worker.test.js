@@ -12,16 +12,12 @@ import path from 'node:path';
 import { loadExercises } from '../../../src/grade/batch/exercise-files.js';
 import { createPool } from '../../../src/grade/batch/process-pool.js';
 import { createGrader } from '../../../src/grade/batch/batch.js';
+import { file, solution, scenes, ANCHOR, at } from '../../helpers/diffuse-job.js';
 
-const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..', '..');
 const exercises = await loadExercises();
 const ex = exercises.find((e) => e.id === 'diffuse');
-const file = ex.files[0];
-const solution = ex.solution[file];
-const scenes = ex.scenes.map((s) => ({ scene: s.scene, width: s.width, height: s.height }));
-// A line of the solution inside the function the exercise grades (code every scene compiles).
-const ANCHOR = 'float costheta = dot(i, n);';
-const at = (text) => solution.replace(ANCHOR, text);
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..', '..');
 const lineOf = (text, what) => text.split('\n').findIndex((l) => l.includes(what)) + 1;
 
 let pool, clean;
