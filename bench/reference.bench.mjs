@@ -257,7 +257,7 @@ async function main() {
       'warm-up ms': warm[n].toFixed(0),
     }));
     process.stdout.write(`\nJS reference, default teapot at ${WIDTH}x${HEIGHT} ('exact', ${method}), medians of ${runs} alternating renders each:\n${table(rows, Object.keys(rows[0]))}\n`);
-    process.stdout.write(`speed-up (before / after): ${speedup.toFixed(2)}x of the medians, ${speedupOfMinima.toFixed(2)}x of the minima   (goal: at least 3x)\n`);
+    process.stdout.write(`speed-up (before / after): ${speedup.toFixed(2)}x of the medians, ${speedupOfMinima.toFixed(2)}x of the minima   (goal: at least 3.5x)\n`);
     process.stdout.write(agree.sameSize
       ? `pixel agreement: max |delta| ${agree.maxAbsDeltaBytes}/255 over all ${agree.pixels} pixels (${agree.pixelsDiffering} differ)` +
         `${agree.maxAbsDeltaColor === null ? '' : `, float colour max |delta| ${agree.maxAbsDeltaColor.toExponential(2)}`}` +
