@@ -84,10 +84,10 @@ export function vertexNormals(positions, cells, opts = {}) {
     let floor;
     if (weighting === 'unweighted') {
       if (opts.faceNormals) addUnitFaceNormals(opts.faceNormals, cells, sum);
-      else addUnweighted(positions, cells, sum);
+      else addUnitOrArea(positions, cells, sum, true);
       floor = 1e-12;
     } else if (weighting === 'area') {
-      floor = 1e-13 * addArea(positions, cells, sum);
+      floor = 1e-13 * addUnitOrArea(positions, cells, sum, false);
     } else if (weighting === 'angle') {
       addAngle(positions, cells, sum);
       floor = 1e-12 * Math.PI;
@@ -135,8 +135,8 @@ function normalizeWeighted(sum, out, vertexCount) {
   return marks;
 }
 
-// The four scatter loops. Each is its own function so that V8 compiles one tight loop per
-// weighting; they share the shape: N = (p1 - p0) x (p2 - p0), then add w * n to each corner.
+// The scatter loops, one per kind of weight so that V8 compiles one tight loop for each; they
+// share the shape: N = (p1 - p0) x (p2 - p0), then add w * n to each corner.
 
 function addUnitFaceNormals(fn, cells, sum) {
   for (let c = 0; c < cells.length; c += 3) {
@@ -149,36 +149,21 @@ function addUnitFaceNormals(fn, cells, sum) {
   }
 }
 
-function addUnweighted(P, cells, sum) {
-  for (let c = 0; c < cells.length; c += 3) {
-    const a = cells[c] * 3, b = cells[c + 1] * 3, d = cells[c + 2] * 3;
-    const ax = P[a], ay = P[a + 1], az = P[a + 2];
-    const ux = P[b] - ax, uy = P[b + 1] - ay, uz = P[b + 2] - az;
-    const vx = P[d] - ax, vy = P[d + 1] - ay, vz = P[d + 2] - az;
-    let nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    const l2 = nx * nx + ny * ny + nz * nz;
-    if (!(l2 > 0 && l2 < Infinity)) continue; // no area, or a NaN or infinite coordinate
-    const r = 1 / Math.sqrt(l2);
-    nx *= r; ny *= r; nz *= r;
-    sum[a] += nx; sum[a + 1] += ny; sum[a + 2] += nz;
-    sum[b] += nx; sum[b + 1] += ny; sum[b + 2] += nz;
-    sum[d] += nx; sum[d + 1] += ny; sum[d + 2] += nz;
-  }
-}
-
-// Returns the largest |N|, which sets the floor below which a sum is rounding.
-function addArea(P, cells, sum) {
+// "unweighted" and "area" differ only in the vector each face adds: N / |N|, or N itself (its
+// length is twice the area). Returns the largest |N|, which sets area's floor.
+function addUnitOrArea(P, cells, sum, unit) {
   let max2 = 0;
   for (let c = 0; c < cells.length; c += 3) {
     const a = cells[c] * 3, b = cells[c + 1] * 3, d = cells[c + 2] * 3;
     const ax = P[a], ay = P[a + 1], az = P[a + 2];
     const ux = P[b] - ax, uy = P[b + 1] - ay, uz = P[b + 2] - az;
     const vx = P[d] - ax, vy = P[d + 1] - ay, vz = P[d + 2] - az;
-    // N itself is the weighted normal: its length is twice the area. A zero N adds zero.
-    const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    const l2 = nx * nx + ny * ny + nz * nz;
+    const Nx = uy * vz - uz * vy, Ny = uz * vx - ux * vz, Nz = ux * vy - uy * vx;
+    const l2 = Nx * Nx + Ny * Ny + Nz * Nz;
     if (!(l2 > 0 && l2 < Infinity)) continue; // no area, or a NaN or infinite coordinate
     if (l2 > max2) max2 = l2;
+    const r = unit ? 1 / Math.sqrt(l2) : 1; // N * 1 is N exactly
+    const nx = Nx * r, ny = Ny * r, nz = Nz * r;
     sum[a] += nx; sum[a + 1] += ny; sum[a + 2] += nz;
     sum[b] += nx; sum[b + 1] += ny; sum[b + 2] += nz;
     sum[d] += nx; sum[d + 1] += ny; sum[d + 2] += nz;
