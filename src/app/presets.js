@@ -1,6 +1,8 @@
 // Scenes that each teach one thing, with the view that shows it: the scenes menu. A preset is a
 // scene file's content (read by readScene like any other) and the view to open it in.
 import { DEFAULT_SCENE } from '../scene/scene.js';
+// The lessons after the lecture's own teapot: data, in the menu's order (lessons.json).
+import LESSONS from './lessons.json' with { type: 'json' };
 
 // The textbook's companion demos (Angel & Shreiner, Chap6), as scene files (scenes/textbook/,
 // measured against the demos: docs/lecture.md). Bundled at build time; an OBJ they name is
@@ -12,9 +14,6 @@ const textbookPresets = Object.entries(TEXTBOOK).sort(([a], [b]) => a.localeComp
   return { id: `textbook-${name}`, name: `textbook: ${name}`, teaches: scene.description, scene: { ...scene, mesh }, view: { layout: 'single' } };
 });
 
-const white = (x) => [x, x, x];
-const point = (position, I = 0.8, attenuation = [1, 0, 0], Ia = 0.1) => ({ type: 'point', position, Ia: white(Ia), Id: white(I), Is: white(I), attenuation });
-
 export const PRESETS = Object.freeze([
   {
     id: 'teapot',
@@ -23,96 +22,7 @@ export const PRESETS = Object.freeze([
     scene: DEFAULT_SCENE,
     view: { layout: 'single' },
   },
-  {
-    id: 'lost-highlight',
-    name: 'lost highlight (16 × 8 sphere)',
-    teaches: 'Gouraud lights only the vertices: the highlight of α = 32 falls between them and is lost; Phong lights every pixel and finds it. The dots are the vertices.',
-    scene: {
-      mesh: { shape: 'sphere', segments: 16, rings: 8 },
-      camera: { eye: [0, 0.5, 3], at: [0, 0, 0], up: [0, 1, 0] },
-      material: { ka: white(0.5), kd: white(0.5), ks: white(1), alpha: 32 },
-      lights: [point([1, 1, 2])],
-      shading: 'gouraud',
-    },
-    view: { layout: 'Gouraud | Phong', wireframe: 'edges + vertices' },
-  },
-  {
-    id: 'normal-matrix',
-    name: 'M vs M^-T (squashed sphere)',
-    teaches: 'Squashed to 0.4 of its height, the sphere\'s normals must be transformed by M^-T; by M they lean away from the surface and the light falls in the wrong place (right).',
-    scene: {
-      mesh: { shape: 'sphere', segments: 48, rings: 24 },
-      transform: { scale: [1.2, 0.4, 1.2], rotate: [0, 0, 0], translate: [0, 0, 0] },
-      camera: { eye: [0, 1.2, 3.2], at: [0, 0, 0], up: [0, 1, 0] },
-      material: { ka: white(0.3), kd: white(0.6), ks: white(0.6), alpha: 20 },
-      lights: [point([1.5, 2, 1.5])],
-      shading: 'phong',
-    },
-    view: { layout: 'correct | with pitfalls', pitfalls: { modelMatrixNormals: true } },
-  },
-  {
-    id: 'spot',
-    name: 'a spot light',
-    teaches: 'A spot light: cos^e of the angle off its axis, nothing past the cutoff. Gouraud blurs and breaks the cone\'s edge; Phong draws it where the cutoff is. The plot shows the falloff.',
-    scene: {
-      mesh: { shape: 'sphere', segments: 32, rings: 16 },
-      camera: { eye: [0, 0.4, 3], at: [0, 0, 0], up: [0, 1, 0] },
-      material: { ka: white(0.4), kd: white(0.7), ks: white(0.5), alpha: 24 },
-      lights: [
-        { type: 'ambient', Ia: white(0.15) },
-        { type: 'spot', position: [0.6, 1.2, 2.4], direction: [-0.6, -1.2, -2.4], exponent: 6, cutoff: 14, Ia: white(0), Id: white(1), Is: white(0.8), attenuation: [1, 0, 0] },
-      ],
-      shading: 'phong',
-    },
-    view: { layout: 'Gouraud | Phong' },
-  },
-  {
-    id: 'blinn-phong',
-    name: 'Phong vs Blinn-Phong',
-    teaches: 'Blinn-Phong\'s n·h falls off about half as fast as Phong\'s r·v: with 4α the two highlights are about the same size.',
-    scene: {
-      mesh: { shape: 'sphere', segments: 64, rings: 32 },
-      camera: { eye: [0, 0.5, 3], at: [0, 0, 0], up: [0, 1, 0] },
-      material: { ka: white(0.4), kd: white(0.5), ks: white(1), alpha: 16 },
-      lights: [point([2, 1.5, 1.5])],
-      shading: 'phong',
-    },
-    view: { layout: 'Phong | Blinn-Phong (4α)' },
-  },
-  {
-    id: 'several-lights',
-    name: 'several lights',
-    teaches: 'Each light adds its own diffuse and specular terms (R = ka·Ia + Σ over the lights): a warm point light, a cool directional one and a green spot, each with its own highlight.',
-    scene: {
-      mesh: { shape: 'torus', radius: 1, tube: 0.4, segments: 64, sides: 32 },
-      transform: { scale: [1, 1, 1], rotate: [55, 0, 0], translate: [0, 0, 0] },
-      camera: { eye: [0, 0.6, 3.6], at: [0, 0, 0], up: [0, 1, 0] },
-      material: { ka: white(0.4), kd: white(0.6), ks: white(0.7), alpha: 30 },
-      lights: [
-        { type: 'ambient', Ia: white(0.1) },
-        { type: 'point', position: [2, 1.2, 2], Ia: white(0), Id: [0.9, 0.6, 0.35], Is: [0.9, 0.7, 0.5], attenuation: [1, 0, 0] },
-        { type: 'directional', direction: [1, -0.3, -0.6], Id: [0.25, 0.4, 0.8], Is: [0.3, 0.5, 0.9] },
-        { type: 'spot', position: [-0.4, 2.2, 1.4], direction: [0.2, -1, -0.5], exponent: 4, cutoff: 25, Ia: white(0), Id: [0.3, 0.8, 0.35], Is: [0.4, 0.9, 0.4], attenuation: [1, 0, 0] },
-      ],
-      shading: 'phong',
-    },
-    view: { layout: 'single' },
-  },
-  {
-    id: 'light-behind',
-    name: 'light behind the surface',
-    teaches: 'A light behind the sphere: i·n < 0 on the side you see. max(i·n, 0) keeps that side at ambient and the i·n > 0 guard keeps it free of highlights; without them (right) it goes darker than ambient — black, against the grey background — and a false highlight appears at the rim.',
-    scene: {
-      mesh: { shape: 'sphere', segments: 64, rings: 32 },
-      camera: { eye: [0, 0.3, 3], at: [0, 0, 0], up: [0, 1, 0] },
-      material: { ka: white(0.5), kd: white(0.6), ks: white(1), alpha: 4, specular: 'blinn-phong' },
-      lights: [point([-1.6, 0.6, -2.2], 0.9, [1, 0, 0], 0.2)],
-      shading: 'phong',
-      // Grey, not black: the side the pitfalls darken below ambient (to black) stands out.
-      background: white(0.3),
-    },
-    view: { layout: 'correct | with pitfalls', pitfalls: { noMax: true, noSpecularGuard: true } },
-  },
+  ...LESSONS,
   ...textbookPresets,
 ]);
 
