@@ -35,13 +35,18 @@ export function vertexContext(frame, mode, vs, ar, { halfwayPerFragment = false 
   };
 }
 
-// Eye position of object point (x, y, z) into ctx.p (rounded to the vertex stage), and its clip
-// coordinates into D at o.
-function toClip(ctx, D, o, x, y, z) {
-  const { MV, PR, p } = ctx, R = ctx.ar.round;
+// Eye position of object point (x, y, z) into ctx.p, rounded to the vertex stage.
+function toEye(ctx, x, y, z) {
+  const { MV, p } = ctx, R = ctx.ar.round;
   p[0] = R(MV[0] * x + MV[4] * y + MV[8] * z + MV[12]);
   p[1] = R(MV[1] * x + MV[5] * y + MV[9] * z + MV[13]);
   p[2] = R(MV[2] * x + MV[6] * y + MV[10] * z + MV[14]);
+  return p;
+}
+
+// Eye position of (x, y, z) into ctx.p, and its clip coordinates into D at o.
+function toClip(ctx, D, o, x, y, z) {
+  const PR = ctx.PR, p = toEye(ctx, x, y, z);
   for (let r = 0; r < 4; r++) D[o + r] = PR[r] * p[0] + PR[4 + r] * p[1] + PR[8 + r] * p[2] + PR[12 + r];
 }
 
@@ -95,13 +100,10 @@ export function vertexOut(ctx, D, o, positions, normals, q) {
  * out; ctx.p and ctx.n are left holding the eye centroid and eye face normal.
  */
 export function flatColor(ctx, out, positions, cells, fn, f) {
-  const P = positions, R = ctx.ar.round, MV = ctx.MV, p = ctx.p;
+  const P = positions;
   const a = cells[f * 3] * 3, b = cells[f * 3 + 1] * 3, d = cells[f * 3 + 2] * 3;
   const cx = Math.fround((P[a] + P[b] + P[d]) / 3), cy = Math.fround((P[a + 1] + P[b + 1] + P[d + 1]) / 3), cz = Math.fround((P[a + 2] + P[b + 2] + P[d + 2]) / 3);
-  p[0] = R(MV[0] * cx + MV[4] * cy + MV[8] * cz + MV[12]);
-  p[1] = R(MV[1] * cx + MV[5] * cy + MV[9] * cz + MV[13]);
-  p[2] = R(MV[2] * cx + MV[6] * cy + MV[10] * cz + MV[14]);
-  return shade(out, ctx.vs, p, eyeNormal(ctx, ctx.n, fn, f * 3));
+  return shade(out, ctx.vs, toEye(ctx, cx, cy, cz), eyeNormal(ctx, ctx.n, fn, f * 3));
 }
 
 /**
