@@ -94,10 +94,9 @@ function start() {
   const overlays = bindOverlayControls({ store, canvas, $ });
   const meshes = createMeshes({ readText });
 
-  let errorShown = false;
-  const onError = (title, err) => {
-    if (title) { errorShown = true; overlays.showMessage(title, err, 'picture'); } else if (errorShown) { errorShown = false; overlays.hideMessage('picture'); }
-  };
+  // The picture's own message: shown while drawing fails, taken back (only if it is still the
+  // picture's, which the state says) once a frame draws.
+  const onError = (title, err) => (title ? overlays.showMessage(title, err, 'picture') : overlays.hideMessage('picture'));
   let frameInfo = null;
   const difference = createDifference({ onResult: () => { picture.paintHeat(); refreshText(); }, onProgress: () => refreshText(), onStale: () => picture.request() });
   const picture = createPicture({
